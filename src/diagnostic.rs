@@ -1,0 +1,183 @@
+//! One error type for every stage (lexing, parsing, checking, running, I/O), reported through
+//! ariadne with byte spans.
+
+use crate::syntax::ast::{FileId, Span};
+use ariadne::{Config, IndexType, Label, Report, ReportKind};
+use std::fmt;
+use std::rc::Rc;
+
+/// The stage that found an error; it decides the heading and the exit status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Lexical,
+    Syntax,
+    Type,
+    Runtime,
+    /// A usage or I/O error (exit status 2).
+    Io,
+}
+
+impl Phase {
+    pub fn heading(self) -> &'static str {
+        match self {
+            Phase::Lexical => "lexical error",
+            Phase::Syntax => "syntax error",
+            Phase::Type => "type error",
+            Phase::Runtime => "runtime error",
+            Phase::Io => "I/O error",
+        }
+    }
+}
+
+/// An error with a primary span, a message, optional secondary labels (such as the call sites
+/// of a runtime error) and notes (such as "did you mean").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnostic {
+    pub phase: Phase,
+    pub message: String,
+    /// `None` only for errors that belong to no source text (a missing file).
+    pub span: Option<Span>,
+    /// The text shown at the caret; defaults to the message.
+    pub label: Option<String>,
+    pub secondary: Vec<(Span, String)>,
+    pub notes: Vec<String>,
+}
+
+impl Diagnostic {
+    pub fn new(phase: Phase, span: Span, message: impl Into<String>) -> Self {
+        Diagnostic {
+            phase,
+            message: message.into(),
+            span: Some(span),
+            label: None,
+            secondary: Vec::new(),
+            notes: Vec::new(),
+        }
+    }
+    /// An error with no place in the source (I/O, usage).
+    pub fn unplaced(phase: Phase, message: impl Into<String>) -> Self {
+        Diagnostic {
+            phase,
+            message: message.into(),
+            span: None,
+            label: None,
+            secondary: Vec::new(),
+            notes: Vec::new(),
+        }
+    }
+    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+        self.label = Some(label.into());
+        self
+    }
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+    pub fn with_secondary(mut self, span: Span, label: impl Into<String>) -> Self {
+        self.secondary.push((span, label.into()));
+        self
+    }
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.phase.heading(), self.message)
+    }
+}
+
+impl std::error::Error for Diagnostic {}
+
+/// One source file known to the interpreter.
+#[derive(Clone, Debug)]
+pub struct SourceFile {
+    pub name: String,
+    pub text: Rc<str>,
+}
+
+/// Every source the interpreter has read, indexed by [`FileId`].
+#[derive(Clone, Debug, Default)]
+pub struct SourceMap {
+    files: Vec<SourceFile>,
+}
+
+impl SourceMap {
+    pub fn add(&mut self, name: impl Into<String>, text: impl Into<Rc<str>>) -> FileId {
+        self.files.push(SourceFile {
+            name: name.into(),
+            text: text.into(),
+        });
+        (self.files.len() - 1) as FileId
+    }
+    pub fn get(&self, id: FileId) -> Option<&SourceFile> {
+        self.files.get(id as usize)
+    }
+    pub fn name(&self, id: FileId) -> &str {
+        self.get(id).map_or("<unknown>", |f| f.name.as_str())
+    }
+    /// 1-based line and column (in characters) of a byte offset.
+    pub fn line_col(&self, id: FileId, offset: u32) -> (usize, usize) {
+        let Some(file) = self.get(id) else {
+            return (0, 0);
+        };
+        let offset = (offset as usize).min(file.text.len());
+        let before = file.text.get(..offset).unwrap_or("");
+        let line = before.matches('\n').count() + 1;
+        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        (line, col)
+    }
+
+    /// Renders diagnostics as ariadne reports; `color` adds ANSI colours.
+    pub fn render(&self, diagnostics: &[Diagnostic], color: bool) -> String {
+        let mut out = Vec::new();
+        for d in diagnostics {
+            self.render_one(d, color, &mut out);
+        }
+        String::from_utf8_lossy(&out).into_owned()
+    }
+
+    fn render_one(&self, d: &Diagnostic, color: bool, out: &mut Vec<u8>) {
+        let Some(span) = d.span.filter(|s| self.get(s.file).is_some()) else {
+            out.extend_from_slice(
+                format!("error: {}: {}\n", d.phase.heading(), d.message).as_bytes(),
+            );
+            for note in &d.notes {
+                out.extend_from_slice(format!("  note: {note}\n").as_bytes());
+            }
+            return;
+        };
+        let id = |s: Span| self.name(s.file).to_string();
+        let clamp = |s: Span| {
+            let len = self.get(s.file).map_or(0, |f| f.text.len());
+            let start = (s.start as usize).min(len);
+            let end = (s.end as usize).clamp(start, len);
+            (id(s), start..end)
+        };
+        let config = Config::default()
+            .with_index_type(IndexType::Byte)
+            .with_color(color);
+        let mut report = Report::build(ReportKind::Error, clamp(span))
+            .with_config(config)
+            .with_message(format!("{}: {}", d.phase.heading(), d.message))
+            .with_label(
+                Label::new(clamp(span))
+                    .with_message(d.label.clone().unwrap_or_else(|| d.message.clone())),
+            );
+        for (i, (s, text)) in d.secondary.iter().enumerate() {
+            report = report.with_label(
+                Label::new(clamp(*s))
+                    .with_message(text)
+                    .with_order(i as i32 + 1),
+            );
+        }
+        for note in &d.notes {
+            report = report.with_note(note);
+        }
+        let cache = ariadne::sources(
+            self.files
+                .iter()
+                .map(|f| (f.name.clone(), f.text.to_string())),
+        );
+        // Writing into a Vec cannot fail.
+        let _ = report.finish().write(cache, &mut *out);
+    }
+}
