@@ -1,6 +1,25 @@
 //! DQ: a scripting language in which dual numbers, quaternions and dual quaternions are built-in
 //! types, and moving a point, a line or a plane by a screw motion is one call.
+//!
+//! The stages, each in its own module: [`syntax`] (lexer and parser) → [`check`] (names to
+//! slots, types, overloads) → [`eval`] (the tree-walking evaluator), with the library in
+//! [`stdlib`], the mathematics in [`algebra`] and the pictures in [`render`].
+//! [`Interpreter`] ties them together for hosts.
 
 pub mod algebra;
+pub mod check;
 pub mod diagnostic;
+pub mod eval;
+pub mod interpreter;
+pub mod render;
+pub mod repl;
+pub mod stdlib;
 pub mod syntax;
+pub mod types;
+pub mod value;
+
+pub use diagnostic::{Diagnostic, Phase};
+pub use eval::Limits;
+pub use interpreter::{Diagnostics, Interpreter};
+pub use types::Type;
+pub use value::Value;

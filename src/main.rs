@@ -1,1 +1,215 @@
-fn main() {}
+//! The `dq` command: a thin user of the library.
+
+use clap::{Parser, Subcommand};
+use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
+use std::io::{IsTerminal, Read};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Duration;
+
+const ABOUT: &str = "DQ: compute with dual numbers, quaternions and dual quaternions, and draw the screw motions they describe.";
+
+const LONG_ABOUT: &str = "\
+DQ: compute with dual numbers, quaternions and dual quaternions, and draw the screw
+motions they describe.
+
+  dq FILE.dq            check, then run FILE.dq; if it drew anything, write FILE.png here
+  dq FILE.dq -o OUT.png the same, picture to OUT.png
+  dq check FILE.dq      report every error in FILE.dq; run nothing
+  dq -e 'CODE'          run CODE as a script
+  dq -                  read the script from standard input
+  dq                    the interactive REPL (also `dq repl`)
+
+A first script:
+
+  dual Θ = dual(pi/4, 1);                    // turn π/4, slide 1
+  dualquat L = line(O, (1, 1, 0));           // the line through O along (1,1,0)
+  write(transform_line(motor(Θ, line(O, Z)), L));
+
+Exit status: 0 success; 1 an error in the script; 2 a usage or I/O error.
+Documentation: docs/ in the DQ repository (language reference, library, drawing).";
+
+#[derive(Parser, Debug)]
+#[command(name = "dq", version, about = ABOUT, long_about = LONG_ABOUT, args_conflicts_with_subcommands = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+
+    /// The script to run (`-` reads standard input).
+    file: Option<PathBuf>,
+
+    /// Run CODE as a script instead of a file.
+    #[arg(
+        short = 'e',
+        long = "eval",
+        value_name = "CODE",
+        conflicts_with = "file"
+    )]
+    code: Option<String>,
+
+    /// Where to write the picture (default: the script's name with .png, in the current directory).
+    #[arg(short = 'o', long = "output", value_name = "OUT.png")]
+    output: Option<PathBuf>,
+
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+#[derive(clap::Args, Debug, Clone)]
+struct LimitArgs {
+    /// Stop after this many loop iterations and calls (for untrusted scripts).
+    #[arg(long, value_name = "N")]
+    max_steps: Option<u64>,
+    /// Stop after this many seconds of running.
+    #[arg(long, value_name = "SECONDS")]
+    timeout: Option<f64>,
+    /// The deepest allowed nesting of calls.
+    #[arg(long, value_name = "N", default_value_t = 10_000)]
+    max_depth: usize,
+    /// The longest allowed array.
+    #[arg(long, value_name = "N")]
+    max_array: Option<usize>,
+    /// The most bytes `write` may print.
+    #[arg(long, value_name = "BYTES")]
+    max_output: Option<usize>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Parse and type-check a script; report every error and run nothing.
+    Check {
+        /// The script to check (`-` reads standard input).
+        file: PathBuf,
+    },
+    /// The interactive REPL.
+    Repl,
+}
+
+impl LimitArgs {
+    fn to_limits(&self) -> Result<Limits, String> {
+        let mut l = Limits {
+            max_steps: self.max_steps,
+            max_call_depth: self.max_depth,
+            ..Limits::default()
+        };
+        if let Some(t) = self.timeout {
+            if !(t > 0.0 && t.is_finite()) {
+                return Err(format!(
+                    "--timeout must be a positive number of seconds, not {t}"
+                ));
+            }
+            l.timeout = Some(Duration::from_secs_f64(t));
+        }
+        if let Some(n) = self.max_array {
+            l.max_array_len = n;
+        }
+        if let Some(n) = self.max_output {
+            l.max_output = n;
+        }
+        Ok(l)
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    // Deep (but legal) programs recurse deeply; give the interpreter room.
+    let worker = std::thread::Builder::new()
+        .stack_size(512 << 20)
+        .spawn(move || run(cli));
+    match worker.map(|h| h.join()) {
+        Ok(Ok(code)) => code,
+        _ => {
+            eprintln!("dq: internal error (please report it with the script that caused it)");
+            ExitCode::from(70)
+        }
+    }
+}
+
+fn report(interp: &Interpreter, d: &Diagnostics) -> ExitCode {
+    eprint!("{}", interp.render(d, std::io::stderr().is_terminal()));
+    ExitCode::from(d.exit_code() as u8)
+}
+
+fn usage_error(msg: &str) -> ExitCode {
+    eprintln!("dq: {msg}");
+    ExitCode::from(2)
+}
+
+fn read_stdin() -> Result<String, String> {
+    let mut s = String::new();
+    std::io::stdin()
+        .read_to_string(&mut s)
+        .map_err(|e| format!("cannot read standard input: {e}"))?;
+    Ok(s)
+}
+
+fn run(cli: Cli) -> ExitCode {
+    let limits = match cli.limits.to_limits() {
+        Ok(l) => l,
+        Err(e) => return usage_error(&e),
+    };
+    let mut interp = Interpreter::new();
+    interp.set_limits(limits);
+    match (&cli.command, &cli.file, &cli.code) {
+        (Some(Command::Check { file }), _, _) => {
+            let result = if file.as_os_str() == "-" {
+                match read_stdin() {
+                    Ok(src) => interp.check("<stdin>", &src),
+                    Err(e) => return usage_error(&e),
+                }
+            } else {
+                interp.check_path(file)
+            };
+            match result {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(d) => report(&interp, &d),
+            }
+        }
+        (Some(Command::Repl), _, _) | (None, None, None) => dq::repl::run(interp),
+        (None, _, Some(code)) => {
+            let result = interp.run("<command line>", code);
+            finish(&mut interp, result, cli.output.as_deref(), Path::new("out"))
+        }
+        (None, Some(file), None) => {
+            let (result, stem) = if file.as_os_str() == "-" {
+                match read_stdin() {
+                    Ok(src) => (interp.run("<stdin>", &src), PathBuf::from("out")),
+                    Err(e) => return usage_error(&e),
+                }
+            } else {
+                let stem = file
+                    .file_stem()
+                    .map(PathBuf::from)
+                    .unwrap_or_else(|| PathBuf::from("out"));
+                (interp.run_path(file), stem)
+            };
+            finish(&mut interp, result, cli.output.as_deref(), &stem)
+        }
+    }
+}
+
+/// After a run: report errors, or write the picture if the script drew one.
+fn finish(
+    interp: &mut Interpreter,
+    result: Result<(), Diagnostics>,
+    output: Option<&Path>,
+    stem: &Path,
+) -> ExitCode {
+    if let Err(d) = result {
+        return report(interp, &d);
+    }
+    let picture = interp.picture();
+    if picture.is_empty() || interp.machine().shipped {
+        return ExitCode::SUCCESS;
+    }
+    let out = output
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| stem.with_extension("png"));
+    match picture.write_png(&out) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let d = Diagnostics::from(vec![Diagnostic::unplaced(Phase::Io, e.message)]);
+            report(interp, &d)
+        }
+    }
+}

@@ -6,3 +6,5 @@
 pub mod vector;
 
 pub use vector::{Vec2, Vec3};
+mod stub_types;
+pub use stub_types::*;

@@ -1,0 +1,247 @@
+//! The checked program: names resolved to slots, overloads chosen, widenings made explicit.
+//! This is what the evaluator walks.
+
+use crate::syntax::ast::Span;
+use crate::types::Type;
+use crate::value::Value;
+use std::rc::Rc;
+
+/// Where a variable lives at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// A slot of the current call's frame.
+    Local(u32),
+    /// A frame slot holding a shared cell, because a nested function captures it.
+    LocalCell(u32),
+    /// The n-th captured cell of the running closure.
+    Capture(u32),
+    /// A slot of the global frame (the script's top level, the constants, the built-in state).
+    Global(u32),
+}
+
+/// An implicit widening, inserted by the checker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Conversion {
+    IntToReal,
+    RealToDual,
+    RealToQuat,
+    DualToDualQuat,
+    QuatToDualQuat,
+    TripleToQuat,
+    PairToPath,
+    TripleToPath3,
+}
+
+/// A binary operation whose operand types the checker has settled. Arithmetic ops apply to
+/// two operands of the same type; the others say what they mix.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    IntDiv,
+    Mod,
+    /// `x ^ y` with both of one type (int or real).
+    Pow,
+    /// `x ^ n` with n an int and x a dual, quat or dualquat (or a real).
+    PowInt,
+    /// `dual ^ real`.
+    PowReal,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+    /// A triple or pair times a real (the real on either side; `scalar_first` says which).
+    Scale {
+        scalar_first: bool,
+    },
+    /// A triple or pair divided by a real.
+    ScaleDiv,
+    Concat,
+    PenCombine,
+    /// A pen plus a real (either side): the real sets the width.
+    PenWidth {
+        real_first: bool,
+    },
+    /// `--` (false) or `..` (true) between paths, points or `cycle`.
+    Join {
+        smooth: bool,
+        three_d: bool,
+    },
+    /// Element by element on two arrays of equal length, or an array and a scalar.
+    ElementWise {
+        op: ElemOp,
+        shape: ElemShape,
+    },
+    /// `real[][] * real[][]`
+    MatMul,
+    /// `real[][] * real[]`
+    MatVec,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElemOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Eq,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElemShape {
+    Both,
+    ArrayScalar,
+    ScalarArray,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UnOp {
+    Neg,
+    Not,
+}
+
+/// A field of a value type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Field {
+    X,
+    Y,
+    Z,
+    W,
+    A,
+    B,
+    Q,
+    Qo,
+    /// A dual component Q0..Q3 of a dual quaternion.
+    DualComponent(u8),
+}
+
+#[derive(Clone, Debug)]
+pub struct Ex {
+    pub kind: ExKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub enum ExKind {
+    Const(Value),
+    Load(Place),
+    Store(Place, Box<Ex>),
+    StoreIndex {
+        array: Box<Ex>,
+        index: Box<Ex>,
+        value: Box<Ex>,
+    },
+    /// `place.field = value`, on a value type held in a variable.
+    StoreField {
+        place: Place,
+        field: Field,
+        value: Box<Ex>,
+    },
+    /// `++x`, `x++`, `x += v`, …: read the place, combine, write back; yields the new value
+    /// (or the old one for a postfix operator).
+    Update {
+        place: Place,
+        op: BinOp,
+        value: Box<Ex>,
+        yield_old: bool,
+    },
+    /// The same on an array element, evaluating the array and index once.
+    UpdateIndex {
+        array: Box<Ex>,
+        index: Box<Ex>,
+        op: BinOp,
+        value: Box<Ex>,
+        yield_old: bool,
+    },
+    Unary(UnOp, Box<Ex>),
+    Binary(BinOp, Box<Ex>, Box<Ex>),
+    And(Box<Ex>, Box<Ex>),
+    Or(Box<Ex>, Box<Ex>),
+    Ternary(Box<Ex>, Box<Ex>, Box<Ex>),
+    Convert(Conversion, Box<Ex>),
+    /// A built-in called directly; `args` are complete (defaults filled in).
+    CallBuiltin {
+        id: u32,
+        args: Vec<Ex>,
+    },
+    /// A user function or closure value called with every parameter's value or, for a
+    /// parameter left to its default, `None`.
+    CallValue {
+        callee: Box<Ex>,
+        args: Vec<Option<Ex>>,
+    },
+    /// A built-in as a function value.
+    BuiltinValue(u32),
+    MakeClosure {
+        func: Rc<FunctionIr>,
+        captures: Vec<Place>,
+    },
+    MakeArray(Vec<Ex>),
+    /// `new T[n][m]…`: nested arrays, the innermost filled with `fill`.
+    NewArray {
+        sizes: Vec<Ex>,
+        fill: Value,
+    },
+    MakePair(Box<Ex>, Box<Ex>),
+    MakeTriple(Box<Ex>, Box<Ex>, Box<Ex>),
+    Index {
+        array: Box<Ex>,
+        index: Box<Ex>,
+    },
+    Field(Box<Ex>, Field),
+    ArrayLength(Box<Ex>),
+    ArrayPush(Box<Ex>, Box<Ex>),
+    ArrayPop(Box<Ex>),
+    ArrayAppend(Box<Ex>, Box<Ex>),
+}
+
+#[derive(Clone, Debug)]
+pub struct St {
+    pub kind: StKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub enum StKind {
+    Expr(Ex),
+    /// Initialise a fresh variable (a `LocalCell` gets a new cell each time).
+    Declare(Place, Ex),
+    Block(Vec<St>),
+    If(Ex, Box<St>, Option<Box<St>>),
+    While(Ex, Box<St>),
+    DoWhile(Box<St>, Ex),
+    For {
+        init: Vec<St>,
+        cond: Option<Ex>,
+        step: Vec<Ex>,
+        body: Box<St>,
+    },
+    ForEach {
+        var: Place,
+        array: Ex,
+        body: Box<St>,
+    },
+    Break,
+    Continue,
+    Return(Option<Ex>),
+}
+
+/// A function body ready to run.
+#[derive(Debug)]
+pub struct FunctionIr {
+    pub name: Rc<str>,
+    pub span: Span,
+    pub ret: Type,
+    /// The number of parameters; they occupy the first slots of the frame.
+    pub arity: usize,
+    /// The default of each parameter, evaluated in the callee's frame when the caller left it.
+    pub defaults: Vec<Option<Ex>>,
+    /// Parameters that nested functions capture, to be moved into cells on entry.
+    pub boxed_params: Vec<u32>,
+    pub frame_size: usize,
+    pub body: Vec<St>,
+}

@@ -1,0 +1,802 @@
+//! The evaluator: walks the checked program. Names are already slots, overloads already
+//! chosen and widenings explicit, so the inner loop does no lookups by name; numbers and
+//! algebra values stay unboxed in [`Value`].
+
+mod ops;
+
+use crate::check::ir::{Ex, ExKind, FunctionIr, Place, St, StKind};
+use crate::render::Picture;
+use crate::syntax::ast::Span;
+use crate::value::Value;
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+pub use ops::{binary, convert, field, unary};
+
+/// A shared variable captured by a closure.
+pub type Cell = Rc<RefCell<Value>>;
+
+/// A function value.
+pub enum Closure {
+    User {
+        func: Rc<FunctionIr>,
+        captures: Rc<[Cell]>,
+    },
+    /// An entry of the built-in table (or a host's native function), used as a value.
+    Builtin { id: u32, name: Rc<str> },
+    /// A built-in with its leading arguments already given (`LineSandwichFormula(A, Θ)`
+    /// returns the screw motion of lines about A by Θ as such a value).
+    Partial {
+        id: u32,
+        name: Rc<str>,
+        bound: Rc<[Value]>,
+    },
+}
+
+impl Closure {
+    pub fn name(&self) -> &str {
+        match self {
+            Closure::User { func, .. } => &func.name,
+            Closure::Builtin { name, .. } | Closure::Partial { name, .. } => name,
+        }
+    }
+}
+
+impl std::fmt::Debug for Closure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "<function {}>", self.name())
+    }
+}
+
+/// A runtime error: where it happened and the call sites that led there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RtError {
+    pub message: String,
+    pub span: Option<Span>,
+    /// Call sites, innermost first.
+    pub trace: Vec<Span>,
+}
+
+impl RtError {
+    pub fn new(message: impl Into<String>) -> Self {
+        RtError {
+            message: message.into(),
+            span: None,
+            trace: Vec::new(),
+        }
+    }
+    pub fn at(mut self, span: Span) -> Self {
+        if self.span.is_none() {
+            self.span = Some(span);
+        }
+        self
+    }
+}
+
+impl From<crate::algebra::AlgebraError> for RtError {
+    fn from(e: crate::algebra::AlgebraError) -> Self {
+        RtError::new(e.to_string())
+    }
+}
+
+impl From<String> for RtError {
+    fn from(message: String) -> Self {
+        RtError::new(message)
+    }
+}
+
+/// Bounds that end a runaway script with a clear error.
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Loop iterations plus calls.
+    pub max_steps: Option<u64>,
+    pub max_call_depth: usize,
+    pub max_array_len: usize,
+    /// Bytes that `write` may print.
+    pub max_output: usize,
+    pub timeout: Option<Duration>,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_steps: None,
+            max_call_depth: 10_000,
+            max_array_len: 100_000_000,
+            max_output: usize::MAX,
+            timeout: None,
+        }
+    }
+}
+
+/// Where `write` goes.
+pub enum Output {
+    Stdout,
+    Buffer(String),
+}
+
+/// A host function registered through the embedding API.
+pub type NativeFn = Rc<dyn Fn(&[Value]) -> Result<Value, String>>;
+
+enum Flow {
+    Normal,
+    Break,
+    Continue,
+    Return(Value),
+}
+
+/// The running state of an interpreter.
+pub struct Machine {
+    pub globals: Vec<Value>,
+    stack: Vec<Value>,
+    base: usize,
+    captures: Rc<[Cell]>,
+    depth: usize,
+    steps: u64,
+    deadline: Option<Instant>,
+    pub limits: Limits,
+    pub output: Output,
+    written: usize,
+    pub picture: Picture,
+    /// Whether `shipout` wrote the picture already (then nothing is written at the end).
+    pub shipped: bool,
+    /// Host functions, numbered after the static built-ins.
+    pub natives: Vec<NativeFn>,
+    arg_pool: Vec<Vec<Value>>,
+}
+
+impl Default for Machine {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Machine {
+    pub fn new() -> Self {
+        Machine {
+            globals: Vec::new(),
+            stack: Vec::with_capacity(1024),
+            base: 0,
+            captures: Rc::from(Vec::new()),
+            depth: 0,
+            steps: 0,
+            deadline: None,
+            limits: Limits::default(),
+            output: Output::Stdout,
+            written: 0,
+            picture: Picture::new(),
+            shipped: false,
+            natives: Vec::new(),
+            arg_pool: Vec::new(),
+        }
+    }
+
+    /// Runs top-level statements; globals must already have room for every slot they use.
+    pub fn run(&mut self, program: &[St]) -> Result<(), RtError> {
+        self.steps = 0;
+        self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
+        self.stack.clear();
+        self.base = 0;
+        self.depth = 0;
+        for st in program {
+            match self.exec(st)? {
+                Flow::Normal => {}
+                // The checker allows neither outside their constructs.
+                Flow::Break | Flow::Continue | Flow::Return(_) => break,
+            }
+        }
+        Ok(())
+    }
+
+    /// Evaluates one expression at top level (for the REPL and the embedding API).
+    pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
+        self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
+        self.stack.clear();
+        self.base = 0;
+        self.depth = 0;
+        self.eval(e)
+    }
+
+    /// Prints text as `write` does, within the output limit.
+    pub fn print(&mut self, text: &str) -> Result<(), RtError> {
+        self.written = self.written.saturating_add(text.len());
+        if self.written > self.limits.max_output {
+            return Err(RtError::new(format!(
+                "output limit reached: more than {} bytes written",
+                self.limits.max_output
+            )));
+        }
+        match &mut self.output {
+            Output::Stdout => {
+                use std::io::Write;
+                let mut out = std::io::stdout().lock();
+                // A closed pipe is not the script's error; stop quietly.
+                let _ = out.write_all(text.as_bytes());
+            }
+            Output::Buffer(b) => b.push_str(text),
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn tick(&mut self) -> Result<(), RtError> {
+        self.steps += 1;
+        if let Some(max) = self.limits.max_steps {
+            if self.steps > max {
+                return Err(RtError::new(format!(
+                    "step limit reached: more than {max} steps"
+                )));
+            }
+        }
+        if self.steps & 0x3ff == 0 {
+            if let Some(deadline) = self.deadline {
+                if Instant::now() > deadline {
+                    return Err(RtError::new("time limit reached"));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn check_array_len(&self, n: usize) -> Result<(), RtError> {
+        if n > self.limits.max_array_len {
+            return Err(RtError::new(format!(
+                "array of {n} elements exceeds the limit of {}",
+                self.limits.max_array_len
+            )));
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn load(&self, place: Place) -> Result<Value, RtError> {
+        let v = match place {
+            Place::Local(s) => self.stack.get(self.base + s as usize).cloned(),
+            Place::Global(s) => self.globals.get(s as usize).cloned(),
+            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+                Some(Value::Cell(c)) => Some(c.borrow().clone()),
+                _ => None,
+            },
+            Place::Capture(s) => self.captures.get(s as usize).map(|c| c.borrow().clone()),
+        };
+        v.ok_or_else(|| RtError::new("internal error: variable slot out of range"))
+    }
+
+    #[inline]
+    fn store(&mut self, place: Place, v: Value) -> Result<(), RtError> {
+        let slot = match place {
+            Place::Local(s) => self.stack.get_mut(self.base + s as usize),
+            Place::Global(s) => self.globals.get_mut(s as usize),
+            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+                Some(Value::Cell(c)) => {
+                    *c.borrow_mut() = v;
+                    return Ok(());
+                }
+                _ => None,
+            },
+            Place::Capture(s) => match self.captures.get(s as usize) {
+                Some(c) => {
+                    *c.borrow_mut() = v;
+                    return Ok(());
+                }
+                None => None,
+            },
+        };
+        match slot {
+            Some(slot) => {
+                *slot = v;
+                Ok(())
+            }
+            None => Err(RtError::new("internal error: variable slot out of range")),
+        }
+    }
+
+    /// The cell behind a captured place, for building a closure.
+    fn cell(&self, place: Place) -> Result<Cell, RtError> {
+        match place {
+            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+                Some(Value::Cell(c)) => Ok(c.clone()),
+                _ => Err(RtError::new(
+                    "internal error: captured variable is not a cell",
+                )),
+            },
+            Place::Capture(s) => self
+                .captures
+                .get(s as usize)
+                .cloned()
+                .ok_or_else(|| RtError::new("internal error: capture out of range")),
+            _ => Err(RtError::new("internal error: capturing a plain slot")),
+        }
+    }
+
+    fn declare(&mut self, place: Place, v: Value) -> Result<(), RtError> {
+        match place {
+            Place::LocalCell(s) => match self.stack.get_mut(self.base + s as usize) {
+                Some(slot) => {
+                    *slot = Value::Cell(Rc::new(RefCell::new(v)));
+                    Ok(())
+                }
+                None => Err(RtError::new("internal error: variable slot out of range")),
+            },
+            _ => self.store(place, v),
+        }
+    }
+
+    fn exec_block(&mut self, body: &[St]) -> Result<Flow, RtError> {
+        for st in body {
+            match self.exec(st)? {
+                Flow::Normal => {}
+                flow => return Ok(flow),
+            }
+        }
+        Ok(Flow::Normal)
+    }
+
+    fn exec(&mut self, st: &St) -> Result<Flow, RtError> {
+        match &st.kind {
+            StKind::Expr(e) => {
+                self.eval(e)?;
+            }
+            StKind::Declare(place, init) => {
+                let v = self.eval(init)?;
+                self.declare(*place, v)?;
+            }
+            StKind::Block(body) => return self.exec_block(body),
+            StKind::If(cond, then, otherwise) => {
+                if self.eval_bool(cond)? {
+                    return self.exec(then);
+                } else if let Some(o) = otherwise {
+                    return self.exec(o);
+                }
+            }
+            StKind::While(cond, body) => {
+                while self.eval_bool(cond)? {
+                    self.tick().map_err(|e| e.at(st.span))?;
+                    match self.exec(body)? {
+                        Flow::Break => break,
+                        Flow::Return(v) => return Ok(Flow::Return(v)),
+                        Flow::Normal | Flow::Continue => {}
+                    }
+                }
+            }
+            StKind::DoWhile(body, cond) => loop {
+                self.tick().map_err(|e| e.at(st.span))?;
+                match self.exec(body)? {
+                    Flow::Break => break,
+                    Flow::Return(v) => return Ok(Flow::Return(v)),
+                    Flow::Normal | Flow::Continue => {}
+                }
+                if !self.eval_bool(cond)? {
+                    break;
+                }
+            },
+            StKind::For {
+                init,
+                cond,
+                step,
+                body,
+            } => {
+                for s in init {
+                    self.exec(s)?;
+                }
+                loop {
+                    if let Some(c) = cond {
+                        if !self.eval_bool(c)? {
+                            break;
+                        }
+                    }
+                    self.tick().map_err(|e| e.at(st.span))?;
+                    match self.exec(body)? {
+                        Flow::Break => break,
+                        Flow::Return(v) => return Ok(Flow::Return(v)),
+                        Flow::Normal | Flow::Continue => {}
+                    }
+                    for e in step {
+                        self.eval(e)?;
+                    }
+                }
+            }
+            StKind::ForEach { var, array, body } => {
+                let Value::Array(items) = self.eval(array)? else {
+                    return Err(
+                        RtError::new("internal error: for-each over a non-array").at(array.span)
+                    );
+                };
+                let mut i = 0;
+                loop {
+                    let item = match items.borrow().get(i) {
+                        Some(v) => v.clone(),
+                        None => break,
+                    };
+                    i += 1;
+                    self.tick().map_err(|e| e.at(st.span))?;
+                    self.declare(*var, item)?;
+                    match self.exec(body)? {
+                        Flow::Break => break,
+                        Flow::Return(v) => return Ok(Flow::Return(v)),
+                        Flow::Normal | Flow::Continue => {}
+                    }
+                }
+            }
+            StKind::Break => return Ok(Flow::Break),
+            StKind::Continue => return Ok(Flow::Continue),
+            StKind::Return(e) => {
+                let v = match e {
+                    Some(e) => self.eval(e)?,
+                    None => Value::Void,
+                };
+                return Ok(Flow::Return(v));
+            }
+        }
+        Ok(Flow::Normal)
+    }
+
+    fn eval_bool(&mut self, e: &Ex) -> Result<bool, RtError> {
+        match self.eval(e)? {
+            Value::Bool(b) => Ok(b),
+            _ => Err(RtError::new("internal error: condition is not a bool").at(e.span)),
+        }
+    }
+
+    fn eval_int(&mut self, e: &Ex) -> Result<i64, RtError> {
+        match self.eval(e)? {
+            Value::Int(n) => Ok(n),
+            _ => Err(RtError::new("internal error: expected an int").at(e.span)),
+        }
+    }
+
+    fn eval_array(&mut self, e: &Ex) -> Result<crate::value::Array, RtError> {
+        match self.eval(e)? {
+            Value::Array(a) => Ok(a),
+            _ => Err(RtError::new("internal error: expected an array").at(e.span)),
+        }
+    }
+
+    pub fn eval(&mut self, e: &Ex) -> Result<Value, RtError> {
+        match &e.kind {
+            ExKind::Const(v) => Ok(v.clone()),
+            ExKind::Load(p) => self.load(*p),
+            ExKind::Store(p, value) => {
+                let v = self.eval(value)?;
+                self.store(*p, v.clone())?;
+                Ok(v)
+            }
+            ExKind::StoreIndex {
+                array,
+                index,
+                value,
+            } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let v = self.eval(value)?;
+                let mut items = a.borrow_mut();
+                let len = items.len();
+                match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
+                    Some(slot) => *slot = v.clone(),
+                    None => return Err(index_error(i, len).at(index.span)),
+                }
+                Ok(v)
+            }
+            ExKind::StoreField {
+                place,
+                field,
+                value,
+            } => {
+                let v = self.eval(value)?;
+                let target = self.load(*place)?;
+                let updated = ops::set_field(target, *field, v.clone())
+                    .map_err(|m| RtError::new(m).at(e.span))?;
+                self.store(*place, updated)?;
+                Ok(v)
+            }
+            ExKind::Update {
+                place,
+                op,
+                value,
+                yield_old,
+            } => {
+                let old = self.load(*place)?;
+                let rhs = self.eval(value)?;
+                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
+                self.store(*place, new.clone())?;
+                Ok(if *yield_old { old } else { new })
+            }
+            ExKind::UpdateIndex {
+                array,
+                index,
+                op,
+                value,
+                yield_old,
+            } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let rhs = self.eval(value)?;
+                let len = a.borrow().len();
+                let Some(iu) = usize::try_from(i).ok().filter(|&i| i < len) else {
+                    return Err(index_error(i, len).at(index.span));
+                };
+                let old = a.borrow()[iu].clone();
+                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
+                a.borrow_mut()[iu] = new.clone();
+                Ok(if *yield_old { old } else { new })
+            }
+            ExKind::Unary(op, x) => {
+                let v = self.eval(x)?;
+                ops::unary(*op, v).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::Binary(op, a, b) => {
+                let x = self.eval(a)?;
+                let y = self.eval(b)?;
+                binary(*op, x, y).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::And(a, b) => Ok(Value::Bool(self.eval_bool(a)? && self.eval_bool(b)?)),
+            ExKind::Or(a, b) => Ok(Value::Bool(self.eval_bool(a)? || self.eval_bool(b)?)),
+            ExKind::Ternary(c, a, b) => {
+                if self.eval_bool(c)? {
+                    self.eval(a)
+                } else {
+                    self.eval(b)
+                }
+            }
+            ExKind::Convert(c, x) => {
+                let v = self.eval(x)?;
+                convert(*c, v).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::CallBuiltin { id, args } => {
+                let mut buf = self.arg_pool.pop().unwrap_or_default();
+                for a in args {
+                    match self.eval(a) {
+                        Ok(v) => buf.push(v),
+                        Err(err) => {
+                            buf.clear();
+                            self.arg_pool.push(buf);
+                            return Err(err);
+                        }
+                    }
+                }
+                let result = self.call_builtin(*id, &buf);
+                buf.clear();
+                self.arg_pool.push(buf);
+                result.map_err(|err| err.at(e.span))
+            }
+            ExKind::CallValue { callee, args } => {
+                let f = self.eval(callee)?;
+                let Value::Function(closure) = f else {
+                    return Err(RtError::new("this function variable holds no function yet")
+                        .at(callee.span));
+                };
+                self.call_with_exprs(&closure, args, e.span)
+            }
+            ExKind::BuiltinValue(id) => Ok(Value::Function(Rc::new(Closure::Builtin {
+                id: *id,
+                name: crate::stdlib::builtin_name(*id, self.natives.len()),
+            }))),
+            ExKind::MakeClosure { func, captures } => {
+                let cells = captures
+                    .iter()
+                    .map(|p| self.cell(*p))
+                    .collect::<Result<Vec<_>, _>>()?;
+                Ok(Value::Function(Rc::new(Closure::User {
+                    func: func.clone(),
+                    captures: cells.into(),
+                })))
+            }
+            ExKind::MakeArray(items) => {
+                self.check_array_len(items.len())
+                    .map_err(|err| err.at(e.span))?;
+                let mut out = Vec::with_capacity(items.len());
+                for x in items {
+                    out.push(self.eval(x)?);
+                }
+                Ok(Value::array(out))
+            }
+            ExKind::NewArray { sizes, fill } => {
+                let mut dims = Vec::with_capacity(sizes.len());
+                for s in sizes {
+                    let n = self.eval_int(s)?;
+                    let n = usize::try_from(n).map_err(|_| {
+                        RtError::new(format!("negative array length {n}")).at(s.span)
+                    })?;
+                    dims.push(n);
+                }
+                let total = dims
+                    .iter()
+                    .try_fold(1usize, |acc, &n| acc.checked_mul(n.max(1)))
+                    .unwrap_or(usize::MAX);
+                self.check_array_len(total).map_err(|err| err.at(e.span))?;
+                Ok(ops::new_array(&dims, fill))
+            }
+            ExKind::MakePair(x, y) => {
+                let (x, y) = (self.eval(x)?, self.eval(y)?);
+                ops::make_pair(x, y).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::MakeTriple(x, y, z) => {
+                let (x, y, z) = (self.eval(x)?, self.eval(y)?, self.eval(z)?);
+                ops::make_triple(x, y, z).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::Index { array, index } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let items = a.borrow();
+                match usize::try_from(i).ok().and_then(|i| items.get(i)) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err(index_error(i, items.len()).at(index.span)),
+                }
+            }
+            ExKind::Field(x, f) => {
+                let v = self.eval(x)?;
+                field(v, *f).map_err(|m| RtError::new(m).at(e.span))
+            }
+            ExKind::ArrayLength(x) => {
+                let a = self.eval_array(x)?;
+                let n = a.borrow().len();
+                Ok(Value::Int(n as i64))
+            }
+            ExKind::ArrayPush(x, v) => {
+                let a = self.eval_array(x)?;
+                let v = self.eval(v)?;
+                let n = a.borrow().len();
+                self.check_array_len(n + 1).map_err(|err| err.at(e.span))?;
+                a.borrow_mut().push(v);
+                Ok(Value::Void)
+            }
+            ExKind::ArrayPop(x) => {
+                let a = self.eval_array(x)?;
+                let popped = a.borrow_mut().pop();
+                popped.ok_or_else(|| RtError::new("pop from an empty array").at(e.span))
+            }
+            ExKind::ArrayAppend(x, y) => {
+                let a = self.eval_array(x)?;
+                let b = self.eval_array(y)?;
+                let extra: Vec<Value> = b.borrow().clone();
+                let n = a.borrow().len();
+                self.check_array_len(n + extra.len())
+                    .map_err(|err| err.at(e.span))?;
+                a.borrow_mut().extend(extra);
+                Ok(Value::Void)
+            }
+        }
+    }
+
+    fn call_builtin(&mut self, id: u32, args: &[Value]) -> Result<Value, RtError> {
+        let table = crate::stdlib::builtins();
+        if let Some(entry) = table.get(id as usize) {
+            return (entry.imp)(self, args);
+        }
+        let native = self
+            .natives
+            .get(id as usize - table.len())
+            .cloned()
+            .ok_or_else(|| RtError::new("internal error: unknown built-in"))?;
+        native(args).map_err(RtError::new)
+    }
+
+    fn enter(&mut self, span: Span) -> Result<(), RtError> {
+        self.depth += 1;
+        if self.depth > self.limits.max_call_depth {
+            self.depth -= 1;
+            return Err(RtError::new(format!(
+                "recursion too deep: more than {} nested calls",
+                self.limits.max_call_depth
+            ))
+            .at(span));
+        }
+        self.tick().map_err(|e| e.at(span))
+    }
+
+    /// Calls a closure with argument expressions evaluated in the caller's frame.
+    fn call_with_exprs(
+        &mut self,
+        closure: &Closure,
+        args: &[Option<Ex>],
+        span: Span,
+    ) -> Result<Value, RtError> {
+        match closure {
+            Closure::User { func, captures } => {
+                let new_base = self.stack.len();
+                for a in args {
+                    let v = match a {
+                        Some(a) => match self.eval(a) {
+                            Ok(v) => v,
+                            Err(err) => {
+                                self.stack.truncate(new_base);
+                                return Err(err);
+                            }
+                        },
+                        None => Value::Void,
+                    };
+                    self.stack.push(v);
+                }
+                self.invoke(func, captures.clone(), new_base, span)
+            }
+            Closure::Builtin { id, .. } => {
+                let mut vals = Vec::with_capacity(args.len());
+                for a in args.iter().flatten() {
+                    vals.push(self.eval(a)?);
+                }
+                self.call_builtin(*id, &vals).map_err(|e| e.at(span))
+            }
+            Closure::Partial { id, bound, .. } => {
+                let mut vals = bound.to_vec();
+                for a in args.iter().flatten() {
+                    vals.push(self.eval(a)?);
+                }
+                self.call_builtin(*id, &vals).map_err(|e| e.at(span))
+            }
+        }
+    }
+
+    /// Calls a function value with argument values (for built-ins such as `diff` and
+    /// `surface` that call back into the script).
+    pub fn call_value(&mut self, f: &Value, args: &[Value], span: Span) -> Result<Value, RtError> {
+        let Value::Function(closure) = f else {
+            return Err(RtError::new("this function variable holds no function yet").at(span));
+        };
+        match &**closure {
+            Closure::User { func, captures } => {
+                let new_base = self.stack.len();
+                self.stack.extend(args.iter().cloned());
+                self.invoke(func, captures.clone(), new_base, span)
+            }
+            Closure::Builtin { id, .. } => self.call_builtin(*id, args).map_err(|e| e.at(span)),
+            Closure::Partial { id, bound, .. } => {
+                let vals: Vec<Value> = bound.iter().chain(args).cloned().collect();
+                self.call_builtin(*id, &vals).map_err(|e| e.at(span))
+            }
+        }
+    }
+
+    /// Runs a user function whose arguments are on the stack from `new_base`.
+    fn invoke(
+        &mut self,
+        func: &Rc<FunctionIr>,
+        captures: Rc<[Cell]>,
+        new_base: usize,
+        span: Span,
+    ) -> Result<Value, RtError> {
+        if let Err(err) = self.enter(span) {
+            self.stack.truncate(new_base);
+            return Err(err);
+        }
+        self.stack
+            .resize(new_base + func.frame_size.max(func.arity), Value::Void);
+        let saved_base = std::mem::replace(&mut self.base, new_base);
+        let saved_captures = std::mem::replace(&mut self.captures, captures);
+        let result = self.run_body(func);
+        self.base = saved_base;
+        self.captures = saved_captures;
+        self.stack.truncate(new_base);
+        self.depth -= 1;
+        result.map_err(|mut err| {
+            err.trace.push(span);
+            err
+        })
+    }
+
+    fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
+        for (i, default) in func.defaults.iter().enumerate() {
+            if let Some(d) = default {
+                if matches!(self.stack.get(self.base + i), Some(Value::Void)) {
+                    let v = self.eval(d)?;
+                    self.stack[self.base + i] = v;
+                }
+            }
+        }
+        for &p in &func.boxed_params {
+            let slot = self.base + p as usize;
+            let v = std::mem::take(&mut self.stack[slot]);
+            self.stack[slot] = Value::Cell(Rc::new(RefCell::new(v)));
+        }
+        match self.exec_block(&func.body)? {
+            Flow::Return(v) => Ok(v),
+            _ => Ok(Value::Void),
+        }
+    }
+}
+
+fn index_error(i: i64, len: usize) -> RtError {
+    RtError::new(format!(
+        "index {i} is out of range for an array of length {len}"
+    ))
+}

@@ -1,0 +1,558 @@
+//! The operators on values, once the checker has settled the operand types.
+
+use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
+use crate::check::ir::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp};
+use crate::render::{Join, Path2, Path3, Pen};
+use crate::value::Value;
+use std::rc::Rc;
+
+type R = Result<Value, String>;
+
+fn mismatch(what: &str, a: &Value, b: &Value) -> String {
+    format!("internal error: {what} on {} and {}", kind(a), kind(b))
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Void => "void",
+        Value::Bool(_) => "bool",
+        Value::Int(_) => "int",
+        Value::Real(_) => "real",
+        Value::Pair(_) => "pair",
+        Value::Triple(_) => "triple",
+        Value::Dual(_) => "dual",
+        Value::Quat(_) => "quat",
+        Value::DualQuat(_) => "dualquat",
+        Value::Str(_) => "string",
+        Value::Array(_) => "array",
+        Value::Function(_) => "function",
+        Value::Pen(_) => "pen",
+        Value::Path(_) => "path",
+        Value::Path3(_) => "path3",
+        Value::Surface(_) => "surface",
+        Value::Projection(_) => "projection",
+        Value::Light(_) => "light",
+        Value::Arrow(_) => "arrowbar",
+        Value::Cycle => "cycle",
+        Value::Cell(_) => "cell",
+    }
+}
+
+fn int_overflow(a: i64, op: &str, b: i64) -> String {
+    format!("int overflow in {a} {op} {b}")
+}
+
+fn real_result(x: f64, what: impl FnOnce() -> String) -> R {
+    if x.is_nan() {
+        Err(what())
+    } else {
+        Ok(Value::Real(x))
+    }
+}
+
+pub fn unary(op: UnOp, v: Value) -> R {
+    use Value::*;
+    Ok(match (op, v) {
+        (UnOp::Not, Bool(b)) => Bool(!b),
+        (UnOp::Neg, Int(n)) => Int(n
+            .checked_neg()
+            .ok_or_else(|| format!("int overflow in -({n})"))?),
+        (UnOp::Neg, Real(x)) => Real(-x),
+        (UnOp::Neg, Pair(p)) => Pair(-p),
+        (UnOp::Neg, Triple(p)) => Triple(-p),
+        (UnOp::Neg, Dual(z)) => Dual(-z),
+        (UnOp::Neg, Quat(q)) => Quat(-q),
+        (UnOp::Neg, DualQuat(q)) => DualQuat(-q),
+        (UnOp::Neg, Array(a)) => {
+            let items = a
+                .borrow()
+                .iter()
+                .map(|x| unary(UnOp::Neg, x.clone()))
+                .collect::<Result<Vec<_>, _>>()?;
+            Value::array(items)
+        }
+        (op, v) => return Err(format!("internal error: unary {op:?} on {}", kind(&v))),
+    })
+}
+
+pub fn binary(op: BinOp, a: Value, b: Value) -> R {
+    use Value::*;
+    match op {
+        BinOp::Add => match (a, b) {
+            (Int(x), Int(y)) => x
+                .checked_add(y)
+                .map(Int)
+                .ok_or_else(|| int_overflow(x, "+", y)),
+            (Real(x), Real(y)) => Ok(Real(x + y)),
+            (Dual(x), Dual(y)) => Ok(Dual(x + y)),
+            (Quat(x), Quat(y)) => Ok(Quat(x + y)),
+            (DualQuat(x), DualQuat(y)) => Ok(DualQuat(x + y)),
+            (Triple(x), Triple(y)) => Ok(Triple(x + y)),
+            (Pair(x), Pair(y)) => Ok(Pair(x + y)),
+            (a, b) => Err(mismatch("+", &a, &b)),
+        },
+        BinOp::Sub => match (a, b) {
+            (Int(x), Int(y)) => x
+                .checked_sub(y)
+                .map(Int)
+                .ok_or_else(|| int_overflow(x, "-", y)),
+            (Real(x), Real(y)) => Ok(Real(x - y)),
+            (Dual(x), Dual(y)) => Ok(Dual(x - y)),
+            (Quat(x), Quat(y)) => Ok(Quat(x - y)),
+            (DualQuat(x), DualQuat(y)) => Ok(DualQuat(x - y)),
+            (Triple(x), Triple(y)) => Ok(Triple(x - y)),
+            (Pair(x), Pair(y)) => Ok(Pair(x - y)),
+            (a, b) => Err(mismatch("-", &a, &b)),
+        },
+        BinOp::Mul => match (a, b) {
+            (Int(x), Int(y)) => x
+                .checked_mul(y)
+                .map(Int)
+                .ok_or_else(|| int_overflow(x, "*", y)),
+            (Real(x), Real(y)) => Ok(Real(x * y)),
+            (Dual(x), Dual(y)) => Ok(Dual(x * y)),
+            (Quat(x), Quat(y)) => Ok(Quat(x * y)),
+            (DualQuat(x), DualQuat(y)) => Ok(DualQuat(x * y)),
+            (a, b) => Err(mismatch("*", &a, &b)),
+        },
+        BinOp::Div => match (a, b) {
+            (Real(x), Real(y)) => {
+                if y == 0.0 {
+                    Err(format!("division by zero ({} / 0)", Real(x)))
+                } else {
+                    Ok(Real(x / y))
+                }
+            }
+            (Dual(x), Dual(y)) => x.checked_div(y).map(Dual).map_err(|e| e.to_string()),
+            (Quat(x), Quat(y)) => Ok(Quat(x * y.inverse().map_err(|e| e.to_string())?)),
+            (DualQuat(x), DualQuat(y)) => Ok(DualQuat(x * y.inverse().map_err(|e| e.to_string())?)),
+            (a, b) => Err(mismatch("/", &a, &b)),
+        },
+        BinOp::IntDiv => match (a, b) {
+            (Int(x), Int(y)) => {
+                if y == 0 {
+                    Err(format!("integer division by zero ({x} # 0)"))
+                } else if x == i64::MIN && y == -1 {
+                    Err(int_overflow(x, "#", y))
+                } else {
+                    Ok(Int(floor_div(x, y)))
+                }
+            }
+            (a, b) => Err(mismatch("#", &a, &b)),
+        },
+        BinOp::Mod => match (a, b) {
+            (Int(x), Int(y)) => {
+                if y == 0 {
+                    Err(format!("integer remainder by zero ({x} % 0)"))
+                } else if x == i64::MIN && y == -1 {
+                    Ok(Int(0))
+                } else {
+                    Ok(Int(x - floor_div(x, y) * y))
+                }
+            }
+            (Real(x), Real(y)) => {
+                if y == 0.0 {
+                    Err(format!("remainder by zero ({} % 0)", Real(x)))
+                } else {
+                    Ok(Real(x - (x / y).floor() * y))
+                }
+            }
+            (a, b) => Err(mismatch("%", &a, &b)),
+        },
+        BinOp::Pow => match (a, b) {
+            (Int(x), Int(n)) => {
+                if n < 0 {
+                    return Err(format!(
+                        "negative exponent in the int power {x}^{n}: write {x}.0^{n} for a real result"
+                    ));
+                }
+                u32::try_from(n)
+                    .ok()
+                    .and_then(|n| x.checked_pow(n))
+                    .map(Int)
+                    .ok_or_else(|| int_overflow(x, "^", n))
+            }
+            (Real(x), Real(y)) => real_result(x.powf(y), || {
+                format!("{} ^ {} is not a real number", Real(x), Real(y))
+            }),
+            (a, b) => Err(mismatch("^", &a, &b)),
+        },
+        BinOp::PowInt => {
+            let Int(n) = b else {
+                return Err(mismatch("^", &a, &b));
+            };
+            match a {
+                Real(x) => {
+                    let y = match i32::try_from(n) {
+                        Ok(n) => x.powi(n),
+                        Err(_) => x.powf(n as f64),
+                    };
+                    Ok(Real(y))
+                }
+                Dual(z) => z.powi(n).map(Dual).map_err(|e| e.to_string()),
+                Quat(q) => q.powi(n).map(Quat).map_err(|e| e.to_string()),
+                DualQuat(q) => q.powi(n).map(DualQuat).map_err(|e| e.to_string()),
+                a => Err(mismatch("^", &a, &Int(n))),
+            }
+        }
+        BinOp::PowReal => match (a, b) {
+            (Dual(z), Real(x)) => z.powf(x).map(Dual).map_err(|e| e.to_string()),
+            (a, b) => Err(mismatch("^", &a, &b)),
+        },
+        BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
+            let ord = match (&a, &b) {
+                (Int(x), Int(y)) => x.partial_cmp(y),
+                (Real(x), Real(y)) => x.partial_cmp(y),
+                (Str(x), Str(y)) => x.partial_cmp(y),
+                _ => return Err(mismatch("comparison", &a, &b)),
+            };
+            use std::cmp::Ordering::*;
+            Ok(Bool(match (op, ord) {
+                (_, None) => false,
+                (BinOp::Lt, Some(o)) => o == Less,
+                (BinOp::Le, Some(o)) => o != Greater,
+                (BinOp::Gt, Some(o)) => o == Greater,
+                (_, Some(o)) => o != Less,
+            }))
+        }
+        BinOp::Eq => Ok(Bool(a == b)),
+        BinOp::Ne => Ok(Bool(a != b)),
+        BinOp::Scale { scalar_first } => {
+            let (v, s) = if scalar_first { (b, a) } else { (a, b) };
+            match (v, s) {
+                (Triple(v), Real(s)) => Ok(Triple(v * s)),
+                (Pair(v), Real(s)) => Ok(Pair(v * s)),
+                (v, s) => Err(mismatch("scaling", &v, &s)),
+            }
+        }
+        BinOp::ScaleDiv => match (a, b) {
+            (_, Real(s)) if s == 0.0 => Err("division by zero (vector / 0)".into()),
+            (Triple(v), Real(s)) => Ok(Triple(v / s)),
+            (Pair(v), Real(s)) => Ok(Pair(v / s)),
+            (a, b) => Err(mismatch("/", &a, &b)),
+        },
+        BinOp::Concat => match (a, b) {
+            (Str(x), Str(y)) => Ok(Str(format!("{x}{y}").into())),
+            (a, b) => Err(mismatch("+", &a, &b)),
+        },
+        BinOp::PenCombine => match (a, b) {
+            (Pen(x), Pen(y)) => Ok(Pen(Rc::new(x.combine(&y)))),
+            (a, b) => Err(mismatch("+", &a, &b)),
+        },
+        BinOp::PenWidth { real_first } => {
+            let (p, w) = if real_first { (b, a) } else { (a, b) };
+            match (p, w) {
+                (Pen(p), Real(w)) => Ok(Pen(Rc::new(p.combine(&crate::render::Pen::width(w))))),
+                (p, w) => Err(mismatch("+", &p, &w)),
+            }
+        }
+        BinOp::Join { smooth, three_d } => join(
+            a,
+            b,
+            if smooth { Join::Smooth } else { Join::Straight },
+            three_d,
+        ),
+        BinOp::ElementWise { op, shape } => elementwise(op, shape, a, b),
+        BinOp::MatMul => {
+            let x = matrix(&a)?;
+            let y = matrix(&b)?;
+            let inner = y.len();
+            if x.iter().any(|row| row.len() != inner) {
+                return Err(format!(
+                    "cannot multiply a {}×{} matrix by a {}×{} matrix",
+                    x.len(),
+                    x.first().map_or(0, Vec::len),
+                    inner,
+                    y.first().map_or(0, Vec::len)
+                ));
+            }
+            let cols = y.first().map_or(0, Vec::len);
+            if y.iter().any(|row| row.len() != cols) {
+                return Err("the right matrix has rows of different lengths".into());
+            }
+            let rows = x
+                .iter()
+                .map(|row| {
+                    let r = (0..cols)
+                        .map(|j| Real((0..inner).map(|k| row[k] * y[k][j]).sum()))
+                        .collect();
+                    Value::array(r)
+                })
+                .collect();
+            Ok(Value::array(rows))
+        }
+        BinOp::MatVec => {
+            let x = matrix(&a)?;
+            let v = vector(&b)?;
+            if x.iter().any(|row| row.len() != v.len()) {
+                return Err(format!(
+                    "cannot multiply a {}×{} matrix by a vector of length {}",
+                    x.len(),
+                    x.first().map_or(0, Vec::len),
+                    v.len()
+                ));
+            }
+            Ok(Value::array(
+                x.iter()
+                    .map(|row| Real(row.iter().zip(&v).map(|(a, b)| a * b).sum()))
+                    .collect(),
+            ))
+        }
+    }
+}
+
+/// Division rounding toward negative infinity.
+fn floor_div(x: i64, y: i64) -> i64 {
+    let q = x.wrapping_div(y);
+    if (x % y != 0) && ((x < 0) != (y < 0)) {
+        q - 1
+    } else {
+        q
+    }
+}
+
+fn vector(v: &Value) -> Result<Vec<f64>, String> {
+    match v {
+        Value::Array(a) => a
+            .borrow()
+            .iter()
+            .map(|x| {
+                x.as_real()
+                    .ok_or_else(|| "internal error: matrix entry is not a real".to_string())
+            })
+            .collect(),
+        _ => Err("internal error: expected a real[]".into()),
+    }
+}
+
+fn matrix(v: &Value) -> Result<Vec<Vec<f64>>, String> {
+    match v {
+        Value::Array(a) => a.borrow().iter().map(vector).collect(),
+        _ => Err("internal error: expected a real[][]".into()),
+    }
+}
+
+fn elementwise(op: ElemOp, shape: ElemShape, a: Value, b: Value) -> R {
+    let apply = |x: Value, y: Value| -> R {
+        match op {
+            ElemOp::Add => binary(BinOp::Add, x, y),
+            ElemOp::Sub => binary(BinOp::Sub, x, y),
+            ElemOp::Mul => binary(BinOp::Mul, x, y),
+            ElemOp::Div => binary(BinOp::Div, x, y),
+            ElemOp::Eq => Ok(Value::Bool(x == y)),
+        }
+    };
+    let items = |v: &Value| match v {
+        Value::Array(a) => Ok(a.borrow().clone()),
+        _ => Err("internal error: expected an array".to_string()),
+    };
+    let out: Vec<Value> = match shape {
+        ElemShape::Both => {
+            let (x, y) = (items(&a)?, items(&b)?);
+            if x.len() != y.len() {
+                return Err(format!(
+                    "arrays of different lengths ({} and {})",
+                    x.len(),
+                    y.len()
+                ));
+            }
+            x.into_iter()
+                .zip(y)
+                .map(|(x, y)| apply(x, y))
+                .collect::<Result<_, _>>()?
+        }
+        ElemShape::ArrayScalar => items(&a)?
+            .into_iter()
+            .map(|x| apply(x, b.clone()))
+            .collect::<Result<_, _>>()?,
+        ElemShape::ScalarArray => items(&b)?
+            .into_iter()
+            .map(|y| apply(a.clone(), y))
+            .collect::<Result<_, _>>()?,
+    };
+    Ok(Value::array(out))
+}
+
+fn join(a: Value, b: Value, j: Join, three_d: bool) -> R {
+    use Value::*;
+    if three_d {
+        let left = match a {
+            Path3(p) => (*p).clone(),
+            Triple(t) => crate::render::Path3::point(t),
+            a => return Err(mismatch("path join", &a, &b)),
+        };
+        match b {
+            Cycle => Ok(Path3(Rc::new(left.close(j)))),
+            Path3(p) => Ok(Path3(Rc::new(left.concat_join((*p).clone(), j)))),
+            Triple(t) => Ok(Path3(Rc::new(
+                left.concat_join(crate::render::Path3::point(t), j),
+            ))),
+            b => Err(mismatch("path join", &Path3(Rc::new(left)), &b)),
+        }
+    } else {
+        let left = match a {
+            Path(p) => (*p).clone(),
+            Pair(t) => Path2::point(t),
+            a => return Err(mismatch("path join", &a, &b)),
+        };
+        match b {
+            Cycle => Ok(Path(Rc::new(left.close(j)))),
+            Path(p) => Ok(Path(Rc::new(left.concat_join((*p).clone(), j)))),
+            Pair(t) => Ok(Path(Rc::new(left.concat_join(Path2::point(t), j)))),
+            b => Err(mismatch("path join", &Path(Rc::new(left)), &b)),
+        }
+    }
+}
+
+pub fn convert(c: Conversion, v: Value) -> R {
+    use Value::*;
+    Ok(match (c, v) {
+        (Conversion::IntToReal, Int(n)) => Real(n as f64),
+        (Conversion::RealToDual, Real(x)) => Dual(crate::algebra::Dual::new(x, 0.0)),
+        (Conversion::RealToQuat, Real(x)) => Quat(crate::algebra::Quat::new(x, 0.0, 0.0, 0.0)),
+        (Conversion::DualToDualQuat, Dual(z)) => DualQuat(crate::algebra::DualQuat::new(
+            crate::algebra::Quat::new(z.a, 0.0, 0.0, 0.0),
+            crate::algebra::Quat::new(z.b, 0.0, 0.0, 0.0),
+        )),
+        (Conversion::QuatToDualQuat, Quat(q)) => DualQuat(crate::algebra::DualQuat::new(
+            q,
+            crate::algebra::Quat::new(0.0, 0.0, 0.0, 0.0),
+        )),
+        (Conversion::TripleToQuat, Triple(t)) => Quat(crate::algebra::Quat::pure(t)),
+        (Conversion::PairToPath, Pair(p)) => Path(Rc::new(Path2::point(p))),
+        (Conversion::TripleToPath3, Triple(p)) => Path3(Rc::new(crate::render::Path3::point(p))),
+        (c, v) => {
+            return Err(format!(
+                "internal error: conversion {c:?} of a {}",
+                kind(&v)
+            ))
+        }
+    })
+}
+
+fn dual_component(q: &DualQuat, n: u8) -> Dual {
+    let pick = |x: &Quat| match n {
+        0 => x.w,
+        1 => x.x,
+        2 => x.y,
+        _ => x.z,
+    };
+    Dual::new(pick(&q.q), pick(&q.qo))
+}
+
+pub fn field(v: Value, f: Field) -> R {
+    use Value::*;
+    Ok(match (v, f) {
+        (Pair(p), Field::X) => Real(p.x),
+        (Pair(p), Field::Y) => Real(p.y),
+        (Triple(p), Field::X) => Real(p.x),
+        (Triple(p), Field::Y) => Real(p.y),
+        (Triple(p), Field::Z) => Real(p.z),
+        (Dual(z), Field::A) => Real(z.a),
+        (Dual(z), Field::B) => Real(z.b),
+        (Quat(q), Field::W) => Real(q.w),
+        (Quat(q), Field::X) => Real(q.x),
+        (Quat(q), Field::Y) => Real(q.y),
+        (Quat(q), Field::Z) => Real(q.z),
+        (DualQuat(q), Field::Q) => Quat(q.q),
+        (DualQuat(q), Field::Qo) => Quat(q.qo),
+        (DualQuat(q), Field::DualComponent(n)) => Dual(dual_component(&q, n)),
+        (v, f) => return Err(format!("internal error: field {f:?} of a {}", kind(&v))),
+    })
+}
+
+/// The value with one field replaced (`P.x = 1`).
+pub fn set_field(v: Value, f: Field, x: Value) -> R {
+    use Value::*;
+    let r = |x: &Value| {
+        x.as_real()
+            .ok_or_else(|| "internal error: field value is not a real".to_string())
+    };
+    Ok(match (v, f) {
+        (Pair(mut p), Field::X) => {
+            p.x = r(&x)?;
+            Pair(p)
+        }
+        (Pair(mut p), Field::Y) => {
+            p.y = r(&x)?;
+            Pair(p)
+        }
+        (Triple(mut p), Field::X) => {
+            p.x = r(&x)?;
+            Triple(p)
+        }
+        (Triple(mut p), Field::Y) => {
+            p.y = r(&x)?;
+            Triple(p)
+        }
+        (Triple(mut p), Field::Z) => {
+            p.z = r(&x)?;
+            Triple(p)
+        }
+        (Dual(mut z), Field::A) => {
+            z.a = r(&x)?;
+            Dual(z)
+        }
+        (Dual(mut z), Field::B) => {
+            z.b = r(&x)?;
+            Dual(z)
+        }
+        (Quat(mut q), f @ (Field::W | Field::X | Field::Y | Field::Z)) => {
+            let val = r(&x)?;
+            match f {
+                Field::W => q.w = val,
+                Field::X => q.x = val,
+                Field::Y => q.y = val,
+                _ => q.z = val,
+            }
+            Quat(q)
+        }
+        (DualQuat(mut q), Field::Q) => match x {
+            Quat(p) => {
+                q.q = p;
+                DualQuat(q)
+            }
+            _ => return Err("internal error: .q takes a quat".into()),
+        },
+        (DualQuat(mut q), Field::Qo) => match x {
+            Quat(p) => {
+                q.qo = p;
+                DualQuat(q)
+            }
+            _ => return Err("internal error: .qo takes a quat".into()),
+        },
+        (v, f) => {
+            return Err(format!(
+                "internal error: cannot set field {f:?} of a {}",
+                kind(&v)
+            ))
+        }
+    })
+}
+
+pub fn new_array(dims: &[usize], fill: &Value) -> Value {
+    match dims.split_first() {
+        None => fill.clone(),
+        Some((&n, [])) => Value::array(vec![fill.clone(); n]),
+        Some((&n, rest)) => Value::array((0..n).map(|_| new_array(rest, fill)).collect()),
+    }
+}
+
+pub fn make_pair(x: Value, y: Value) -> R {
+    match (x.as_real(), y.as_real()) {
+        (Some(x), Some(y)) => Ok(Value::Pair(Vec2::new(x, y))),
+        _ => Err("internal error: pair of non-reals".into()),
+    }
+}
+
+pub fn make_triple(x: Value, y: Value, z: Value) -> R {
+    match (x.as_real(), y.as_real(), z.as_real()) {
+        (Some(x), Some(y), Some(z)) => Ok(Value::Triple(Vec3::new(x, y, z))),
+        _ => Err("internal error: triple of non-reals".into()),
+    }
+}
+
+/// A pen value, for the library.
+pub fn pen(p: Pen) -> Value {
+    Value::Pen(Rc::new(p))
+}

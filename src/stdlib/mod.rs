@@ -1,0 +1,339 @@
+//! The standard library: one table of built-ins, each with its signature (as DQ source), a
+//! one-line doc and its implementation. The checker, the evaluator, the REPL's `:help` and
+//! completion, and the reference in `docs/` all read this table.
+
+mod convert;
+mod core;
+
+use crate::eval::{Machine, RtError};
+use crate::types::Type;
+use crate::value::Value;
+use std::rc::Rc;
+
+/// The implementation of a built-in: its arguments arrive complete and of the declared types.
+pub type BuiltinFn = fn(&mut Machine, &[Value]) -> Result<Value, RtError>;
+
+/// One entry of the table.
+pub struct Builtin {
+    /// The signature as DQ declares it, e.g. `dualquat motor(dual Theta, dualquat A)`.
+    pub sig: &'static str,
+    pub doc: &'static str,
+    pub imp: BuiltinFn,
+}
+
+/// A named global value the prelude defines (`pi`, `eps`, `red`, `currentpen`, …).
+pub struct Constant {
+    pub name: &'static str,
+    pub ty: &'static str,
+    pub doc: &'static str,
+    pub value: fn() -> Value,
+}
+
+/// A parsed signature.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Signature {
+    pub name: Rc<str>,
+    pub ret: Type,
+    pub params: Vec<ParamSig>,
+    /// Takes any number of further arguments of any type (`write`).
+    pub variadic: bool,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamSig {
+    pub name: Rc<str>,
+    pub ty: Type,
+    pub default: DefaultArg,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum DefaultArg {
+    Required,
+    /// A literal value.
+    Value(Value),
+    /// The current value of a global (`currentpen`), or of an earlier parameter (`nv = nu`).
+    Name(Rc<str>),
+    /// A user function's default, evaluated by the callee.
+    Callee,
+}
+
+impl Signature {
+    pub fn function_type(&self) -> Type {
+        Type::function(
+            self.ret.clone(),
+            self.params.iter().map(|p| p.ty.clone()).collect(),
+        )
+    }
+}
+
+impl std::fmt::Display for Signature {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}(", self.ret, self.name)?;
+        for (i, p) in self.params.iter().enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{} {}", p.ty, p.name)?;
+            match &p.default {
+                DefaultArg::Required => {}
+                DefaultArg::Value(v) => write!(f, " = {}", DisplayLiteral(v))?,
+                DefaultArg::Name(n) => write!(f, " = {n}")?,
+                DefaultArg::Callee => f.write_str(" = …")?,
+            }
+        }
+        if self.variadic {
+            f.write_str(if self.params.is_empty() {
+                "..."
+            } else {
+                ", ..."
+            })?;
+        }
+        f.write_str(")")
+    }
+}
+
+struct DisplayLiteral<'a>(&'a Value);
+impl std::fmt::Display for DisplayLiteral<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Value::Str(s) => write!(f, "\"{s}\""),
+            v => write!(f, "{v}"),
+        }
+    }
+}
+
+/// A built-in with its parsed signature.
+pub struct Entry {
+    pub sig: Signature,
+    pub doc: &'static str,
+    pub imp: BuiltinFn,
+}
+
+/// The whole table, parsed once.
+pub fn builtins() -> &'static [Entry] {
+    // Values hold `Rc`s, so the table is per thread; it is built once and lives for the
+    // thread's lifetime.
+    thread_local! {
+        static TABLE: &'static [Entry] = Box::leak(build_builtins().into_boxed_slice());
+    }
+    TABLE.with(|t| *t)
+}
+
+fn build_builtins() -> Vec<Entry> {
+    {
+        core::table()
+            .into_iter()
+            .map(|b| Entry {
+                sig: parse_signature(b.sig)
+                    .unwrap_or_else(|e| panic!("bad built-in signature {:?}: {e}", b.sig)),
+                doc: b.doc,
+                imp: b.imp,
+            })
+            .collect()
+    }
+}
+
+/// The name of a built-in by id (host functions come after the table).
+pub fn builtin_name(id: u32, _natives: usize) -> Rc<str> {
+    builtins()
+        .get(id as usize)
+        .map_or_else(|| Rc::from("native"), |e| e.sig.name.clone())
+}
+
+/// The prelude's constants, with their types parsed.
+pub fn constants() -> &'static [(Constant, Type)] {
+    thread_local! {
+        static TABLE: &'static [(Constant, Type)] = Box::leak(build_constants().into_boxed_slice());
+    }
+    TABLE.with(|t| *t)
+}
+
+fn build_constants() -> Vec<(Constant, Type)> {
+    {
+        core::constants()
+            .into_iter()
+            .map(|c| {
+                let ty = parse_type(&mut Tokens::new(c.ty))
+                    .unwrap_or_else(|e| panic!("bad constant type {:?}: {e}", c.ty));
+                (c, ty)
+            })
+            .collect()
+    }
+}
+
+/// A minimal tokenizer for signature text (a controlled, internal format).
+struct Tokens<'a> {
+    rest: &'a str,
+}
+
+impl<'a> Tokens<'a> {
+    fn new(s: &'a str) -> Self {
+        Tokens { rest: s }
+    }
+    fn next(&mut self) -> Option<&'a str> {
+        self.rest = self.rest.trim_start();
+        let s = self.rest;
+        let first = s.chars().next()?;
+        let len = if first == '"' {
+            s[1..].find('"').map_or(s.len(), |i| i + 2)
+        } else if first.is_alphanumeric() || first == '_' || first == '.' || first == '-' {
+            s.char_indices()
+                .find(|&(i, c)| {
+                    !(c.is_alphanumeric() || c == '_' || c == '.' || (c == '-' && i == 0))
+                })
+                .map_or(s.len(), |(i, _)| i)
+        } else if s.starts_with("[]") || s.starts_with("...") {
+            if s.starts_with("[]") {
+                2
+            } else {
+                3
+            }
+        } else {
+            first.len_utf8()
+        };
+        let (tok, rest) = s.split_at(len);
+        self.rest = rest;
+        Some(tok)
+    }
+    fn peek(&self) -> Option<&'a str> {
+        let mut copy = Tokens { rest: self.rest };
+        copy.next()
+    }
+    fn expect(&mut self, t: &str) -> Result<(), String> {
+        match self.next() {
+            Some(x) if x == t => Ok(()),
+            other => Err(format!("expected {t:?}, found {other:?}")),
+        }
+    }
+}
+
+fn parse_type(t: &mut Tokens) -> Result<Type, String> {
+    let name = t.next().ok_or("expected a type")?;
+    let mut ty = if name == "any" {
+        Type::Any
+    } else {
+        Type::from_name(name).ok_or_else(|| format!("unknown type {name}"))?
+    };
+    while t.peek() == Some("[]") {
+        t.next();
+        ty = Type::array(ty);
+    }
+    Ok(ty)
+}
+
+/// Parses `ret name(T a, T b = default, R f(T), ...)`.
+pub fn parse_signature(s: &str) -> Result<Signature, String> {
+    let mut t = Tokens::new(s);
+    let ret = parse_type(&mut t)?;
+    let name: Rc<str> = t.next().ok_or("expected a name")?.into();
+    t.expect("(")?;
+    let mut params = Vec::new();
+    let mut variadic = false;
+    if t.peek() == Some(")") {
+        t.next();
+    } else {
+        loop {
+            if t.peek() == Some("...") {
+                t.next();
+                variadic = true;
+                t.expect(")")?;
+                break;
+            }
+            let mut ty = parse_type(&mut t)?;
+            let pname: Rc<str> = t.next().ok_or("expected a parameter name")?.into();
+            if t.peek() == Some("(") {
+                t.next();
+                let mut ps = Vec::new();
+                if t.peek() == Some(")") {
+                    t.next();
+                } else {
+                    loop {
+                        ps.push(parse_type(&mut t)?);
+                        match t.next() {
+                            Some(",") => {}
+                            Some(")") => break,
+                            other => return Err(format!("expected , or ), found {other:?}")),
+                        }
+                    }
+                }
+                ty = Type::function(ty, ps);
+            }
+            let default = if t.peek() == Some("=") {
+                t.next();
+                parse_default(t.next().ok_or("expected a default")?)?
+            } else {
+                DefaultArg::Required
+            };
+            params.push(ParamSig {
+                name: pname,
+                ty,
+                default,
+            });
+            match t.next() {
+                Some(",") => {}
+                Some(")") => break,
+                other => return Err(format!("expected , or ), found {other:?}")),
+            }
+        }
+    }
+    if let Some(extra) = t.next() {
+        return Err(format!("unexpected {extra:?}"));
+    }
+    Ok(Signature {
+        name,
+        ret,
+        params,
+        variadic,
+    })
+}
+
+fn parse_default(tok: &str) -> Result<DefaultArg, String> {
+    if let Some(s) = tok.strip_prefix('"') {
+        return Ok(DefaultArg::Value(Value::string(s.trim_end_matches('"'))));
+    }
+    if tok == "true" || tok == "false" {
+        return Ok(DefaultArg::Value(Value::Bool(tok == "true")));
+    }
+    if tok.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.') {
+        if let Ok(n) = tok.parse::<i64>() {
+            return Ok(DefaultArg::Value(Value::Int(n)));
+        }
+        return tok
+            .parse::<f64>()
+            .map(|x| DefaultArg::Value(Value::Real(x)))
+            .map_err(|e| e.to_string());
+    }
+    Ok(DefaultArg::Name(tok.into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_signature_parses() {
+        assert!(builtins().len() > 10);
+        assert!(!constants().is_empty());
+    }
+
+    #[test]
+    fn signatures_round_trip_through_display() {
+        let s = parse_signature("bool approx_equal(real x, real y, real tol = 1e-10)").unwrap();
+        assert_eq!(
+            s.to_string(),
+            "bool approx_equal(real x, real y, real tol = 1e-10)"
+        );
+        let s = parse_signature(
+            "surface surface(triple f(pair), pair a, pair b, int nu = 20, int nv = nu)",
+        )
+        .unwrap();
+        assert_eq!(
+            s.params[0].ty,
+            Type::function(Type::Triple, vec![Type::Pair])
+        );
+        assert_eq!(s.params[4].default, DefaultArg::Name("nu".into()));
+        let s = parse_signature("void write(...)").unwrap();
+        assert!(s.variadic);
+        assert_eq!(s.to_string(), "void write(...)");
+    }
+}

@@ -1,0 +1,226 @@
+//! The static types of DQ and the implicit widenings between them.
+
+use std::fmt;
+use std::rc::Rc;
+
+/// A static type. Cheap to clone: compound types share their parts.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Type {
+    Void,
+    Bool,
+    Int,
+    Real,
+    String,
+    Pair,
+    Triple,
+    Dual,
+    Quat,
+    DualQuat,
+    Pen,
+    Path,
+    Path3,
+    Surface,
+    Projection,
+    Light,
+    /// Asymptote's `arrowbar`: `None`, `Arrow`, `Arrow3(size=6)`, …
+    Arrow,
+    /// The path terminator `cycle`; only meaningful after a join.
+    Cycle,
+    Array(Rc<Type>),
+    Function(Rc<FunctionType>),
+    /// Accepts any value: only in the signatures of generic built-ins such as `write`.
+    Any,
+    /// The type of an expression that already failed to check: compatible with everything so
+    /// that one mistake is reported once.
+    Error,
+}
+
+/// The type of a function value: what it returns and what it takes.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct FunctionType {
+    pub ret: Type,
+    pub params: Vec<Type>,
+}
+
+impl Type {
+    pub fn array(elem: Type) -> Type {
+        Type::Array(Rc::new(elem))
+    }
+    pub fn function(ret: Type, params: Vec<Type>) -> Type {
+        Type::Function(Rc::new(FunctionType { ret, params }))
+    }
+    /// The element type of an array type.
+    pub fn element(&self) -> Option<&Type> {
+        match self {
+            Type::Array(e) => Some(e),
+            _ => None,
+        }
+    }
+    pub fn is_numeric(&self) -> bool {
+        matches!(self, Type::Int | Type::Real)
+    }
+    /// The built-in type with this name, as written in source.
+    pub fn from_name(name: &str) -> Option<Type> {
+        Some(match name {
+            "void" => Type::Void,
+            "bool" => Type::Bool,
+            "int" => Type::Int,
+            "real" => Type::Real,
+            "string" => Type::String,
+            "pair" => Type::Pair,
+            "triple" => Type::Triple,
+            "dual" => Type::Dual,
+            "quat" => Type::Quat,
+            "dualquat" => Type::DualQuat,
+            "pen" => Type::Pen,
+            "path" => Type::Path,
+            "path3" => Type::Path3,
+            "surface" => Type::Surface,
+            "projection" => Type::Projection,
+            "light" => Type::Light,
+            "arrowbar" => Type::Arrow,
+            "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
+            _ => return None,
+        })
+    }
+    /// The names of the built-in types, for completion and "did you mean".
+    pub const NAMES: &'static [&'static str] = &[
+        "void",
+        "bool",
+        "int",
+        "real",
+        "string",
+        "pair",
+        "triple",
+        "dual",
+        "quat",
+        "dualquat",
+        "pen",
+        "path",
+        "path3",
+        "surface",
+        "projection",
+        "light",
+        "arrowbar",
+        "ScrewMotion",
+    ];
+
+    /// The cost of widening a value of type `self` to `to` implicitly, or `None` if it cannot
+    /// be. Costs rank overloads: an exact match is 0 and each step adds one.
+    /// int → real → dual → dualquat, real → quat → dualquat, dual → dualquat; a triple becomes a
+    /// pure quaternion only where a quat or dualquat is expected; a pair is a one-point path and
+    /// a triple a one-point path3.
+    pub fn widening_cost(&self, to: &Type) -> Option<u32> {
+        use Type::*;
+        if self == to || *self == Error || *to == Error {
+            return Some(0);
+        }
+        if *to == Any {
+            return (*self != Void).then_some(8);
+        }
+        Some(match (self, to) {
+            (Int, Real) => 1,
+            (Int, Dual) | (Int, Quat) => 2,
+            (Int, DualQuat) => 3,
+            (Real, Dual) | (Real, Quat) => 1,
+            (Real, DualQuat) => 2,
+            (Dual, DualQuat) | (Quat, DualQuat) => 1,
+            (Triple, Quat) => 1,
+            (Triple, DualQuat) => 2,
+            (Pair, Path) | (Triple, Path3) => 1,
+            _ => return None,
+        })
+    }
+
+    /// The type both operands of an arithmetic operator widen to, if any: the smallest type in
+    /// the widening lattice above both (int, real, dual, quat, dualquat; a triple joins only
+    /// with quat or dualquat).
+    pub fn arithmetic_join(a: &Type, b: &Type) -> Option<Type> {
+        use Type::*;
+        const ORDER: [Type; 5] = [Int, Real, Dual, Quat, DualQuat];
+        if a == b {
+            return Some(a.clone());
+        }
+        let joins_triple = |t: &Type| matches!(t, Quat | DualQuat | Error);
+        if (*a == Triple && !joins_triple(b)) || (*b == Triple && !joins_triple(a)) {
+            return None;
+        }
+        for t in ORDER.iter().chain(std::iter::once(&Triple)) {
+            if a.widening_cost(t).is_some() && b.widening_cost(t).is_some() {
+                // dual and quat are incomparable: they meet in dualquat.
+                return Some(t.clone());
+            }
+        }
+        None
+    }
+}
+
+impl fmt::Display for Type {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Type::Void => f.write_str("void"),
+            Type::Bool => f.write_str("bool"),
+            Type::Int => f.write_str("int"),
+            Type::Real => f.write_str("real"),
+            Type::String => f.write_str("string"),
+            Type::Pair => f.write_str("pair"),
+            Type::Triple => f.write_str("triple"),
+            Type::Dual => f.write_str("dual"),
+            Type::Quat => f.write_str("quat"),
+            Type::DualQuat => f.write_str("dualquat"),
+            Type::Pen => f.write_str("pen"),
+            Type::Path => f.write_str("path"),
+            Type::Path3 => f.write_str("path3"),
+            Type::Surface => f.write_str("surface"),
+            Type::Projection => f.write_str("projection"),
+            Type::Light => f.write_str("light"),
+            Type::Arrow => f.write_str("arrowbar"),
+            Type::Cycle => f.write_str("cycle"),
+            Type::Array(e) => write!(f, "{e}[]"),
+            Type::Function(ft) => {
+                write!(f, "{}(", ft.ret)?;
+                for (i, p) in ft.params.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    write!(f, "{p}")?;
+                }
+                f.write_str(")")
+            }
+            Type::Any => f.write_str("any"),
+            Type::Error => f.write_str("<error>"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn widening_follows_the_spec_lattice() {
+        assert_eq!(Type::Int.widening_cost(&Type::DualQuat), Some(3));
+        assert_eq!(Type::Triple.widening_cost(&Type::Quat), Some(1));
+        assert_eq!(Type::Triple.widening_cost(&Type::Real), None);
+        assert_eq!(Type::Real.widening_cost(&Type::Int), None);
+        assert_eq!(Type::Dual.widening_cost(&Type::Quat), None);
+    }
+
+    #[test]
+    fn arithmetic_join_meets_dual_and_quat_in_dualquat() {
+        use Type::*;
+        assert_eq!(Type::arithmetic_join(&Int, &Real), Some(Real));
+        assert_eq!(Type::arithmetic_join(&Dual, &Quat), Some(DualQuat));
+        assert_eq!(Type::arithmetic_join(&Triple, &Quat), Some(Quat));
+        assert_eq!(Type::arithmetic_join(&Triple, &Real), None);
+        assert_eq!(Type::arithmetic_join(&Triple, &Triple), Some(Triple));
+        assert_eq!(Type::arithmetic_join(&Int, &Dual), Some(Dual));
+    }
+
+    #[test]
+    fn display_of_function_types() {
+        let t = Type::function(Type::DualQuat, vec![Type::DualQuat]);
+        assert_eq!(t.to_string(), "dualquat(dualquat)");
+        assert_eq!(Type::array(Type::array(Type::Real)).to_string(), "real[][]");
+    }
+}

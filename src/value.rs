@@ -1,0 +1,268 @@
+//! Runtime values. Numbers and algebra values are stored inline (no allocation per arithmetic
+//! operation); strings, arrays, functions and drawing objects are shared behind `Rc`.
+
+use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
+use crate::render::{ArrowSpec, Path2, Path3, Pen, Projection, Surface};
+use std::cell::RefCell;
+use std::fmt::{self, Write as _};
+use std::rc::Rc;
+
+/// A shared, mutable array (arrays have reference semantics, as in Asymptote).
+pub type Array = Rc<RefCell<Vec<Value>>>;
+
+#[derive(Clone, Debug, Default)]
+pub enum Value {
+    #[default]
+    Void,
+    Bool(bool),
+    Int(i64),
+    Real(f64),
+    Pair(Vec2),
+    Triple(Vec3),
+    Dual(Dual),
+    Quat(Quat),
+    DualQuat(DualQuat),
+    Str(Rc<str>),
+    Array(Array),
+    Function(Rc<crate::eval::Closure>),
+    Pen(Rc<Pen>),
+    Path(Rc<Path2>),
+    Path3(Rc<Path3>),
+    Surface(Rc<Surface>),
+    Projection(Rc<Projection>),
+    /// `true` for a shading light (`currentlight`), `false` for `nolight`.
+    Light(bool),
+    Arrow(ArrowSpec),
+    Cycle,
+    /// A variable shared with closures; only ever inside a frame slot, never a result.
+    #[doc(hidden)]
+    Cell(Rc<RefCell<Value>>),
+}
+
+impl Value {
+    pub fn array(items: Vec<Value>) -> Value {
+        Value::Array(Rc::new(RefCell::new(items)))
+    }
+    pub fn string(s: impl Into<Rc<str>>) -> Value {
+        Value::Str(s.into())
+    }
+    pub fn as_real(&self) -> Option<f64> {
+        match *self {
+            Value::Real(x) => Some(x),
+            Value::Int(n) => Some(n as f64),
+            _ => None,
+        }
+    }
+}
+
+impl PartialEq for Value {
+    /// Exact, component-wise equality; arrays compare by contents, functions by identity.
+    fn eq(&self, other: &Value) -> bool {
+        use Value::*;
+        match (self, other) {
+            (Void, Void) | (Cycle, Cycle) => true,
+            (Bool(a), Bool(b)) => a == b,
+            (Int(a), Int(b)) => a == b,
+            (Real(a), Real(b)) => a == b,
+            (Pair(a), Pair(b)) => a == b,
+            (Triple(a), Triple(b)) => a == b,
+            (Dual(a), Dual(b)) => a == b,
+            (Quat(a), Quat(b)) => a == b,
+            (DualQuat(a), DualQuat(b)) => a == b,
+            (Str(a), Str(b)) => a == b,
+            (Array(a), Array(b)) => Rc::ptr_eq(a, b) || *a.borrow() == *b.borrow(),
+            (Function(a), Function(b)) => Rc::ptr_eq(a, b),
+            (Pen(a), Pen(b)) => a == b,
+            (Path(a), Path(b)) => a == b,
+            (Path3(a), Path3(b)) => a == b,
+            (Surface(a), Surface(b)) => a == b,
+            (Projection(a), Projection(b)) => a == b,
+            (Light(a), Light(b)) => a == b,
+            (Arrow(a), Arrow(b)) => a == b,
+            (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
+}
+
+/// Formats a real as `write` does: the shortest decimal that reads back to the same f64,
+/// without a decimal point when integral, in exponent form (`1e-20`, `1.5e+16`) outside
+/// 1e-5 ≤ |x| < 1e16.
+pub fn format_real(x: f64, out: &mut String) {
+    if x.is_nan() {
+        out.push_str("nan");
+    } else if x.is_infinite() {
+        out.push_str(if x > 0.0 { "inf" } else { "-inf" });
+    } else if x == 0.0 {
+        out.push('0');
+    } else if (1e-5..1e16).contains(&x.abs()) {
+        let _ = write!(out, "{x}");
+    } else {
+        let s = format!("{x:e}");
+        match s.split_once('e') {
+            Some((mantissa, exp)) if !exp.starts_with('-') => {
+                let _ = write!(out, "{mantissa}e+{exp}");
+            }
+            _ => out.push_str(&s),
+        }
+    }
+}
+
+/// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.
+fn format_term(x: f64, out: &mut String) {
+    if !(x < 0.0) && !x.is_nan() {
+        out.push('+');
+    }
+    format_real(x, out);
+}
+
+fn format_quat(q: &Quat, out: &mut String) {
+    format_real(q.w, out);
+    for (c, unit) in [(q.x, 'i'), (q.y, 'j'), (q.z, 'k')] {
+        format_term(c, out);
+        out.push(unit);
+    }
+}
+
+impl Value {
+    /// Appends the value as `write` prints it.
+    pub fn format_into(&self, out: &mut String) {
+        match self {
+            Value::Void => out.push_str("void"),
+            Value::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
+            Value::Int(n) => {
+                let _ = write!(out, "{n}");
+            }
+            Value::Real(x) => format_real(*x, out),
+            Value::Pair(p) => {
+                out.push('(');
+                format_real(p.x, out);
+                out.push(',');
+                format_real(p.y, out);
+                out.push(')');
+            }
+            Value::Triple(p) => {
+                out.push('(');
+                format_real(p.x, out);
+                out.push(',');
+                format_real(p.y, out);
+                out.push(',');
+                format_real(p.z, out);
+                out.push(')');
+            }
+            Value::Dual(d) => {
+                format_real(d.a, out);
+                format_term(d.b, out);
+                out.push('ε');
+            }
+            Value::Quat(q) => format_quat(q, out),
+            Value::DualQuat(dq) => {
+                out.push('(');
+                format_quat(&dq.q, out);
+                out.push_str(")+(");
+                format_quat(&dq.qo, out);
+                out.push_str(")ε");
+            }
+            Value::Str(s) => out.push_str(s),
+            Value::Array(a) => {
+                out.push('{');
+                for (i, v) in a.borrow().iter().enumerate() {
+                    if i > 0 {
+                        out.push(',');
+                    }
+                    v.format_into(out);
+                }
+                out.push('}');
+            }
+            Value::Function(c) => {
+                let _ = write!(out, "<function {}>", c.name());
+            }
+            Value::Pen(_) => out.push_str("<pen>"),
+            Value::Path(p) => {
+                let _ = write!(out, "<path of {} nodes>", p.nodes.len());
+            }
+            Value::Path3(p) => {
+                let _ = write!(out, "<path3 of {} nodes>", p.nodes.len());
+            }
+            Value::Surface(s) => {
+                let _ = write!(out, "<surface {}x{}>", s.nu, s.nv);
+            }
+            Value::Projection(_) => out.push_str("<projection>"),
+            Value::Light(on) => out.push_str(if *on { "currentlight" } else { "nolight" }),
+            Value::Arrow(_) => out.push_str("<arrowbar>"),
+            Value::Cycle => out.push_str("cycle"),
+            Value::Cell(c) => c.borrow().format_into(out),
+        }
+    }
+}
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut s = String::new();
+        self.format_into(&mut s);
+        f.write_str(&s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn real(x: f64) -> String {
+        let mut s = String::new();
+        format_real(x, &mut s);
+        s
+    }
+
+    #[test]
+    fn reals_print_as_the_spec_says() {
+        assert_eq!(real(2.0), "2");
+        assert_eq!(real(0.1), "0.1");
+        assert_eq!(real(-0.5), "-0.5");
+        assert_eq!(real(1e-20), "1e-20");
+        assert_eq!(real(1.5e16), "1.5e+16");
+        assert_eq!(real(1e-5), "0.00001");
+        assert_eq!(real(9.999e15), "9999000000000000");
+        assert_eq!(real(1.0 / 3.0), "0.3333333333333333");
+        assert_eq!(real(-0.0), "0");
+        assert_eq!(real(f64::INFINITY), "inf");
+    }
+
+    #[test]
+    fn algebra_values_print_every_term() {
+        assert_eq!(Value::Dual(Dual { a: 1.0, b: -2.0 }).to_string(), "1-2ε");
+        let q = Quat {
+            w: 1.0,
+            x: 2.0,
+            y: 3.0,
+            z: -4.0,
+        };
+        assert_eq!(Value::Quat(q).to_string(), "1+2i+3j-4k");
+        let dq = DualQuat {
+            q: Quat {
+                w: 1.0,
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+            },
+            qo: Quat {
+                w: 0.0,
+                x: 1.0,
+                y: 2.0,
+                z: 3.0,
+            },
+        };
+        assert_eq!(
+            Value::DualQuat(dq).to_string(),
+            "(1+0i+0j+0k)+(0+1i+2j+3k)ε"
+        );
+        assert_eq!(
+            Value::array(vec![Value::Int(1), Value::Real(2.5)]).to_string(),
+            "{1,2.5}"
+        );
+        assert_eq!(
+            Value::Triple(Vec3::new(1.0, 2.0, 3.0)).to_string(),
+            "(1,2,3)"
+        );
+    }
+}
