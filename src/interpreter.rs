@@ -63,6 +63,7 @@ impl Interpreter {
         let session = Session::new();
         let mut machine = Machine::new();
         machine.globals = Session::prelude_values();
+        machine.projection_slot = session.global_slot(crate::check::well_known::CURRENTPROJECTION);
         Interpreter { session, machine }
     }
 
@@ -231,9 +232,20 @@ impl Interpreter {
         &self.machine.limits
     }
 
-    /// The current picture.
-    pub fn picture(&self) -> &crate::render::Picture {
+    /// The current picture, up to date with `currentprojection`.
+    pub fn picture(&mut self) -> &crate::render::Picture {
+        self.machine.sync_picture();
         &self.machine.picture
+    }
+
+    /// The picture as PNG bytes.
+    pub fn png(&mut self) -> Result<Vec<u8>, crate::render::RenderError> {
+        self.picture().to_png()
+    }
+
+    /// Where `shipout()` without a name writes.
+    pub fn set_default_output(&mut self, path: impl Into<std::path::PathBuf>) {
+        self.machine.default_output = path.into();
     }
 
     pub fn picture_mut(&mut self) -> &mut crate::render::Picture {

@@ -167,13 +167,20 @@ fn run(cli: Cli) -> ExitCode {
         }
         (Some(Command::Repl), _, _) | (None, None, None) => dq::repl::run(interp),
         (None, _, Some(code)) => {
+            interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
             let result = interp.run("<command line>", code);
             finish(&mut interp, result, cli.output.as_deref(), Path::new("out"))
         }
         (None, Some(file), None) => {
             let (result, stem) = if file.as_os_str() == "-" {
                 match read_stdin() {
-                    Ok(src) => (interp.run("<stdin>", &src), PathBuf::from("out")),
+                    Ok(src) => {
+                        interp.set_default_output(default_output(
+                            cli.output.as_deref(),
+                            Path::new("out"),
+                        ));
+                        (interp.run("<stdin>", &src), PathBuf::from("out"))
+                    }
                     Err(e) => return usage_error(&e),
                 }
             } else {
@@ -181,11 +188,18 @@ fn run(cli: Cli) -> ExitCode {
                     .file_stem()
                     .map(PathBuf::from)
                     .unwrap_or_else(|| PathBuf::from("out"));
+                interp.set_default_output(default_output(cli.output.as_deref(), &stem));
                 (interp.run_path(file), stem)
             };
             finish(&mut interp, result, cli.output.as_deref(), &stem)
         }
     }
+}
+
+fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {
+    output
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| stem.with_extension("png"))
 }
 
 /// After a run: report errors, or write the picture if the script drew one.
@@ -198,13 +212,14 @@ fn finish(
     if let Err(d) = result {
         return report(interp, &d);
     }
-    let picture = interp.picture();
-    if picture.is_empty() || interp.machine().shipped {
+    if interp.machine().shipped {
         return ExitCode::SUCCESS;
     }
-    let out = output
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| stem.with_extension("png"));
+    let out = default_output(output, stem);
+    let picture = interp.picture();
+    if picture.is_empty() {
+        return ExitCode::SUCCESS;
+    }
     match picture.write_png(&out) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

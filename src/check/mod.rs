@@ -133,7 +133,7 @@ impl Session {
     pub fn prelude_values() -> Vec<Value> {
         stdlib::constants()
             .iter()
-            .map(|(c, _)| (c.value)())
+            .map(|(c, _)| c.value.clone())
             .collect()
     }
 

@@ -141,6 +141,10 @@ pub struct Machine {
     pub picture: Picture,
     /// Whether `shipout` wrote the picture already (then nothing is written at the end).
     pub shipped: bool,
+    /// The global slot of `currentprojection`, which the picture uses at output.
+    pub projection_slot: Option<u32>,
+    /// Where `shipout()` without a name writes.
+    pub default_output: std::path::PathBuf,
     /// Host functions, numbered after the static built-ins.
     pub natives: Vec<NativeFn>,
     arg_pool: Vec<Vec<Value>>,
@@ -167,6 +171,8 @@ impl Machine {
             written: 0,
             picture: Picture::new(),
             shipped: false,
+            projection_slot: None,
+            default_output: std::path::PathBuf::from("out.png"),
             natives: Vec::new(),
             arg_pool: Vec::new(),
         }
@@ -196,6 +202,14 @@ impl Machine {
         self.base = 0;
         self.depth = 0;
         self.eval(e)
+    }
+
+    /// Brings the picture up to date with the globals it depends on (`currentprojection`).
+    pub fn sync_picture(&mut self) {
+        let slot = self.projection_slot.map(|s| s as usize);
+        if let Some(Value::Projection(p)) = slot.and_then(|s| self.globals.get(s)) {
+            self.picture.projection = **p;
+        }
     }
 
     /// Prints text as `write` does, within the output limit.

@@ -26,7 +26,7 @@ pub struct Constant {
     pub name: &'static str,
     pub ty: &'static str,
     pub doc: &'static str,
-    pub value: fn() -> Value,
+    pub value: Value,
 }
 
 /// A parsed signature.
