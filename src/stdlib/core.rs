@@ -101,7 +101,11 @@ fn sum_values(a: &Array) -> Result<Value, RtError> {
     Ok(acc.unwrap_or(Value::Int(0)))
 }
 
-pub fn table() -> Vec<Builtin> {
+pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
+    vec![("Real math, output, arrays, pairs and triples", table())]
+}
+
+fn table() -> Vec<Builtin> {
     vec![
         // ----- real math -----
         builtin!("real sin(real x)", "The sine of x (radians).", |x: f64| x

@@ -104,6 +104,8 @@ impl std::fmt::Display for DisplayLiteral<'_> {
 
 /// A built-in with its parsed signature.
 pub struct Entry {
+    /// The part of the library it belongs to (a heading of the reference).
+    pub section: &'static str,
     pub sig: Signature,
     pub doc: &'static str,
     pub imp: BuiltinFn,
@@ -119,18 +121,61 @@ pub fn builtins() -> &'static [Entry] {
     TABLE.with(|t| *t)
 }
 
+/// The library's sections, in the order of the reference.
+fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
+    let mut out = core::sections();
+    // LIBRARY-SECTIONS
+    out.retain(|(_, t)| !t.is_empty());
+    out
+}
+
 fn build_builtins() -> Vec<Entry> {
-    {
-        core::table()
-            .into_iter()
-            .map(|b| Entry {
-                sig: parse_signature(b.sig)
-                    .unwrap_or_else(|e| panic!("bad built-in signature {:?}: {e}", b.sig)),
+    let mut out = Vec::new();
+    for (section, table) in sections() {
+        for b in table {
+            let sig = parse_signature(b.sig)
+                .unwrap_or_else(|e| panic!("bad built-in signature {:?}: {e}", b.sig));
+            out.push(Entry {
+                section,
+                sig,
                 doc: b.doc,
                 imp: b.imp,
-            })
-            .collect()
+            });
+        }
     }
+    out
+}
+
+/// The id of a built-in by its exact name (for the library's internal helpers).
+pub fn builtin_id(name: &str) -> Option<u32> {
+    builtins()
+        .iter()
+        .position(|e| &*e.sig.name == name)
+        .map(|i| i as u32)
+}
+
+/// The library reference in Markdown, generated from the table (docs/library.md).
+pub fn reference_markdown() -> String {
+    use std::fmt::Write;
+    let mut out = String::from(
+        "# The DQ library\n\nGenerated from the interpreter's table of built-ins (`cargo test` checks it is current;\n`UPDATE_DOCS=1 cargo test --lib reference` rewrites it). In the REPL, `:help NAME` shows the same.\n",
+    );
+    let mut section = "";
+    for e in builtins() {
+        if e.sig.name.starts_with("__") {
+            continue;
+        }
+        if e.section != section {
+            section = e.section;
+            let _ = write!(out, "\n## {section}\n\n| signature | |\n|---|---|\n");
+        }
+        let _ = writeln!(out, "| `{}` | {} |", e.sig, e.doc.replace('|', "\\|"));
+    }
+    out.push_str("\n## Constants\n\n| name | type | |\n|---|---|---|\n");
+    for (c, ty) in constants() {
+        let _ = writeln!(out, "| `{}` | `{ty}` | {} |", c.name, c.doc);
+    }
+    out
 }
 
 /// The name of a built-in by id (host functions come after the table).
@@ -150,8 +195,9 @@ pub fn constants() -> &'static [(Constant, Type)] {
 
 fn build_constants() -> Vec<(Constant, Type)> {
     {
-        core::constants()
-            .into_iter()
+        let all = core::constants();
+        // LIBRARY-CONSTANTS
+        all.into_iter()
             .map(|c| {
                 let ty = parse_type(&mut Tokens::new(c.ty))
                     .unwrap_or_else(|e| panic!("bad constant type {:?}: {e}", c.ty));
@@ -309,6 +355,20 @@ fn parse_default(tok: &str) -> Result<DefaultArg, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reference_in_docs_is_current() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/library.md");
+        let fresh = reference_markdown();
+        if std::env::var_os("UPDATE_DOCS").is_some() {
+            std::fs::write(path, &fresh).expect("write docs/library.md");
+        }
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(
+            committed == fresh,
+            "docs/library.md is stale: run `UPDATE_DOCS=1 cargo test --lib reference`"
+        );
+    }
 
     #[test]
     fn every_builtin_signature_parses() {

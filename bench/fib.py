@@ -1,0 +1,5 @@
+# fib(27), the same program in CPython.
+def fib(n):
+    return n if n < 2 else fib(n - 1) + fib(n - 2)
+
+print(fib(27))
