@@ -238,7 +238,6 @@ impl Session {
 
 /// The context of the function whose body is being checked.
 struct FnCtx {
-    level: usize,
     next_slot: u32,
     frame_size: u32,
     ret: Type,
@@ -292,7 +291,6 @@ impl<'s> Checker<'s> {
             session,
             diags: Vec::new(),
             fns: vec![FnCtx {
-                level: 0,
                 next_slot: next,
                 frame_size: next,
                 ret: Type::Void,
@@ -936,9 +934,7 @@ impl<'s> Checker<'s> {
     /// Checks a function's body in a new frame; returns the expression that makes its closure.
     fn function_body(&mut self, def: &ast::FunctionDef, sig: &Signature) -> Ex {
         let scope_base = self.session.scopes.len();
-        let level = self.level() + 1;
         self.fns.push(FnCtx {
-            level,
             next_slot: 0,
             frame_size: 0,
             ret: sig.ret.clone(),

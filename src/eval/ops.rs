@@ -2,7 +2,7 @@
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
 use crate::check::ir::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp};
-use crate::render::{Join, Path2, Path3, Pen};
+use crate::render::{Join, Path2};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -550,9 +550,4 @@ pub fn make_triple(x: Value, y: Value, z: Value) -> R {
         (Some(x), Some(y), Some(z)) => Ok(Value::Triple(Vec3::new(x, y, z))),
         _ => Err("internal error: triple of non-reals".into()),
     }
-}
-
-/// A pen value, for the library.
-pub fn pen(p: Pen) -> Value {
-    Value::Pen(Rc::new(p))
 }

@@ -37,7 +37,11 @@ from_value!(Quat, "a quat", Value::Quat(q) => *q);
 from_value!(DualQuat, "a dualquat", Value::DualQuat(q) => *q);
 from_value!(Rc<str>, "a string", Value::Str(s) => s.clone());
 from_value!(Array, "an array", Value::Array(a) => a.clone());
-from_value!(Value, "a value", v => v.clone());
+impl FromValue for Value {
+    fn from_value(v: &Value) -> Result<Self, RtError> {
+        Ok(v.clone())
+    }
+}
 
 impl FromValue for Vec<f64> {
     fn from_value(v: &Value) -> Result<Self, RtError> {

@@ -2,6 +2,7 @@
 //! one-line doc and its implementation. The checker, the evaluator, the REPL's `:help` and
 //! completion, and the reference in `docs/` all read this table.
 
+mod algebra;
 mod convert;
 mod core;
 
@@ -124,6 +125,7 @@ pub fn builtins() -> &'static [Entry] {
 /// The library's sections, in the order of the reference.
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
+    out.extend(algebra::sections());
     // LIBRARY-SECTIONS
     out.retain(|(_, t)| !t.is_empty());
     out
