@@ -3,4 +3,5 @@
 
 pub mod algebra;
 pub mod diagnostic;
+pub mod render;
 pub mod syntax;

@@ -1,0 +1,704 @@
+//! The renderer: a picture that collects 2-D and 3-D drawing commands and, at output,
+//! projects, depth-sorts and rasterises them into an anti-aliased PNG.
+//!
+//! # Model
+//! As in Asymptote, drawing statements add to a [`Picture`]; nothing is rasterised until
+//! [`Picture::render`] / [`Picture::write_png`]. 3-D primitives stay in 3-D until then.
+//! At output, 3-D content is projected with [`Picture::projection`] into 2-D user units
+//! (for a perspective projection, one unit at the target's depth is one unit); 2-D content
+//! is already in user units and is drawn over the projected 3-D content, in drawing order.
+//!
+//! # Depth
+//! A painter's algorithm over small primitives: surface faces (one polygon per grid quad),
+//! curves cut into short polyline chunks, arrow heads and dots are each given the view depth
+//! of their centroid and painted far to near. Curves, mesh lines and dots get a small bias
+//! towards the viewer so that lines lying on a surface stay visible. Labels are drawn last,
+//! on top, as Asymptote does.
+//!
+//! # Fitting
+//! The scale (pixels per user unit) is the largest for which all content — geometry plus
+//! the fixed pixel extents of line widths, dots, arrow heads and labels — fits the
+//! requested size less a 2-pixel margin. The image is the fitted bounding box: at most
+//! w × h, and exactly w wide when the width limits the scale (exactly h high when the height
+//! does). With `set_unitsize(u)` the scale is u pixels per unit and the image is as large
+//! as the content. 1 bp is drawn as 1 pixel. The background is white.
+
+pub mod path;
+pub mod pen;
+mod raster;
+mod scene;
+pub mod tex;
+
+pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
+pub use pen::{color_names, named_color, LineType, Pen, Rgb};
+pub use scene::{Projection, ProjectionKind, Surface};
+
+use crate::algebra::{Vec2, Vec3};
+use scene::{Head, Prim, Rgba, StrokeStyle};
+use std::fmt;
+
+/// A rendering or output failure.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RenderError {
+    pub message: String,
+}
+
+impl RenderError {
+    pub fn new(message: impl Into<String>) -> Self {
+        RenderError {
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+/// Where arrow heads go.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Arrow {
+    #[default]
+    None,
+    End,
+    Begin,
+    Both,
+}
+
+/// An arrow choice with its head size in bp; a size ≤ 0 (or non-finite) means Asymptote's
+/// default, `arrowfactor` 15 × the line width (at least 6 bp, hence 7.5 bp for 0.5 bp).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ArrowSpec {
+    pub kind: Arrow,
+    pub size: f64,
+}
+
+impl ArrowSpec {
+    pub const NONE: ArrowSpec = ArrowSpec {
+        kind: Arrow::None,
+        size: 0.0,
+    };
+    pub fn new(kind: Arrow, size: f64) -> Self {
+        ArrowSpec { kind, size }
+    }
+    /// `Arrow` / `EndArrow` with the default size.
+    pub fn end() -> Self {
+        ArrowSpec::new(Arrow::End, 0.0)
+    }
+    pub fn begin() -> Self {
+        ArrowSpec::new(Arrow::Begin, 0.0)
+    }
+    pub fn both() -> Self {
+        ArrowSpec::new(Arrow::Both, 0.0)
+    }
+    /// The head size in bp drawn with `pen`.
+    pub fn head_size(&self, pen: &Pen) -> f64 {
+        if self.size.is_finite() && self.size > 0.0 {
+            self.size.min(500.0)
+        } else {
+            (15.0 * pen.line_width()).clamp(6.0, 100.0)
+        }
+    }
+    fn at_end(&self) -> bool {
+        matches!(self.kind, Arrow::End | Arrow::Both)
+    }
+    fn at_begin(&self) -> bool {
+        matches!(self.kind, Arrow::Begin | Arrow::Both)
+    }
+}
+
+/// A coordinate axis for [`Picture::axis3`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+/// Asymptote's `dotfactor`: a dot's diameter is 6 × the pen's line width.
+pub const DOT_FACTOR: f64 = 6.0;
+
+#[derive(Clone, Debug)]
+enum Item3 {
+    Path(Path3, Pen, ArrowSpec),
+    Dot(Vec3, Pen),
+    Label(String, Vec3, Vec2, Pen),
+    Surface(Surface, Pen, Option<Pen>, bool),
+}
+
+#[derive(Clone, Debug)]
+enum Item2 {
+    Path(Path2, Pen, ArrowSpec),
+    Dot(Vec2, Pen),
+    Label(String, Vec2, Vec2, Pen),
+}
+
+/// A picture: drawing commands collected for output.
+#[derive(Clone, Debug)]
+pub struct Picture {
+    items3: Vec<Item3>,
+    items2: Vec<Item2>,
+    size: (f64, f64),
+    unitsize: Option<f64>,
+    pub projection: Projection,
+}
+
+impl Default for Picture {
+    fn default() -> Self {
+        Picture::new()
+    }
+}
+
+/// Largest image side accepted (pixels).
+pub const MAX_SIDE: u32 = 16384;
+/// Fitting margin in pixels.
+pub const MARGIN: f64 = 2.0;
+
+impl Picture {
+    pub fn new() -> Self {
+        Picture {
+            items3: Vec::new(),
+            items2: Vec::new(),
+            size: (400.0, 400.0),
+            unitsize: None,
+            projection: Projection::default(),
+        }
+    }
+    /// Fit the picture into w × h pixels keeping its aspect ratio (`size(w, h)`).
+    /// Clears any unit size.
+    pub fn set_size(&mut self, w: f64, h: f64) {
+        self.size = (w, h);
+        self.unitsize = None;
+    }
+    /// Fix the scale at `u` pixels per user unit (`unitsize(u)`).
+    pub fn set_unitsize(&mut self, u: f64) {
+        self.unitsize = Some(u);
+    }
+    pub fn size(&self) -> (f64, f64) {
+        self.size
+    }
+    pub fn is_empty(&self) -> bool {
+        self.items2.is_empty() && self.items3.is_empty()
+    }
+    /// Remove all content (size and projection stay).
+    pub fn clear(&mut self) {
+        self.items2.clear();
+        self.items3.clear();
+    }
+
+    pub fn draw_path2(&mut self, path: &Path2, pen: &Pen, arrow: ArrowSpec) {
+        if pen.visible() && !path.nodes.is_empty() {
+            self.items2
+                .push(Item2::Path(path.clone(), pen.clone(), arrow));
+        }
+    }
+    pub fn draw_path3(&mut self, path: &Path3, pen: &Pen, arrow: ArrowSpec) {
+        if pen.visible() && !path.nodes.is_empty() {
+            self.items3
+                .push(Item3::Path(path.clone(), pen.clone(), arrow));
+        }
+    }
+    pub fn dot2(&mut self, at: Vec2, pen: &Pen) {
+        if pen.visible() {
+            self.items2.push(Item2::Dot(at, pen.clone()));
+        }
+    }
+    pub fn dot3(&mut self, at: Vec3, pen: &Pen) {
+        if pen.visible() {
+            self.items3.push(Item3::Dot(at, pen.clone()));
+        }
+    }
+    pub fn label2(&mut self, text: &str, at: Vec2, align: Vec2, pen: &Pen) {
+        if pen.visible() && !text.is_empty() {
+            self.items2
+                .push(Item2::Label(text.to_string(), at, align, pen.clone()));
+        }
+    }
+    pub fn label3(&mut self, text: &str, at: Vec3, align: Vec2, pen: &Pen) {
+        if pen.visible() && !text.is_empty() {
+            self.items3
+                .push(Item3::Label(text.to_string(), at, align, pen.clone()));
+        }
+    }
+    /// Draw a surface: faces in `surface_pen`'s colour (lightgray if unset), shaded by the
+    /// headlamp light when `lit`; mesh lines with `mesh_pen` when given and visible.
+    pub fn draw_surface(
+        &mut self,
+        surface: &Surface,
+        surface_pen: &Pen,
+        mesh_pen: Option<&Pen>,
+        lit: bool,
+    ) {
+        let mesh = mesh_pen.filter(|p| p.visible()).cloned();
+        if surface_pen.visible() || mesh.is_some() {
+            self.items3.push(Item3::Surface(
+                surface.clone(),
+                surface_pen.clone(),
+                mesh,
+                lit,
+            ));
+        }
+    }
+    /// Asymptote's `xaxis3` / `yaxis3` / `zaxis3`: the axis from `min` to `max`, with the
+    /// label at the `max` end (placed beyond it, away from the origin).
+    pub fn axis3(
+        &mut self,
+        axis: Axis,
+        label: &str,
+        min: f64,
+        max: f64,
+        pen: &Pen,
+        arrow: ArrowSpec,
+    ) {
+        let dir = match axis {
+            Axis::X => Vec3::X,
+            Axis::Y => Vec3::Y,
+            Axis::Z => Vec3::Z,
+        };
+        let a = dir * min;
+        let b = dir * max;
+        let path = Path3::from_nodes(vec![a, b], Join::Straight);
+        self.draw_path3(&path, pen, arrow);
+        if !label.is_empty() {
+            // Align the label along the projected axis direction at its end.
+            let f = self.projection.frame();
+            let align = match (f.project(a), f.project(b)) {
+                (Some((pa, _)), Some((pb, _))) => (pb - pa).try_unit().unwrap_or(Vec2::ZERO),
+                _ => Vec2::ZERO,
+            };
+            self.label3(label, b, align, pen);
+        }
+    }
+    /// `axes3`: the three axes from `min` to `max` with `labels` (x, y, z).
+    pub fn axes3(&mut self, labels: [&str; 3], min: Vec3, max: Vec3, pen: &Pen, arrow: ArrowSpec) {
+        self.axis3(Axis::X, labels[0], min.x, max.x, pen, arrow);
+        self.axis3(Axis::Y, labels[1], min.y, max.y, pen, arrow);
+        self.axis3(Axis::Z, labels[2], min.z, max.z, pen, arrow);
+    }
+
+    /// Rasterise the picture.
+    pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
+        let (prims3, prims2) = self.primitives();
+        raster::render(&prims3, &prims2, self.size, self.unitsize)
+    }
+    /// The rendered picture as PNG bytes.
+    pub fn to_png(&self) -> Result<Vec<u8>, RenderError> {
+        self.render()?
+            .encode_png()
+            .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
+    }
+    /// Write the PNG to `path` whole or not at all: a temporary file in the same directory
+    /// is written and synced, then renamed over `path`; on any failure it is removed.
+    pub fn write_png(&self, path: &std::path::Path) -> Result<(), RenderError> {
+        let bytes = self.to_png()?;
+        write_atomic(path, &bytes)
+    }
+
+    /// Projected, depth-sorted 3-D primitives (far to near) and the 2-D ones in order.
+    fn primitives(&self) -> (Vec<Prim>, Vec<Prim>) {
+        let frame = self.projection.frame();
+        let diag = scene_diagonal(&self.items3);
+        let bias = diag * 0.004;
+        let mut p3: Vec<(f64, Prim)> = Vec::new();
+        let mut labels3: Vec<(f64, Prim)> = Vec::new();
+        for item in &self.items3 {
+            match item {
+                Item3::Path(path, pen, arrow) => {
+                    let pts: Vec<Vec3> = flatten3(path, diag);
+                    let proj: Vec<Option<(Vec2, f64)>> =
+                        pts.iter().map(|&p| frame.project(p)).collect();
+                    line_prims(&proj, path.cyclic, pen, arrow, bias, &mut p3);
+                }
+                Item3::Dot(at, pen) => {
+                    if let Some((q, z)) = frame.project(*at) {
+                        p3.push((z - bias, dot_prim(q, pen)));
+                    }
+                }
+                Item3::Label(s, at, align, pen) => {
+                    if let Some((q, z)) = frame.project(*at) {
+                        labels3.push((z, label_prim(s, q, *align, pen)));
+                    }
+                }
+                Item3::Surface(s, pen, mesh, lit) => {
+                    surface_prims(s, pen, mesh.as_ref(), *lit, &frame, bias, &mut p3)
+                }
+            }
+        }
+        // Far (large depth) first; stable for equal depths (drawing order).
+        p3.sort_by(|a, b| b.0.total_cmp(&a.0));
+        labels3.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut prims3: Vec<Prim> = p3.into_iter().map(|(_, p)| p).collect();
+        prims3.extend(labels3.into_iter().map(|(_, p)| p));
+        let mut prims2 = Vec::new();
+        for item in &self.items2 {
+            match item {
+                Item2::Path(path, pen, arrow) => {
+                    let pts = flatten2(path);
+                    let proj: Vec<Option<(Vec2, f64)>> = pts
+                        .iter()
+                        .map(|&p| (p.x.is_finite() && p.y.is_finite()).then_some((p, 0.0)))
+                        .collect();
+                    let mut v = Vec::new();
+                    line_prims(&proj, path.cyclic, pen, arrow, 0.0, &mut v);
+                    prims2.extend(v.into_iter().map(|(_, p)| p));
+                }
+                Item2::Dot(at, pen) => {
+                    if at.x.is_finite() && at.y.is_finite() {
+                        prims2.push(dot_prim(*at, pen));
+                    }
+                }
+                Item2::Label(s, at, align, pen) => {
+                    if at.x.is_finite() && at.y.is_finite() {
+                        prims2.push(label_prim(s, *at, *align, pen));
+                    }
+                }
+            }
+        }
+        (prims3, prims2)
+    }
+}
+
+fn rgba(pen: &Pen) -> Rgba {
+    Rgba {
+        c: pen.rgb(),
+        a: pen.alpha(),
+    }
+}
+
+fn dot_prim(at: Vec2, pen: &Pen) -> Prim {
+    Prim::Dot {
+        at,
+        radius: DOT_FACTOR * pen.line_width() / 2.0,
+        color: rgba(pen),
+    }
+}
+
+fn label_prim(s: &str, at: Vec2, align: Vec2, pen: &Pen) -> Prim {
+    Prim::Label {
+        at,
+        align,
+        layout: tex::layout(s, pen.size()),
+        color: rgba(pen),
+    }
+}
+
+fn finite3(p: Vec3) -> bool {
+    p.x.is_finite() && p.y.is_finite() && p.z.is_finite()
+}
+
+/// The diagonal of the 3-D content's bounding box (1 if there is none).
+fn scene_diagonal(items: &[Item3]) -> f64 {
+    let mut lo = Vec3::new(f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let mut hi = -lo;
+    let mut add = |p: Vec3| {
+        if finite3(p) {
+            lo = Vec3::new(lo.x.min(p.x), lo.y.min(p.y), lo.z.min(p.z));
+            hi = Vec3::new(hi.x.max(p.x), hi.y.max(p.y), hi.z.max(p.z));
+        }
+    };
+    for it in items {
+        match it {
+            Item3::Path(p, _, _) => p.nodes.iter().for_each(|&q| add(q)),
+            Item3::Dot(q, _) | Item3::Label(_, q, _, _) => add(*q),
+            Item3::Surface(s, _, _, _) => s.points.iter().for_each(|&q| add(q)),
+        }
+    }
+    let d = (hi - lo).norm();
+    if d.is_finite() && d > 0.0 {
+        d
+    } else {
+        1.0
+    }
+}
+
+/// Sample a 3-D path finely enough for depth sorting.
+fn flatten3(path: &Path3, diag: f64) -> Vec<Vec3> {
+    if path.nodes.len() == 1 {
+        return path.nodes.clone();
+    }
+    let mut out = Vec::new();
+    for c in path.to_cubics() {
+        if !c.iter().all(|&p| finite3(p)) {
+            // Keep the break: a NaN point splits the polyline.
+            out.push(Vec3::new(f64::NAN, f64::NAN, f64::NAN));
+            continue;
+        }
+        let poly = (c[1] - c[0]).norm() + (c[2] - c[1]).norm() + (c[3] - c[2]).norm();
+        let chord = (c[3] - c[0]).norm();
+        let straightish = poly - chord <= 1e-9 * poly.max(1e-300);
+        let n = if straightish {
+            (chord / (diag / 60.0)).ceil().clamp(1.0, 64.0)
+        } else {
+            (poly / (diag / 150.0)).ceil().clamp(6.0, 64.0)
+        } as usize;
+        if out.is_empty() {
+            out.push(c[0]);
+        }
+        for i in 1..=n {
+            out.push(path::bezier3(&c, i as f64 / n as f64));
+        }
+    }
+    out
+}
+
+fn flatten2(path: &Path2) -> Vec<Vec2> {
+    if path.nodes.len() == 1 {
+        return path.nodes.clone();
+    }
+    let mut out = Vec::new();
+    for c in path.to_cubics() {
+        let c3 = c.map(|v| Vec3::new(v.x, v.y, 0.0));
+        let straight = (c[1] - c[0]).cross(c[3] - c[0]).abs() < 1e-12
+            && (c[2] - c[0]).cross(c[3] - c[0]).abs() < 1e-12;
+        let n = if straight { 1 } else { 32 };
+        if out.is_empty() {
+            out.push(c[0]);
+        }
+        for i in 1..=n {
+            let p = path::bezier3(&c3, i as f64 / n as f64);
+            out.push(Vec2::new(p.x, p.y));
+        }
+    }
+    out
+}
+
+/// Direction of travel at the end of `pts` (the last non-degenerate piece).
+fn end_dir(pts: &[Vec2]) -> Option<Vec2> {
+    let tip = *pts.last()?;
+    pts.iter().rev().skip(1).find_map(|&p| (tip - p).try_unit())
+}
+
+/// Cut projected samples into chunks of a few pieces with depth, plus arrow heads and
+/// one-point dots. `pts` entries that are `None` (not projectable) split the curve.
+fn line_prims(
+    proj: &[Option<(Vec2, f64)>],
+    _cyclic: bool,
+    pen: &Pen,
+    arrow: &ArrowSpec,
+    bias: f64,
+    out: &mut Vec<(f64, Prim)>,
+) {
+    let style = StrokeStyle::from_pen(pen);
+    let color = rgba(pen);
+    if proj.len() == 1 {
+        if let Some((q, z)) = proj[0] {
+            out.push((
+                z - bias,
+                Prim::Dot {
+                    at: q,
+                    radius: pen.line_width() / 2.0,
+                    color,
+                },
+            ));
+        }
+        return;
+    }
+    // Runs of projectable points.
+    let mut runs: Vec<Vec<(Vec2, f64)>> = vec![Vec::new()];
+    for p in proj {
+        match p {
+            Some(q) if q.0.x.is_finite() && q.0.y.is_finite() => runs.last_mut().unwrap().push(*q),
+            _ => {
+                if !runs.last().unwrap().is_empty() {
+                    runs.push(Vec::new());
+                }
+            }
+        }
+    }
+    runs.retain(|r| r.len() >= 2);
+    let hs = arrow.head_size(pen);
+    let nruns = runs.len();
+    const CHUNK: usize = 3;
+    for (ri, run) in runs.iter().enumerate() {
+        let pts: Vec<Vec2> = run.iter().map(|q| q.0).collect();
+        let head_end = arrow.at_end() && ri + 1 == nruns;
+        let head_begin = arrow.at_begin() && ri == 0;
+        let trim_len = hs * 0.9;
+        if head_end {
+            if let Some(dir) = end_dir(&pts) {
+                out.push((
+                    run[run.len() - 1].1 - bias,
+                    Prim::Head {
+                        head: Head {
+                            tip: pts[pts.len() - 1],
+                            dir,
+                            size: hs,
+                        },
+                        color,
+                    },
+                ));
+            }
+        }
+        if head_begin {
+            let rev: Vec<Vec2> = pts.iter().rev().copied().collect();
+            if let Some(dir) = end_dir(&rev) {
+                out.push((
+                    run[0].1 - bias,
+                    Prim::Head {
+                        head: Head {
+                            tip: pts[0],
+                            dir,
+                            size: hs,
+                        },
+                        color,
+                    },
+                ));
+            }
+        }
+        let mut phase = 0.0;
+        let mut i = 0;
+        let last = pts.len() - 1;
+        while i < last {
+            let j = (i + CHUNK).min(last);
+            let chunk: Vec<Vec2> = pts[i..=j].to_vec();
+            let depth = run[i..=j].iter().map(|q| q.1).sum::<f64>() / (j - i + 1) as f64;
+            let len: f64 = chunk.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let trim = (
+                if head_begin && i == 0 { trim_len } else { 0.0 },
+                if head_end && j == last { trim_len } else { 0.0 },
+            );
+            out.push((
+                depth - bias,
+                Prim::Line {
+                    pts: chunk,
+                    style: style.clone(),
+                    phase,
+                    trim,
+                },
+            ));
+            phase += len;
+            i = j;
+        }
+    }
+}
+
+fn surface_prims(
+    s: &Surface,
+    pen: &Pen,
+    mesh: Option<&Pen>,
+    lit: bool,
+    frame: &scene::Frame,
+    bias: f64,
+    out: &mut Vec<(f64, Prim)>,
+) {
+    if s.points.len() < (s.nu + 1) * (s.nv + 1) {
+        return;
+    }
+    let base = pen.color.unwrap_or(Rgb::gray(0.9)).clamped();
+    let alpha = pen.alpha();
+    let light = frame.light();
+    let proj: Vec<Option<(Vec2, f64)>> = s
+        .points
+        .iter()
+        .map(|&p| if finite3(p) { frame.project(p) } else { None })
+        .collect();
+    let idx = |i: usize, j: usize| i * (s.nv + 1) + j;
+    if pen.visible() {
+        for i in 0..s.nu {
+            for j in 0..s.nv {
+                let ids = [idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)];
+                let Some(q): Option<Vec<(Vec2, f64)>> = ids.iter().map(|&k| proj[k]).collect()
+                else {
+                    continue;
+                };
+                let w: Vec<Vec3> = ids.iter().map(|&k| s.points[k]).collect();
+                let c = if lit {
+                    let n = (w[2] - w[0]).cross(w[3] - w[1]);
+                    let k = match n.try_unit() {
+                        Some(n) => n.dot(light).abs(),
+                        None => 1.0,
+                    };
+                    base.scaled(0.2 + 0.8 * k)
+                } else {
+                    base
+                };
+                let depth = q.iter().map(|p| p.1).sum::<f64>() / 4.0;
+                out.push((
+                    depth,
+                    Prim::Face {
+                        pts: q.iter().map(|p| p.0).collect(),
+                        fill: Rgba { c, a: alpha },
+                    },
+                ));
+            }
+        }
+    }
+    if let Some(m) = mesh {
+        let style = StrokeStyle::from_pen(m);
+        let mut edge = |a: usize, b: usize| {
+            if let (Some(p), Some(q)) = (proj[a], proj[b]) {
+                out.push((
+                    (p.1 + q.1) / 2.0 - bias,
+                    Prim::Line {
+                        pts: vec![p.0, q.0],
+                        style: style.clone(),
+                        phase: 0.0,
+                        trim: (0.0, 0.0),
+                    },
+                ));
+            }
+        };
+        for i in 0..=s.nu {
+            for j in 0..=s.nv {
+                if i < s.nu {
+                    edge(idx(i, j), idx(i + 1, j));
+                }
+                if j < s.nv {
+                    edge(idx(i, j), idx(i, j + 1));
+                }
+            }
+        }
+    }
+}
+
+/// Write `bytes` to `path` atomically (temporary file in the same directory, then rename).
+pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), RenderError> {
+    use std::io::Write;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    let fail = |what: &str, e: &dyn fmt::Display| {
+        RenderError::new(format!("cannot write '{}': {what}: {e}", path.display()))
+    };
+    let name = path.file_name().ok_or_else(|| {
+        RenderError::new(format!(
+            "cannot write '{}': not a file name",
+            path.display()
+        ))
+    })?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    if !dir.is_dir() {
+        return Err(RenderError::new(format!(
+            "cannot write '{}': directory '{}' does not exist",
+            path.display(),
+            dir.display()
+        )));
+    }
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}-{}",
+        name.to_string_lossy(),
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    let result = (|| {
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+            .map_err(|e| fail("cannot create temporary file", &e))?;
+        f.write_all(bytes).map_err(|e| fail("write failed", &e))?;
+        f.sync_all().map_err(|e| fail("sync failed", &e))?;
+        drop(f);
+        std::fs::rename(&tmp, path).map_err(|e| fail("rename failed", &e))
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}

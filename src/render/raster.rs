@@ -1,0 +1,395 @@
+//! Fitting and painting projected primitives with tiny-skia (and ab_glyph for text).
+
+use super::scene::{label_box, Prim, Rgba};
+use super::tex::{self, Layout};
+use super::{RenderError, MARGIN, MAX_SIDE};
+use crate::algebra::Vec2;
+use ab_glyph::{point, Font, PxScale};
+use tiny_skia::{
+    Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke,
+    StrokeDash, Transform,
+};
+
+/// Map from user coordinates (y up) to pixels (y down).
+#[derive(Clone, Copy, Debug)]
+struct Fit {
+    s: f64,
+    ox: f64,
+    oy: f64,
+}
+
+impl Fit {
+    fn px(&self, p: Vec2) -> Vec2 {
+        Vec2::new(self.ox + self.s * p.x, self.oy - self.s * p.y)
+    }
+}
+
+type Ext = (Vec2, [f64; 4]);
+
+/// Horizontal and vertical ink ranges at scale s: (xmin, xmax, ymin, ymax) in px (y up).
+fn ranges(ext: &[Ext], s: f64) -> (f64, f64, f64, f64) {
+    let mut r = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for (p, [l, rt, d, u]) in ext {
+        r.0 = r.0.min(s * p.x - l);
+        r.1 = r.1.max(s * p.x + rt);
+        r.2 = r.2.min(s * p.y - d);
+        r.3 = r.3.max(s * p.y + u);
+    }
+    r
+}
+
+fn fit(
+    ext: &[Ext],
+    size: (f64, f64),
+    unitsize: Option<f64>,
+) -> Result<(u32, u32, Fit), RenderError> {
+    let sane = |v: f64| {
+        if v.is_finite() && v >= 1.0 {
+            v.min(MAX_SIDE as f64)
+        } else {
+            400.0
+        }
+    };
+    let (w, h) = (sane(size.0).round(), sane(size.1).round());
+    let (aw, ah) = (w - 2.0 * MARGIN, h - 2.0 * MARGIN);
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for (p, _) in ext {
+        xmin = xmin.min(p.x);
+        xmax = xmax.max(p.x);
+        ymin = ymin.min(p.y);
+        ymax = ymax.max(p.y);
+    }
+    let (xspan, yspan) = (xmax - xmin, ymax - ymin);
+    let s = match unitsize {
+        Some(u) if u.is_finite() && u > 0.0 => u,
+        _ => {
+            let mut hi = f64::INFINITY;
+            if xspan > 0.0 {
+                hi = hi.min(aw / xspan);
+            }
+            if yspan > 0.0 {
+                hi = hi.min(ah / yspan);
+            }
+            if !hi.is_finite() {
+                1.0
+            } else {
+                let ok = |s: f64| {
+                    let r = ranges(ext, s);
+                    r.1 - r.0 <= aw && r.3 - r.2 <= ah
+                };
+                if ok(hi) {
+                    hi
+                } else {
+                    let mut lo = 0.0;
+                    let mut hi = hi;
+                    for _ in 0..60 {
+                        let mid = 0.5 * (lo + hi);
+                        if ok(mid) {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    if lo > 0.0 {
+                        lo
+                    } else {
+                        hi * 1e-3
+                    }
+                }
+            }
+        }
+    };
+    let r = ranges(ext, s);
+    let (cw, ch) = (r.1 - r.0 + 2.0 * MARGIN, r.3 - r.2 + 2.0 * MARGIN);
+    let (iw, ih) = if unitsize.is_some() {
+        let (iw, ih) = (cw.ceil(), ch.ceil());
+        if !(iw <= MAX_SIDE as f64 && ih <= MAX_SIDE as f64) {
+            return Err(RenderError::new(format!(
+                "picture too large: {iw} × {ih} pixels (at most {MAX_SIDE} a side); use a smaller unitsize"
+            )));
+        }
+        (iw, ih)
+    } else {
+        let snap = |c: f64, lim: f64| {
+            if lim - c < 1.0 {
+                lim
+            } else {
+                c.ceil().min(lim)
+            }
+        };
+        (snap(cw, w), snap(ch, h))
+    };
+    let (iw, ih) = (iw.max(1.0), ih.max(1.0));
+    // Centre the content in the image.
+    let ox = (iw - (r.1 - r.0)) / 2.0 - r.0;
+    let oy = (ih - (r.3 - r.2)) / 2.0 + r.3;
+    Ok((iw as u32, ih as u32, Fit { s, ox, oy }))
+}
+
+fn paint(c: Rgba) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color(
+        Color::from_rgba(
+            c.c.r as f32,
+            c.c.g as f32,
+            c.c.b as f32,
+            c.a.clamp(0.0, 1.0) as f32,
+        )
+        .unwrap_or(Color::BLACK),
+    );
+    p.anti_alias = true;
+    p
+}
+
+fn ok(v: Vec2) -> bool {
+    v.x.is_finite() && v.y.is_finite() && v.x.abs() < 1e7 && v.y.abs() < 1e7
+}
+
+/// Cut `len` px off the start (or end) of a polyline.
+fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
+    while len > 0.0 && pts.len() >= 2 {
+        let d = (pts[1] - pts[0]).norm();
+        if d > len {
+            let t = len / d;
+            pts[0] = pts[0] + (pts[1] - pts[0]) * t;
+            return;
+        }
+        len -= d;
+        pts.remove(0);
+    }
+}
+
+pub(crate) fn render(
+    prims3: &[Prim],
+    prims2: &[Prim],
+    size: (f64, f64),
+    unitsize: Option<f64>,
+) -> Result<Pixmap, RenderError> {
+    let mut ext = Vec::new();
+    for p in prims3.iter().chain(prims2) {
+        p.extents(&mut ext);
+    }
+    ext.retain(|(p, pad)| ok(*p) && pad.iter().all(|v| v.is_finite()));
+    let (w, h, f) = if ext.is_empty() {
+        (
+            1,
+            1,
+            Fit {
+                s: 1.0,
+                ox: 0.0,
+                oy: 0.0,
+            },
+        )
+    } else {
+        fit(&ext, size, unitsize)?
+    };
+    let mut pm = Pixmap::new(w, h)
+        .ok_or_else(|| RenderError::new(format!("cannot allocate a {w} × {h} image")))?;
+    pm.fill(Color::WHITE);
+    for p in prims3.iter().chain(prims2) {
+        draw(&mut pm, p, &f);
+    }
+    Ok(pm)
+}
+
+fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
+    match prim {
+        Prim::Face { pts, fill } => {
+            let q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
+            if !q.iter().all(|&p| ok(p)) {
+                return;
+            }
+            let mut pb = PathBuilder::new();
+            pb.move_to(q[0].x as f32, q[0].y as f32);
+            for p in &q[1..] {
+                pb.line_to(p.x as f32, p.y as f32);
+            }
+            pb.close();
+            if let Some(path) = pb.finish() {
+                let paint = paint(*fill);
+                pm.fill_path(
+                    &path,
+                    &paint,
+                    FillRule::Winding,
+                    Transform::identity(),
+                    None,
+                );
+                if fill.a >= 1.0 {
+                    // Cover the anti-aliasing seams between neighbouring opaque faces.
+                    let st = Stroke {
+                        width: 0.6,
+                        line_join: LineJoin::Round,
+                        ..Stroke::default()
+                    };
+                    pm.stroke_path(&path, &paint, &st, Transform::identity(), None);
+                }
+            }
+        }
+        Prim::Line {
+            pts,
+            style,
+            phase,
+            trim,
+        } => {
+            let mut q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
+            if !q.iter().all(|&p| ok(p)) {
+                return;
+            }
+            if trim.0 > 0.0 {
+                trim_start(&mut q, trim.0);
+            }
+            if trim.1 > 0.0 {
+                q.reverse();
+                trim_start(&mut q, trim.1);
+                q.reverse();
+            }
+            if q.len() < 2 {
+                return;
+            }
+            let mut pb = PathBuilder::new();
+            pb.move_to(q[0].x as f32, q[0].y as f32);
+            for p in &q[1..] {
+                pb.line_to(p.x as f32, p.y as f32);
+            }
+            let Some(path) = pb.finish() else { return };
+            let dash = style.dash.as_ref().and_then(|d| {
+                let arr: Vec<f32> = d.iter().map(|&v| v as f32).collect();
+                let total: f64 = d.iter().sum();
+                let off = (phase * f.s).rem_euclid(total.max(1e-9));
+                StrokeDash::new(arr, off as f32)
+            });
+            let st = Stroke {
+                width: style.width as f32,
+                line_cap: LineCap::Round,
+                line_join: LineJoin::Round,
+                dash,
+                ..Stroke::default()
+            };
+            pm.stroke_path(&path, &paint(style.color), &st, Transform::identity(), None);
+        }
+        Prim::Head { head, color } => {
+            let tip = f.px(head.tip);
+            let d = Vec2::new(head.dir.x, -head.dir.y);
+            let n = Vec2::new(-d.y, d.x);
+            let a = 15f64.to_radians();
+            let back = tip - d * (head.size * a.cos());
+            let half = head.size * a.sin();
+            let (l, r) = (back + n * half, back - n * half);
+            if ![tip, l, r].iter().all(|&p| ok(p)) {
+                return;
+            }
+            let mut pb = PathBuilder::new();
+            pb.move_to(tip.x as f32, tip.y as f32);
+            pb.line_to(l.x as f32, l.y as f32);
+            pb.line_to(r.x as f32, r.y as f32);
+            pb.close();
+            if let Some(path) = pb.finish() {
+                pm.fill_path(
+                    &path,
+                    &paint(*color),
+                    FillRule::Winding,
+                    Transform::identity(),
+                    None,
+                );
+            }
+        }
+        Prim::Dot { at, radius, color } => {
+            let c = f.px(*at);
+            if !ok(c) {
+                return;
+            }
+            if let Some(path) =
+                PathBuilder::from_circle(c.x as f32, c.y as f32, radius.max(0.3) as f32)
+            {
+                pm.fill_path(
+                    &path,
+                    &paint(*color),
+                    FillRule::Winding,
+                    Transform::identity(),
+                    None,
+                );
+            }
+        }
+        Prim::Label {
+            at,
+            align,
+            layout,
+            color,
+        } => {
+            let c = f.px(*at);
+            if ok(c) {
+                draw_label(pm, layout, c, *align, *color);
+            }
+        }
+    }
+}
+
+/// Blend one coverage sample into the pixmap (source-over).
+fn blend(pm: &mut Pixmap, x: i64, y: i64, color: Rgba, cov: f64) {
+    let (w, h) = (pm.width() as i64, pm.height() as i64);
+    if x < 0 || y < 0 || x >= w || y >= h {
+        return;
+    }
+    let a = (cov * color.a).clamp(0.0, 1.0);
+    if a <= 0.0 {
+        return;
+    }
+    let px = &mut pm.pixels_mut()[(y * w + x) as usize];
+    let inv = 1.0 - a;
+    let ch = |src: f64, dst: u8| {
+        (src * a * 255.0 + dst as f64 * inv)
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
+    let na = ch(1.0, px.alpha());
+    let r = ch(color.c.r, px.red()).min(na);
+    let g = ch(color.c.g, px.green()).min(na);
+    let b = ch(color.c.b, px.blue()).min(na);
+    if let Some(p) = PremultipliedColorU8::from_rgba(r, g, b, na) {
+        *px = p;
+    }
+}
+
+/// Draw a laid-out label whose anchor is at pixel `c`.
+pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
+    let Some(fonts) = tex::fonts() else { return };
+    let (x0, y0, _, _) = label_box(layout, align, 0.0);
+    // Baseline origin in px (y down).
+    let ox = c.x + x0;
+    let oy = c.y - (y0 + layout.descent);
+    for g in &layout.glyphs {
+        let font = fonts.get(g.face);
+        let upem = font.units_per_em().unwrap_or(2048.0);
+        let scale = PxScale::from((g.size as f32) * font.height_unscaled() / upem);
+        let gx = (ox + g.x) as f32;
+        let gy = (oy - g.y) as f32;
+        if !(gx.is_finite() && gy.is_finite()) {
+            continue;
+        }
+        let glyph = font
+            .glyph_id(g.ch)
+            .with_scale_and_position(scale, point(gx, gy));
+        if let Some(og) = font.outline_glyph(glyph) {
+            let b = og.px_bounds();
+            og.draw(|x, y, cov| {
+                blend(
+                    pm,
+                    b.min.x as i64 + x as i64,
+                    b.min.y as i64 + y as i64,
+                    color,
+                    cov as f64,
+                );
+            });
+        }
+    }
+}

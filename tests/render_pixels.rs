@@ -1,0 +1,330 @@
+//! Pixel-level properties of rendered pictures that hold whatever the drawing style.
+
+use dq::algebra::{Vec2, Vec3};
+use dq::render::*;
+use std::collections::HashSet;
+use tiny_skia::Pixmap;
+
+fn rgb_at(pm: &Pixmap, x: u32, y: u32) -> (u8, u8, u8) {
+    let p = pm.pixel(x, y).unwrap().demultiply();
+    (p.red(), p.green(), p.blue())
+}
+
+fn centre(pm: &Pixmap) -> (u8, u8, u8) {
+    rgb_at(pm, pm.width() / 2, pm.height() / 2)
+}
+
+/// A flat square patch at height z, side 2, centred on the z axis.
+fn patch(z: f64) -> Surface {
+    Surface::from_fn::<()>(|uv| Ok(Vec3::new(uv.x, uv.y, z)), Vec2::new(-1.0, -1.0), Vec2::new(1.0, 1.0), 4, 4)
+        .unwrap()
+}
+
+fn red() -> Pen {
+    Pen::color(named_color("red").unwrap())
+}
+fn blue() -> Pen {
+    Pen::color(named_color("blue").unwrap())
+}
+
+fn is_reddish(c: (u8, u8, u8)) -> bool {
+    c.0 > 150 && c.2 < 100
+}
+fn is_bluish(c: (u8, u8, u8)) -> bool {
+    c.2 > 150 && c.0 < 100
+}
+
+#[test]
+fn nearer_surface_hides_farther_in_both_orders_and_views() {
+    for kind in [ProjectionKind::Orthographic, ProjectionKind::Perspective] {
+        for camera_z in [10.0, -10.0] {
+            for red_first in [true, false] {
+                let mut pic = Picture::new();
+                pic.set_size(200.0, 200.0);
+                pic.projection = Projection {
+                    kind,
+                    camera: Vec3::new(0.0, 0.0, camera_z),
+                    up: Vec3::Y,
+                    target: Vec3::ZERO,
+                };
+                // Red at z = +0.5, blue at z = -0.5; unlit so colours are exact.
+                let draws = [(patch(0.5), red()), (patch(-0.5), blue())];
+                let order: Vec<usize> = if red_first { vec![0, 1] } else { vec![1, 0] };
+                for i in order {
+                    pic.draw_surface(&draws[i].0, &draws[i].1, None, false);
+                }
+                let pm = pic.render().unwrap();
+                let c = centre(&pm);
+                if camera_z > 0.0 {
+                    assert!(is_reddish(c), "{kind:?} from +z, red_first={red_first}: {c:?}");
+                } else {
+                    assert!(is_bluish(c), "{kind:?} from -z, red_first={red_first}: {c:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn nearer_surface_hides_a_curve_behind_it_and_not_one_in_front() {
+    for camera_z in [10.0, -10.0] {
+        for curve_first in [true, false] {
+            let mut pic = Picture::new();
+            pic.set_size(200.0, 200.0);
+            pic.projection = Projection::orthographic(Vec3::new(0.0, 0.0, camera_z)).with_up(Vec3::Y);
+            let thick_green = Pen::color(named_color("green").unwrap()) + Pen::width(6.0);
+            let curve = Path3::from_nodes(vec![Vec3::new(-0.8, 0.0, 1.0), Vec3::new(0.8, 0.0, 1.0)], Join::Straight);
+            if curve_first {
+                pic.draw_path3(&curve, &thick_green, ArrowSpec::NONE);
+            }
+            pic.draw_surface(&patch(0.0), &blue(), None, false);
+            if !curve_first {
+                pic.draw_path3(&curve, &thick_green, ArrowSpec::NONE);
+            }
+            let c = centre(&pic.render().unwrap());
+            if camera_z > 0.0 {
+                assert!(c.1 > 150 && c.2 < 100, "curve in front must show: {c:?}");
+            } else {
+                assert!(is_bluish(c), "curve behind must be hidden: {c:?}");
+            }
+        }
+    }
+}
+
+fn mirror_difference(pm: &Pixmap) -> f64 {
+    let (w, h) = (pm.width(), pm.height());
+    let mut total = 0.0;
+    for y in 0..h {
+        for x in 0..w {
+            let a = rgb_at(pm, x, y);
+            let b = rgb_at(pm, w - 1 - x, y);
+            total += (a.0 as f64 - b.0 as f64).abs() + (a.1 as f64 - b.1 as f64).abs() + (a.2 as f64 - b.2 as f64).abs();
+        }
+    }
+    total / (w * h) as f64
+}
+
+#[test]
+fn symmetric_scene_renders_symmetric() {
+    let mut pic = Picture::new();
+    pic.set_size(240.0, 240.0);
+    // Camera on the y-z plane looking at the origin: the scene is symmetric under x -> -x.
+    pic.projection = Projection::perspective(Vec3::new(0.0, -6.0, 3.0));
+    let s = Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.x, uv.y, 0.5 * (uv.x * uv.x - uv.y * uv.y))),
+        Vec2::new(-1.0, -1.0),
+        Vec2::new(1.0, 1.0),
+        16,
+        16,
+    )
+    .unwrap();
+    pic.draw_surface(&s, &Pen::color(named_color("lightgray").unwrap()), Some(&Pen::default()), false);
+    let circle = Path3::from_nodes(
+        vec![Vec3::new(1.2, 0.0, 0.0), Vec3::new(0.0, 1.2, 0.0), Vec3::new(-1.2, 0.0, 0.0), Vec3::new(0.0, -1.2, 0.0)],
+        Join::Smooth,
+    )
+    .close(Join::Smooth);
+    pic.draw_path3(&circle, &(red() + Pen::width(1.5)), ArrowSpec::NONE);
+    pic.dot3(Vec3::new(0.0, 0.0, 1.0), &blue());
+    let pm = pic.render().unwrap();
+    let d = mirror_difference(&pm);
+    assert!(d < 4.0, "mean mirror difference {d}");
+    // And an asymmetric scene is detected as such (the test has teeth).
+    let mut asym = pic.clone();
+    asym.dot3(Vec3::new(1.0, 0.0, 0.0), &(blue() + Pen::width(8.0)));
+    assert!(mirror_difference(&asym.render().unwrap()) > d + 0.5);
+}
+
+#[test]
+fn size_fits_keeping_aspect() {
+    for (w, h) in [(400.0, 400.0), (300.0, 120.0), (120.0, 300.0)] {
+        let mut pic = Picture::new();
+        pic.set_size(w, h);
+        // A wide 2-D picture: 4 × 1 units.
+        let rect = Path2::from_nodes(
+            vec![Vec2::new(0.0, 0.0), Vec2::new(4.0, 0.0), Vec2::new(4.0, 1.0), Vec2::new(0.0, 1.0)],
+            Join::Straight,
+        )
+        .close(Join::Straight);
+        pic.draw_path2(&rect, &Pen::default(), ArrowSpec::NONE);
+        let pm = pic.render().unwrap();
+        let (pw, ph) = (pm.width() as f64, pm.height() as f64);
+        assert!(pw <= w && ph <= h, "{pw}x{ph} within {w}x{h}");
+        assert!(pw == w || ph == h, "{pw}x{ph} touches {w}x{h}");
+        // Aspect roughly 4:1 (margins and line width aside).
+        assert!((pw / ph - 4.0).abs() < 0.6 || ph == h, "{pw}x{ph}");
+        let png = pic.to_png().unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+    }
+    // 3-D too.
+    let mut pic = Picture::new();
+    pic.set_size(300.0, 200.0);
+    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 1.0)], Join::Smooth), &Pen::default(), ArrowSpec::end());
+    let pm = pic.render().unwrap();
+    assert!(pm.width() <= 300 && pm.height() <= 200);
+    assert!(pm.width() == 300 || pm.height() == 200);
+}
+
+/// Ink pixels (darker than mid-grey): (count, mean y, min x, max x).
+fn ink(pm: &Pixmap) -> Vec<(u32, u32)> {
+    let mut v = Vec::new();
+    for y in 0..pm.height() {
+        for x in 0..pm.width() {
+            let c = rgb_at(pm, x, y);
+            if (c.0 as u32 + c.1 as u32 + c.2 as u32) < 3 * 128 {
+                v.push((x, y));
+            }
+        }
+    }
+    v
+}
+
+fn label_picture(s: &str) -> Pixmap {
+    let mut pic = Picture::new();
+    pic.set_unitsize(1.0);
+    pic.label2(s, Vec2::ZERO, Vec2::ZERO, &Pen::font_size(40.0));
+    pic.render().unwrap()
+}
+
+#[test]
+fn tex_subscript_sits_lower_than_plain_text() {
+    let tex = label_picture("$P_0$");
+    let plain = label_picture("P0");
+    // Find the ink of the right half (the "0") relative to the top of the "P".
+    let lowest = |pm: &Pixmap| ink(pm).iter().map(|p| p.1).max().unwrap() as i64;
+    let highest = |pm: &Pixmap| ink(pm).iter().map(|p| p.1).min().unwrap() as i64;
+    // In "P0" the 0 and P share the baseline; in "$P_0$" the 0 hangs below it.
+    let (t_top, t_bot) = (highest(&tex), lowest(&tex));
+    let (p_top, p_bot) = (highest(&plain), lowest(&plain));
+    let tex_extent = t_bot - t_top;
+    let plain_extent = p_bot - p_top;
+    assert!(tex_extent > plain_extent + 3, "subscript extends below: {tex_extent} vs {plain_extent}");
+    // The right-most ink column's average height is lower (larger y) than the left-most's.
+    let col_mean = |pm: &Pixmap, right: bool| {
+        let v = ink(pm);
+        let xs: Vec<u32> = v.iter().map(|p| p.0).collect();
+        let (lo, hi) = (*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
+        let cut = lo + (hi - lo) * 3 / 4;
+        let sel: Vec<f64> = v.iter().filter(|p| if right { p.0 >= cut } else { p.0 < lo + (hi - lo) / 4 }).map(|p| p.1 as f64).collect();
+        sel.iter().sum::<f64>() / sel.len() as f64
+    };
+    assert!(col_mean(&tex, true) > col_mean(&tex, false) + 5.0);
+    assert!((col_mean(&plain, true) - col_mean(&plain, false)).abs() < 5.0);
+}
+
+#[test]
+fn tex_greek_differs_from_literal_text() {
+    let a = label_picture(r"$\theta$");
+    let b = label_picture(r"\theta");
+    assert!(b.width() > 2 * a.width(), "one glyph vs six: {} vs {}", a.width(), b.width());
+    assert!(!ink(&a).is_empty());
+    let c = label_picture(r"$\omega$");
+    assert_ne!(ink(&a), ink(&c));
+}
+
+fn distinct_interior_colours(pm: &Pixmap) -> usize {
+    let mut counts = std::collections::HashMap::new();
+    for y in 0..pm.height() {
+        for x in 0..pm.width() {
+            let c = rgb_at(pm, x, y);
+            if c != (255, 255, 255) {
+                *counts.entry(c).or_insert(0usize) += 1;
+            }
+        }
+    }
+    // Colours covering a meaningful area (anti-aliased edges excluded).
+    counts.values().filter(|&&n| n >= 20).count()
+}
+
+fn helicoid(nu: usize, nv: usize) -> Surface {
+    Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.x * uv.y.cos(), uv.x * uv.y.sin(), 0.3 * uv.y)),
+        Vec2::new(-1.0, 0.0),
+        Vec2::new(1.0, 2.0 * std::f64::consts::PI),
+        nu,
+        nv,
+    )
+    .unwrap()
+}
+
+#[test]
+fn lit_surfaces_are_shaded_unlit_are_flat() {
+    let mut lit = Picture::new();
+    lit.set_size(200.0, 200.0);
+    lit.draw_surface(&helicoid(10, 40), &Pen::color(named_color("lightgray").unwrap()), None, true);
+    let n_lit = distinct_interior_colours(&lit.render().unwrap());
+    assert!(n_lit >= 15, "lit helicoid shows {n_lit} shades");
+    let mut flat = Picture::new();
+    flat.set_size(200.0, 200.0);
+    flat.draw_surface(&helicoid(10, 40), &Pen::color(named_color("lightgray").unwrap()), None, false);
+    let n_flat = distinct_interior_colours(&flat.render().unwrap());
+    assert_eq!(n_flat, 1, "unlit shows one shade");
+    // A sphere too.
+    let sphere = Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.y.cos() * uv.x.cos(), uv.y.cos() * uv.x.sin(), uv.y.sin())),
+        Vec2::new(0.0, -1.5),
+        Vec2::new(6.3, 1.5),
+        24,
+        12,
+    )
+    .unwrap();
+    let mut sp = Picture::new();
+    sp.set_size(150.0, 150.0);
+    sp.draw_surface(&sphere, &Pen::color(named_color("white").unwrap()), None, true);
+    let shades: HashSet<(u8, u8, u8)> = (0..150).map(|x| rgb_at(&sp.render().unwrap(), x.min(sp.render().unwrap().width() - 1), 75)).collect();
+    assert!(shades.len() > 5);
+}
+
+#[test]
+fn transparent_surface_lets_the_back_show_through() {
+    let mut pic = Picture::new();
+    pic.set_size(200.0, 200.0);
+    pic.projection = Projection::orthographic(Vec3::new(0.0, 0.0, 10.0)).with_up(Vec3::Y);
+    pic.draw_surface(&patch(0.5), &(red() + Pen::opacity(0.5)), None, false);
+    pic.draw_surface(&patch(-0.5), &blue(), None, false);
+    let c = centre(&pic.render().unwrap());
+    assert!(c.0 > 80 && c.2 > 80 && c.1 < 60, "{c:?}");
+}
+
+#[test]
+fn degenerate_input_does_not_panic() {
+    let mut pic = Picture::new();
+    assert!(pic.is_empty());
+    let pm = pic.render().unwrap();
+    assert!(pm.width() >= 1);
+    let nan = f64::NAN;
+    pic.draw_path3(&Path3::from_nodes(vec![Vec3::new(nan, 0.0, 0.0), Vec3::X, Vec3::new(f64::INFINITY, 1.0, 0.0), Vec3::Y], Join::Smooth), &Pen::default(), ArrowSpec::both());
+    pic.draw_path2(&Path2::from_nodes(vec![Vec2::new(nan, nan)], Join::Straight), &Pen::default(), ArrowSpec::end());
+    pic.dot3(Vec3::new(nan, 1.0, 1.0), &Pen::default());
+    pic.label3("x", Vec3::new(1.0, nan, 0.0), Vec2::new(nan, 0.0), &Pen::default());
+    pic.draw_surface(&Surface { nu: 3, nv: 3, points: vec![Vec3::ZERO; 5] }, &Pen::default(), None, true);
+    pic.draw_path3(&Path3::point(Vec3::ZERO), &Pen::width(0.0), ArrowSpec::end());
+    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::ZERO], Join::Smooth), &Pen::default(), ArrowSpec::end());
+    let _ = pic.render().unwrap();
+    // Points behind a perspective camera are skipped.
+    pic.draw_path3(&Path3::from_nodes(vec![Vec3::new(10.0, 8.0, 4.0), Vec3::new(20.0, 16.0, 8.0)], Join::Straight), &Pen::default(), ArrowSpec::NONE);
+    let _ = pic.render().unwrap();
+    pic.set_size(0.0, -5.0);
+    let _ = pic.render().unwrap();
+    pic.set_size(f64::NAN, 1e12);
+    let _ = pic.render().unwrap();
+    pic.set_unitsize(1e9);
+    assert!(pic.render().is_err());
+    pic.clear();
+    assert!(pic.is_empty());
+    // Nullpen draws nothing.
+    pic.draw_path2(&Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight), &Pen::null(), ArrowSpec::NONE);
+    assert!(pic.is_empty());
+}
+
+#[test]
+fn arrows_labels_dots_and_dashes_leave_ink() {
+    let mut pic = Picture::new();
+    pic.set_size(300.0, 300.0);
+    pic.axes3(["$x$", "$y$", "$z$"], Vec3::ZERO, Vec3::new(1.0, 1.0, 1.0), &Pen::default(), ArrowSpec::end());
+    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)], Join::Straight), &Pen::line(LineType::Dashed), ArrowSpec::NONE);
+    pic.dot3(Vec3::new(1.0, 1.0, 1.0), &red());
+    pic.label2("$\\alpha$", Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), &Pen::default());
+    let pm = pic.render().unwrap();
+    assert!(ink(&pm).len() > 100);
+}
