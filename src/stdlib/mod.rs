@@ -5,6 +5,7 @@
 mod algebra;
 mod convert;
 mod core;
+mod draw;
 
 use crate::eval::{Machine, RtError};
 use crate::types::Type;
@@ -126,6 +127,7 @@ pub fn builtins() -> &'static [Entry] {
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
     out.extend(algebra::sections());
+    out.extend(draw::sections());
     // LIBRARY-SECTIONS
     out.retain(|(_, t)| !t.is_empty());
     out
@@ -197,7 +199,8 @@ pub fn constants() -> &'static [(Constant, Type)] {
 
 fn build_constants() -> Vec<(Constant, Type)> {
     {
-        let all = core::constants();
+        let mut all = core::constants();
+        all.extend(draw::constants());
         // LIBRARY-CONSTANTS
         all.into_iter()
             .map(|c| {
