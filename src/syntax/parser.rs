@@ -1,0 +1,1085 @@
+//! The parser: tokens to [`ast`](super::ast) with chumsky, operators by its pratt module.
+//!
+//! The grammar is written out in `grammar/dq.ebnf`. Before chumsky runs, [`prescan`] checks the
+//! bracket structure and the nesting depth in one cheap pass, so that unbalanced brackets get
+//! precise messages and no input can make the parser recurse deeply.
+
+use super::ast::*;
+use super::lexer::{Num, Token};
+use crate::diagnostic::{Diagnostic, Phase};
+use chumsky::error::{RichPattern, RichReason};
+use chumsky::input::{Input as _, MappedInput};
+use chumsky::pratt::{infix, left, postfix, prefix, right};
+use chumsky::prelude::*;
+use std::rc::Rc;
+
+/// Deepest nesting of brackets, blocks, prefix operators and nested statements accepted.
+pub const MAX_NESTING: usize = 200;
+
+pub(crate) type In<'t> = MappedInput<'t, Token, SimpleSpan, &'t [(Token, SimpleSpan)]>;
+type Ex<'t> = extra::Err<Rich<'t, Token, SimpleSpan>>;
+
+// ---------------------------------------------------------------------------------------------
+// Pre-scan: bracket balance and nesting depth.
+
+/// The result of [`prescan`].
+pub(crate) struct Prescan {
+    pub diags: Vec<Diagnostic>,
+    /// Nesting beyond [`MAX_NESTING`]: the parser must not run.
+    pub too_deep: bool,
+    /// Some bracket is still open at the end of the input (and nothing else went wrong).
+    pub open_at_end: bool,
+    /// Byte offsets at which a delimiter error was reported (to drop duplicates from chumsky).
+    pub error_starts: Vec<u32>,
+}
+
+struct Frame {
+    open: Token,
+    span: Span,
+    saved_prefix: usize,
+    saved_stmt: usize,
+}
+
+fn closer_of(t: &Token) -> Option<Token> {
+    match t {
+        Token::LParen => Some(Token::RParen),
+        Token::LBracket => Some(Token::RBracket),
+        Token::LBrace => Some(Token::RBrace),
+        _ => None,
+    }
+}
+
+pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
+    let mut out = Prescan {
+        diags: Vec::new(),
+        too_deep: false,
+        open_at_end: false,
+        error_starts: Vec::new(),
+    };
+    let mut stack: Vec<Frame> = Vec::new();
+    // Prefix operators (`-`, `!`, `++` …) in a row, and statement keywords (`if`, `while` …)
+    // whose body is the statement that follows, not yet closed.
+    let mut prefix_run = 0usize;
+    let mut stmt_run = 0usize;
+    let mut saved = 0usize;
+    let mut prev: Option<&Token> = None;
+    for (tok, span) in tokens {
+        let after_operand = matches!(
+            prev,
+            Some(
+                Token::Ident(_)
+                    | Token::Number(_)
+                    | Token::Str(_)
+                    | Token::True
+                    | Token::False
+                    | Token::Cycle
+                    | Token::RParen
+                    | Token::RBracket
+            )
+        );
+        let is_prefix = !after_operand
+            && matches!(
+                tok,
+                Token::Minus | Token::Plus | Token::Bang | Token::PlusPlus | Token::MinusMinus
+            );
+        if is_prefix {
+            prefix_run += 1;
+        } else {
+            prefix_run = 0;
+        }
+        match tok {
+            Token::If | Token::Else | Token::While | Token::For | Token::Do => stmt_run += 1,
+            Token::Semi => stmt_run = 0,
+            _ => {}
+        }
+        if closer_of(tok).is_some() {
+            stack.push(Frame {
+                open: tok.clone(),
+                span: *span,
+                saved_prefix: prefix_run,
+                saved_stmt: stmt_run,
+            });
+            saved += prefix_run + stmt_run;
+            prefix_run = 0;
+            stmt_run = 0;
+        } else if matches!(tok, Token::RParen | Token::RBracket | Token::RBrace) {
+            match stack.pop() {
+                Some(frame) => {
+                    saved -= frame.saved_prefix + frame.saved_stmt;
+                    prefix_run = 0;
+                    stmt_run = if *tok == Token::RBrace {
+                        0
+                    } else {
+                        frame.saved_stmt
+                    };
+                    if closer_of(&frame.open).as_ref() != Some(tok) {
+                        let want = closer_of(&frame.open).map_or(String::new(), |t| t.to_string());
+                        out.error_starts.push(span.start);
+                        out.diags.push(
+                            Diagnostic::new(
+                                Phase::Syntax,
+                                *span,
+                                format!("mismatched `{tok}`: expected `{want}`"),
+                            )
+                            .with_label(format!("expected `{want}` here"))
+                            .with_secondary(frame.span, format!("to close this `{}`", frame.open)),
+                        );
+                    }
+                }
+                None => {
+                    out.error_starts.push(span.start);
+                    out.diags.push(
+                        Diagnostic::new(Phase::Syntax, *span, format!("unmatched `{tok}`"))
+                            .with_label("nothing to close here"),
+                    );
+                }
+            }
+        }
+        let depth = stack.len() + saved + prefix_run + stmt_run;
+        if depth > MAX_NESTING {
+            out.diags.push(
+                Diagnostic::new(
+                    Phase::Syntax,
+                    *span,
+                    format!("nesting deeper than {MAX_NESTING} levels"),
+                )
+                .with_label("too deeply nested")
+                .with_note("brackets, blocks, prefix operators and nested statements count"),
+            );
+            out.too_deep = true;
+            return out;
+        }
+        prev = Some(tok);
+    }
+    let clean = out.diags.is_empty();
+    for frame in stack.iter().rev() {
+        let want = closer_of(&frame.open).map_or(String::new(), |t| t.to_string());
+        out.diags.push(
+            Diagnostic::new(Phase::Syntax, frame.span, format!("unclosed `{}`", frame.open))
+                .with_label(format!("this `{}` is never closed", frame.open))
+                .with_note(format!("expected `{want}` before the end of the input")),
+        );
+    }
+    out.open_at_end = clean && !stack.is_empty();
+    out
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chumsky errors to diagnostics.
+
+fn is_operator(t: &Token) -> bool {
+    use Token::*;
+    matches!(
+        t,
+        Plus | Minus
+            | Star
+            | Slash
+            | Hash
+            | Percent
+            | Caret
+            | StarStar
+            | Lt
+            | Le
+            | Gt
+            | Ge
+            | EqEq
+            | Ne
+            | AndAnd
+            | OrOr
+            | Question
+            | Assign
+            | PlusAssign
+            | MinusAssign
+            | StarAssign
+            | SlashAssign
+            | CaretAssign
+            | PlusPlus
+            | MinusMinus
+            | DotDot
+            | Dot
+            | LParen
+            | LBracket
+            | Juxt
+    )
+}
+
+fn join_alternatives(items: &[String]) -> String {
+    match items {
+        [] => "something else".to_string(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+pub(crate) fn rich_to_diagnostic(err: &Rich<'_, Token, SimpleSpan>, file: FileId) -> Diagnostic {
+    let s = err.span();
+    let span = Span::new(file, s.start, s.end);
+    match err.reason() {
+        RichReason::Custom(msg) => Diagnostic::new(Phase::Syntax, span, msg.clone()),
+        RichReason::ExpectedFound { expected, found } => {
+            let mut after_expr = false;
+            let mut items: Vec<String> = Vec::new();
+            for pat in expected {
+                let text = match pat {
+                    RichPattern::Token(t) if is_operator(t) => {
+                        after_expr = true;
+                        continue;
+                    }
+                    RichPattern::Token(t) => format!("`{}`", &**t),
+                    RichPattern::Label(l) => l.to_string(),
+                    RichPattern::Identifier(i) => format!("`{i}`"),
+                    RichPattern::Any => "more input".to_string(),
+                    RichPattern::EndOfInput => "end of input".to_string(),
+                    _ => continue,
+                };
+                if !items.contains(&text) {
+                    items.push(text);
+                }
+            }
+            if items.is_empty() && after_expr {
+                items.push("an operator".to_string());
+                after_expr = false;
+            }
+            let found_text = match found {
+                Some(t) => t.describe(),
+                None => "end of input".to_string(),
+            };
+            let mut expected_text = join_alternatives(&items);
+            if after_expr && items.len() == 1 && items[..] == ["`;`".to_string()] {
+                expected_text.push_str(" after the expression");
+            }
+            Diagnostic::new(
+                Phase::Syntax,
+                span,
+                format!("expected {expected_text}, found {found_text}"),
+            )
+            .with_label(format!("expected {expected_text}"))
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The grammar.
+
+fn mk(kind: ExprKind, span: Span) -> Expr {
+    Expr { kind, span }
+}
+
+fn bx(e: Expr) -> Box<Expr> {
+    Box::new(e)
+}
+
+/// `T` followed by `[]`s, the spans of the `]`s given.
+fn wrap_arrays(base: TypeExpr, brackets: &[Span]) -> TypeExpr {
+    brackets.iter().fold(base, |t, b| TypeExpr {
+        span: t.span.to(*b),
+        kind: TypeExprKind::Array(Box::new(t)),
+    })
+}
+
+/// One `[]` or `[n]` after `new T`.
+#[derive(Clone)]
+struct Dim {
+    size: Option<Expr>,
+    span: Span,
+}
+
+/// What may follow `new T[…]`.
+#[derive(Clone)]
+enum NewTail {
+    Lambda(Vec<Param>, Vec<Stmt>),
+    Init(Vec<Expr>),
+    Nothing,
+}
+
+/// The parsers for a whole program and for a single expression.
+pub(crate) struct Parsers<'t, 'b> {
+    pub program: Boxed<'t, 'b, In<'t>, Vec<Stmt>, Ex<'t>>,
+    pub expression: Boxed<'t, 'b, In<'t>, Expr, Ex<'t>>,
+}
+
+pub(crate) fn parsers<'t, 'b>(file: FileId) -> Parsers<'t, 'b>
+where
+    't: 'b,
+{
+    let sp = move |s: SimpleSpan| Span::new(file, s.start, s.end);
+
+    let mut expr = Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Expr, Ex<'t>>>::declare();
+    let mut stmt = Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Stmt, Ex<'t>>>::declare();
+
+    let ident = select! { Token::Ident(name) = e => Ident { name, span: sp(e.span()) } }
+        .labelled("identifier")
+        .boxed();
+
+    // `T`, `T[]`, `T[][]` …
+    let brackets = just(Token::LBracket)
+        .then(just(Token::RBracket))
+        .map_with(move |_, e| sp(e.span()))
+        .repeated()
+        .collect::<Vec<Span>>();
+    let ty = ident
+        .clone()
+        .then(brackets)
+        .map(|(name, brackets)| {
+            let base = TypeExpr {
+                span: name.span,
+                kind: TypeExprKind::Named(name),
+            };
+            wrap_arrays(base, &brackets)
+        })
+        .labelled("type")
+        .boxed();
+
+    // The parameter types of a function type: `(real, real f(real), int n)`; names dropped.
+    let fn_type_params = recursive(|ftp| {
+        ty.clone()
+            .then_ignore(ident.clone().or_not())
+            .then(
+                ftp.delimited_by(just(Token::LParen), just(Token::RParen))
+                    .map_with(move |p, e| (p, sp(e.span())))
+                    .or_not(),
+            )
+            .map(|(t, params): (TypeExpr, Option<(Vec<TypeExpr>, Span)>)| match params {
+                None => t,
+                Some((params, pspan)) => TypeExpr {
+                    span: t.span.to(pspan),
+                    kind: TypeExprKind::Function {
+                        ret: Box::new(t),
+                        params,
+                    },
+                },
+            })
+            .separated_by(just(Token::Comma))
+            .collect::<Vec<TypeExpr>>()
+    })
+    .boxed();
+
+    // A type as a whole, possibly a function type: `real`, `real(real, int)`.
+    let full_type = ty
+        .clone()
+        .then(
+            fn_type_params
+                .clone()
+                .delimited_by(just(Token::LParen), just(Token::RParen))
+                .map_with(move |p, e| (p, sp(e.span())))
+                .or_not(),
+        )
+        .map(|(t, params)| match params {
+            None => t,
+            Some((params, pspan)) => TypeExpr {
+                span: t.span.to(pspan),
+                kind: TypeExprKind::Function {
+                    ret: Box::new(t),
+                    params,
+                },
+            },
+        })
+        .boxed();
+
+    // `T1 a`, `T2 b = 1`, `real f(real)`.
+    let param = ty
+        .clone()
+        .then(ident.clone())
+        .then(
+            fn_type_params
+                .clone()
+                .delimited_by(just(Token::LParen), just(Token::RParen))
+                .map_with(move |p, e| (p, sp(e.span())))
+                .or_not(),
+        )
+        .then(just(Token::Assign).ignore_then(expr.clone()).or_not())
+        .map_with(move |(((t, name), fparams), default), e| {
+            let ty = match fparams {
+                None => t,
+                Some((params, pspan)) => TypeExpr {
+                    span: t.span.to(pspan),
+                    kind: TypeExprKind::Function {
+                        ret: Box::new(t),
+                        params,
+                    },
+                },
+            };
+            Param {
+                ty,
+                name,
+                default,
+                span: sp(e.span()),
+            }
+        })
+        .labelled("parameter");
+    let params = param
+        .separated_by(just(Token::Comma))
+        .collect::<Vec<Param>>()
+        .delimited_by(just(Token::LParen), just(Token::RParen))
+        .boxed();
+
+    // A block's statements; a missing `}` at the end of the input was already reported by the
+    // pre-scan.
+    let stmt_recovery = {
+        let brace_group = recursive(|g| {
+            just(Token::LBrace)
+                .then(
+                    g.or(none_of([Token::LBrace, Token::RBrace]).ignored())
+                        .repeated(),
+                )
+                .then(just(Token::RBrace).ignored().or(end()))
+                .ignored()
+        });
+        none_of([Token::Semi, Token::LBrace, Token::RBrace])
+            .repeated()
+            .at_least(1)
+            .then(choice((
+                just(Token::Semi).ignored(),
+                brace_group.clone(),
+                empty(),
+            )))
+            .ignored()
+            .or(brace_group)
+            .map_with(move |_, e| Stmt {
+                kind: StmtKind::Expr(mk(ExprKind::Error, sp(e.span()))),
+                span: sp(e.span()),
+            })
+    };
+    let stmt_rec = stmt
+        .clone()
+        .recover_with(via_parser(stmt_recovery))
+        .boxed();
+    let block_body = stmt_rec
+        .clone()
+        .repeated()
+        .collect::<Vec<Stmt>>()
+        .delimited_by(
+            just(Token::LBrace),
+            just(Token::RBrace).ignored().or(end()),
+        )
+        .boxed();
+
+    // ---- expressions ----
+    let paren_expr = expr
+        .clone()
+        .separated_by(just(Token::Comma))
+        .at_least(1)
+        .collect::<Vec<Expr>>()
+        .delimited_by(just(Token::LParen), just(Token::RParen))
+        .validate(move |mut items, e, emitter| {
+            let span = sp(e.span());
+            match items.len() {
+                1 => {
+                    let mut inner = items.pop().unwrap_or_else(|| mk(ExprKind::Error, span));
+                    inner.span = span;
+                    inner
+                }
+                2 | 3 => mk(ExprKind::Tuple(items), span),
+                n => {
+                    emitter.emit(Rich::custom(
+                        e.span(),
+                        format!("a tuple has 2 or 3 components, not {n}"),
+                    ));
+                    mk(ExprKind::Error, span)
+                }
+            }
+        })
+        .recover_with(via_parser(nested_delimiters(
+            Token::LParen,
+            Token::RParen,
+            [
+                (Token::LBracket, Token::RBracket),
+                (Token::LBrace, Token::RBrace),
+            ],
+            move |s| mk(ExprKind::Error, sp(s)),
+        )));
+
+    let braced_list = expr
+        .clone()
+        .separated_by(just(Token::Comma))
+        .allow_trailing()
+        .collect::<Vec<Expr>>()
+        .delimited_by(just(Token::LBrace), just(Token::RBrace))
+        .boxed();
+
+    let array_lit = braced_list
+        .clone()
+        .map_with(move |items, e| mk(ExprKind::ArrayLit(items), sp(e.span())))
+        .recover_with(via_parser(nested_delimiters(
+            Token::LBrace,
+            Token::RBrace,
+            [
+                (Token::LParen, Token::RParen),
+                (Token::LBracket, Token::RBracket),
+            ],
+            move |s| mk(ExprKind::Error, sp(s)),
+        )));
+
+    let dim = expr
+        .clone()
+        .or_not()
+        .delimited_by(just(Token::LBracket), just(Token::RBracket))
+        .map_with(move |size, e| Dim {
+            size,
+            span: sp(e.span()),
+        });
+    let new_expr = just(Token::New)
+        .ignore_then(ident.clone())
+        .then(dim.repeated().collect::<Vec<Dim>>())
+        .then(choice((
+            params
+                .clone()
+                .then(block_body.clone())
+                .map(|(p, b)| NewTail::Lambda(p, b)),
+            braced_list.clone().map(NewTail::Init),
+            empty().to(NewTail::Nothing),
+        )))
+        .validate(move |((name, dims), tail), e, emitter| {
+            let span = sp(e.span());
+            let base = TypeExpr {
+                span: name.span,
+                kind: TypeExprKind::Named(name),
+            };
+            let n_sizes = dims.iter().take_while(|d| d.size.is_some()).count();
+            let mut bad = |msg: &str| {
+                emitter.emit(Rich::custom(e.span(), msg.to_string()));
+                mk(ExprKind::Error, span)
+            };
+            if dims.iter().skip(n_sizes).any(|d| d.size.is_some()) {
+                return bad("array sizes must come before the empty `[]`s in `new T[n][]`");
+            }
+            match tail {
+                NewTail::Lambda(params, body) => {
+                    if n_sizes > 0 {
+                        return bad("the return type of `new T(…) {…}` cannot have array sizes");
+                    }
+                    let spans: Vec<Span> = dims.iter().map(|d| d.span).collect();
+                    let ret = wrap_arrays(base, &spans);
+                    mk(
+                        ExprKind::Lambda(Rc::new(FunctionDef {
+                            name: None,
+                            ret,
+                            params,
+                            body,
+                            span,
+                        })),
+                        span,
+                    )
+                }
+                NewTail::Init(_) | NewTail::Nothing if dims.is_empty() => bad(
+                    "expected `[` (an array) or `(` (a function) after `new T`",
+                ),
+                tail => {
+                    let init = match tail {
+                        NewTail::Init(items) => {
+                            if n_sizes > 0 {
+                                return bad(
+                                    "`new T[n]` takes no initialiser; write `new T[] {…}`",
+                                );
+                            }
+                            Some(items)
+                        }
+                        _ if n_sizes == 0 => Some(Vec::new()),
+                        _ => None,
+                    };
+                    let spans: Vec<Span> = dims.iter().map(|d| d.span).collect();
+                    let elem = wrap_arrays(base, spans.get(..spans.len() - 1).unwrap_or(&[]));
+                    let sizes = dims.into_iter().filter_map(|d| d.size).collect();
+                    mk(
+                        ExprKind::NewArray {
+                            elem,
+                            dims: spans.len(),
+                            sizes,
+                            init,
+                        },
+                        span,
+                    )
+                }
+            }
+        })
+        .boxed();
+
+    let literal = select! {
+        Token::Number(Num::Int(i)) => ExprKind::Int(i),
+        Token::Number(Num::Real(r)) => ExprKind::Real(r),
+        Token::Str(s) => ExprKind::Str(s),
+        Token::True => ExprKind::Bool(true),
+        Token::False => ExprKind::Bool(false),
+        Token::Cycle => ExprKind::Cycle,
+    }
+    .map_with(move |k, e| mk(k, sp(e.span())));
+
+    let atom = choice((
+        literal,
+        ident.clone().map(|id| {
+            let span = id.span;
+            mk(ExprKind::Name(id), span)
+        }),
+        paren_expr,
+        array_lit,
+        new_expr,
+    ))
+    .labelled("expression")
+    .boxed();
+
+    let arg = choice((
+        ident
+            .clone()
+            .then_ignore(just(Token::Assign))
+            .then(expr.clone())
+            .map_with(move |(name, value), e| Arg {
+                name: Some(name),
+                value,
+                span: sp(e.span()),
+            }),
+        expr.clone().map_with(move |value, e| Arg {
+            name: None,
+            value,
+            span: sp(e.span()),
+        }),
+    ));
+    let call_args = arg
+        .separated_by(just(Token::Comma))
+        .collect::<Vec<Arg>>()
+        .delimited_by(just(Token::LParen), just(Token::RParen))
+        .validate(|args: Vec<Arg>, _, emitter| {
+            let mut named_seen = false;
+            for a in &args {
+                if a.name.is_some() {
+                    named_seen = true;
+                } else if named_seen {
+                    let s = a.span;
+                    emitter.emit(Rich::custom(
+                        SimpleSpan::from(s.start as usize..s.end as usize),
+                        "a positional argument cannot follow a named one",
+                    ));
+                }
+            }
+            args
+        })
+        .recover_with(via_parser(nested_delimiters(
+            Token::LParen,
+            Token::RParen,
+            [
+                (Token::LBracket, Token::RBracket),
+                (Token::LBrace, Token::RBrace),
+            ],
+            |_| Vec::new(),
+        )));
+    let index = expr
+        .clone()
+        .delimited_by(just(Token::LBracket), just(Token::RBracket))
+        .recover_with(via_parser(nested_delimiters(
+            Token::LBracket,
+            Token::RBracket,
+            [
+                (Token::LParen, Token::RParen),
+                (Token::LBrace, Token::RBrace),
+            ],
+            move |s| mk(ExprKind::Error, sp(s)),
+        )));
+    let field = just(Token::Dot).ignore_then(ident.clone());
+    // `a--` is a decrement only where no operand follows (`a--;`, `f(a--)`); otherwise `--`
+    // is the path join `a -- b`.
+    let operand_start = any().filter(|t: &Token| t.starts_operand());
+    let postfix_incdec = choice((
+        just(Token::PlusPlus).to(true),
+        just(Token::MinusMinus)
+            .then_ignore(operand_start.not())
+            .to(false),
+    ));
+    let ternary_mid = just(Token::Question)
+        .ignore_then(expr.clone())
+        .then_ignore(just(Token::Colon));
+
+    let binary = |op: BinaryOp| {
+        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+            mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
+        }
+    };
+    let bin_fold =
+        move |l: Expr, op: BinaryOp, r: Expr, e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+            mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
+        };
+
+    let pratt = atom.pratt((
+        postfix(13, call_args, move |l: Expr, args, e| {
+            mk(
+                ExprKind::Call {
+                    callee: bx(l),
+                    args,
+                },
+                sp(e.span()),
+            )
+        }),
+        postfix(13, index, move |l: Expr, i, e| {
+            mk(
+                ExprKind::Index {
+                    target: bx(l),
+                    index: bx(i),
+                },
+                sp(e.span()),
+            )
+        }),
+        postfix(13, field, move |l: Expr, f, e| {
+            mk(
+                ExprKind::Field {
+                    target: bx(l),
+                    field: f,
+                },
+                sp(e.span()),
+            )
+        }),
+        postfix(13, postfix_incdec, move |l: Expr, increment, e| {
+            mk(
+                ExprKind::IncDec {
+                    increment,
+                    prefix: false,
+                    target: bx(l),
+                },
+                sp(e.span()),
+            )
+        }),
+        infix(
+            right(12),
+            select! { Token::Caret => BinaryOp::Pow, Token::StarStar => BinaryOp::Pow },
+            bin_fold,
+        ),
+        infix(left(11), just(Token::Juxt), binary(BinaryOp::Mul)),
+        prefix(
+            10,
+            select! {
+                Token::Minus => UnaryOp::Neg,
+                Token::Plus => UnaryOp::Plus,
+                Token::Bang => UnaryOp::Not,
+            },
+            move |op, r: Expr, e| mk(ExprKind::Unary(op, bx(r)), sp(e.span())),
+        ),
+        prefix(
+            10,
+            select! { Token::PlusPlus => true, Token::MinusMinus => false },
+            move |increment, r: Expr, e| {
+                mk(
+                    ExprKind::IncDec {
+                        increment,
+                        prefix: true,
+                        target: bx(r),
+                    },
+                    sp(e.span()),
+                )
+            },
+        ),
+        infix(
+            left(9),
+            select! {
+                Token::Star => BinaryOp::Mul,
+                Token::Slash => BinaryOp::Div,
+                Token::Hash => BinaryOp::IntDiv,
+                Token::Percent => BinaryOp::Mod,
+            },
+            bin_fold,
+        ),
+        infix(
+            left(8),
+            select! { Token::Plus => BinaryOp::Add, Token::Minus => BinaryOp::Sub },
+            bin_fold,
+        ),
+        infix(
+            left(7),
+            select! { Token::MinusMinus => BinaryOp::Line, Token::DotDot => BinaryOp::Curve },
+            bin_fold,
+        ),
+        infix(
+            left(6),
+            select! {
+                Token::Lt => BinaryOp::Lt,
+                Token::Le => BinaryOp::Le,
+                Token::Gt => BinaryOp::Gt,
+                Token::Ge => BinaryOp::Ge,
+            },
+            bin_fold,
+        ),
+        infix(
+            left(5),
+            select! { Token::EqEq => BinaryOp::Eq, Token::Ne => BinaryOp::Ne },
+            bin_fold,
+        ),
+        infix(left(4), just(Token::AndAnd), binary(BinaryOp::And)),
+        infix(left(3), just(Token::OrOr), binary(BinaryOp::Or)),
+        infix(right(2), ternary_mid, move |c: Expr, t: Expr, o: Expr, e| {
+            mk(
+                ExprKind::Ternary {
+                    cond: bx(c),
+                    then: bx(t),
+                    otherwise: bx(o),
+                },
+                sp(e.span()),
+            )
+        }),
+        infix(
+            right(1),
+            select! {
+                Token::Assign => None,
+                Token::PlusAssign => Some(BinaryOp::Add),
+                Token::MinusAssign => Some(BinaryOp::Sub),
+                Token::StarAssign => Some(BinaryOp::Mul),
+                Token::SlashAssign => Some(BinaryOp::Div),
+                Token::CaretAssign => Some(BinaryOp::Pow),
+            },
+            move |t: Expr, op, v: Expr, e| {
+                mk(
+                    ExprKind::Assign {
+                        op,
+                        target: bx(t),
+                        value: bx(v),
+                    },
+                    sp(e.span()),
+                )
+            },
+        ),
+    ));
+    expr.define(pratt.labelled("expression"));
+
+    // ---- statements ----
+    let semi = || just(Token::Semi);
+    let declarator = ident
+        .clone()
+        .then(just(Token::Assign).ignore_then(expr.clone()).or_not())
+        .map(|(name, init)| VarDeclarator { name, init });
+    let declarators = declarator
+        .separated_by(just(Token::Comma))
+        .at_least(1)
+        .collect::<Vec<VarDeclarator>>()
+        .boxed();
+    let var_declarators = just(Token::Var)
+        .ignore_then(declarators.clone())
+        .validate(|vars: Vec<VarDeclarator>, _, emitter| {
+            for v in &vars {
+                if v.init.is_none() {
+                    let s = v.name.span;
+                    emitter.emit(Rich::custom(
+                        SimpleSpan::from(s.start as usize..s.end as usize),
+                        format!("`var {}` needs an initialiser to infer its type", v.name.name),
+                    ));
+                }
+            }
+            vars
+        });
+    // A declaration without its `;` (also the init of a `for`).
+    let decl = choice((
+        var_declarators.map(|vars| StmtKind::VarDecl { ty: None, vars }),
+        ty.clone()
+            .then(declarators.clone())
+            .map(|(t, vars)| StmtKind::VarDecl { ty: Some(t), vars }),
+    ))
+    .map_with(move |kind, e| Stmt {
+        kind,
+        span: sp(e.span()),
+    })
+    .boxed();
+
+    let fun_def = ty
+        .clone()
+        .then(ident.clone())
+        .then(params.clone())
+        .then(block_body.clone())
+        .map_with(move |(((ret, name), params), body), e| {
+            StmtKind::Function(Rc::new(FunctionDef {
+                name: Some(name),
+                ret,
+                params,
+                body,
+                span: sp(e.span()),
+            }))
+        });
+
+    let typedef = just(Token::Typedef)
+        .ignore_then(ty.clone())
+        .then(ident.clone())
+        .then(
+            fn_type_params
+                .clone()
+                .delimited_by(just(Token::LParen), just(Token::RParen))
+                .map_with(move |p, e| (p, sp(e.span())))
+                .or_not(),
+        )
+        .then_ignore(semi())
+        .map(|((t, name), params)| {
+            let ty = match params {
+                None => t,
+                Some((params, pspan)) => TypeExpr {
+                    span: t.span.to(pspan),
+                    kind: TypeExprKind::Function {
+                        ret: Box::new(t),
+                        params,
+                    },
+                },
+            };
+            StmtKind::Typedef { name, ty }
+        });
+    let using = just(Token::Using)
+        .ignore_then(ident.clone())
+        .then_ignore(just(Token::Assign))
+        .then(full_type.clone())
+        .then_ignore(semi())
+        .map(|(name, ty)| StmtKind::Typedef { name, ty });
+
+    let import = just(Token::Import)
+        .ignore_then(choice((
+            ident.clone().map(Import::Module),
+            select! { Token::Str(path) = e => Import::File { path, span: sp(e.span()) } },
+        )))
+        .then_ignore(semi())
+        .map(StmtKind::Import);
+
+    let paren_cond = expr
+        .clone()
+        .delimited_by(just(Token::LParen), just(Token::RParen))
+        .boxed();
+
+    let if_stmt = just(Token::If)
+        .ignore_then(paren_cond.clone())
+        .then(stmt.clone())
+        .then(just(Token::Else).ignore_then(stmt.clone()).or_not())
+        .map(|((cond, then), otherwise)| StmtKind::If {
+            cond,
+            then: Box::new(then),
+            otherwise: otherwise.map(Box::new),
+        });
+    let while_stmt = just(Token::While)
+        .ignore_then(paren_cond.clone())
+        .then(stmt.clone())
+        .map(|(cond, body)| StmtKind::While {
+            cond,
+            body: Box::new(body),
+        });
+    let do_while = just(Token::Do)
+        .ignore_then(stmt.clone())
+        .then_ignore(just(Token::While))
+        .then(paren_cond.clone())
+        .then_ignore(semi())
+        .map(|(body, cond)| StmtKind::DoWhile {
+            body: Box::new(body),
+            cond,
+        });
+    let for_each = just(Token::For)
+        .ignore_then(
+            choice((just(Token::Var).to(None), ty.clone().map(Some)))
+                .then(ident.clone())
+                .then_ignore(just(Token::Colon))
+                .then(expr.clone())
+                .delimited_by(just(Token::LParen), just(Token::RParen)),
+        )
+        .then(stmt.clone())
+        .map(|(((ty, var), iterable), body)| StmtKind::ForEach {
+            ty,
+            var,
+            iterable,
+            body: Box::new(body),
+        });
+    let expr_list = expr
+        .clone()
+        .separated_by(just(Token::Comma))
+        .at_least(1)
+        .collect::<Vec<Expr>>();
+    let for_init = choice((
+        decl.clone(),
+        expr_list.clone().map_with(move |mut exprs, e| {
+            let span = sp(e.span());
+            let kind = if exprs.len() == 1 {
+                match exprs.pop() {
+                    Some(x) => StmtKind::Expr(x),
+                    None => StmtKind::Empty,
+                }
+            } else {
+                StmtKind::Block(
+                    exprs
+                        .into_iter()
+                        .map(|x| Stmt {
+                            span: x.span,
+                            kind: StmtKind::Expr(x),
+                        })
+                        .collect(),
+                )
+            };
+            Stmt { kind, span }
+        }),
+    ));
+    let c_for = just(Token::For)
+        .ignore_then(
+            for_init
+                .or_not()
+                .then_ignore(semi())
+                .then(expr.clone().or_not())
+                .then_ignore(semi())
+                .then(expr_list.or_not())
+                .delimited_by(just(Token::LParen), just(Token::RParen)),
+        )
+        .then(stmt.clone())
+        .map(|(((init, cond), step), body)| StmtKind::For {
+            init: init.map(Box::new),
+            cond,
+            step: step.unwrap_or_default(),
+            body: Box::new(body),
+        });
+
+    let return_stmt = just(Token::Return)
+        .ignore_then(expr.clone().or_not())
+        .then_ignore(semi())
+        .map(StmtKind::Return);
+
+    let stmt_kind = choice((
+        semi().to(StmtKind::Empty),
+        block_body.clone().map(StmtKind::Block),
+        if_stmt,
+        while_stmt,
+        do_while,
+        for_each,
+        c_for,
+        just(Token::Break).then_ignore(semi()).to(StmtKind::Break),
+        just(Token::Continue)
+            .then_ignore(semi())
+            .to(StmtKind::Continue),
+        return_stmt,
+        typedef,
+        using,
+        import,
+        fun_def,
+        decl.clone().then_ignore(semi()).map(|s| s.kind),
+        expr.clone().then_ignore(semi()).map(StmtKind::Expr),
+    ));
+    stmt.define(
+        stmt_kind
+            .map_with(move |kind, e| Stmt {
+                kind,
+                span: sp(e.span()),
+            })
+            .labelled("statement"),
+    );
+
+    // At the top level a stray `}` (reported by the pre-scan) is skipped.
+    let program = choice((stmt_rec.map(Some), just(Token::RBrace).to(None)))
+        .repeated()
+        .collect::<Vec<Option<Stmt>>>()
+        .map(|v| v.into_iter().flatten().collect::<Vec<Stmt>>())
+        .then_ignore(end())
+        .boxed();
+
+    let expression = expr
+        .clone()
+        .then_ignore(semi().or_not())
+        .then_ignore(end())
+        .boxed();
+
+    Parsers {
+        program,
+        expression,
+    }
+}
+
+/// Converts lexer spans to chumsky's.
+pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Vec<(Token, SimpleSpan)> {
+    tokens
+        .iter()
+        .map(|(t, s)| (t.clone(), SimpleSpan::from(s.start as usize..s.end as usize)))
+        .collect()
+}
+
+pub(crate) fn input<'t>(tokens: &'t [(Token, SimpleSpan)], len: usize) -> In<'t> {
+    tokens.split_token_span(SimpleSpan::from(len..len))
+}
