@@ -314,24 +314,6 @@ fn exponent_len(s: &[u8]) -> usize {
 }
 
 impl Token {
-    /// Can this token begin an operand (a primary expression, or a prefix `!`)? Used to tell a
-    /// postfix `--` from a path join.
-    pub fn starts_operand(&self) -> bool {
-        matches!(
-            self,
-            Token::Ident(_)
-                | Token::Number(_)
-                | Token::Str(_)
-                | Token::True
-                | Token::False
-                | Token::Cycle
-                | Token::New
-                | Token::LParen
-                | Token::LBrace
-                | Token::Bang
-        )
-    }
-
     /// How the token is named in messages.
     pub fn describe(&self) -> String {
         match self {
@@ -448,15 +430,13 @@ pub fn lex(src: &str, file: FileId) -> (Vec<(Token, Span)>, Vec<Diagnostic>) {
                 }
                 tokens.push((tok, span));
             }
-            Err(LexError::UnexpectedChar) => {
-                match &mut bad_run {
-                    Some((_, e)) if *e == r.start => *e = r.end,
-                    _ => {
-                        flush(&mut bad_run, &mut diags);
-                        bad_run = Some((r.start, r.end));
-                    }
+            Err(LexError::UnexpectedChar) => match &mut bad_run {
+                Some((_, e)) if *e == r.start => *e = r.end,
+                _ => {
+                    flush(&mut bad_run, &mut diags);
+                    bad_run = Some((r.start, r.end));
                 }
-            }
+            },
             Err(e) => {
                 flush(&mut bad_run, &mut diags);
                 let d = match e {

@@ -63,7 +63,10 @@ fn filter_syntax(
         {
             continue;
         }
-        if out.iter().any(|o| o.span == d.span && o.message == d.message) {
+        if out
+            .iter()
+            .any(|o| o.span == d.span && o.message == d.message)
+        {
             continue;
         }
         out.push(d);

@@ -84,7 +84,8 @@ pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
             );
         if is_prefix {
             prefix_run += 1;
-        } else {
+        } else if closer_of(tok).is_none() {
+            // An opening bracket keeps the run: it is saved in the frame below.
             prefix_run = 0;
         }
         match tok {
@@ -155,9 +156,13 @@ pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
     for frame in stack.iter().rev() {
         let want = closer_of(&frame.open).map_or(String::new(), |t| t.to_string());
         out.diags.push(
-            Diagnostic::new(Phase::Syntax, frame.span, format!("unclosed `{}`", frame.open))
-                .with_label(format!("this `{}` is never closed", frame.open))
-                .with_note(format!("expected `{want}` before the end of the input")),
+            Diagnostic::new(
+                Phase::Syntax,
+                frame.span,
+                format!("unclosed `{}`", frame.open),
+            )
+            .with_label(format!("this `{}` is never closed", frame.open))
+            .with_note(format!("expected `{want}` before the end of the input")),
         );
     }
     out.open_at_end = clean && !stack.is_empty();
@@ -304,8 +309,10 @@ where
 {
     let sp = move |s: SimpleSpan| Span::new(file, s.start, s.end);
 
-    let mut expr = Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Expr, Ex<'t>>>::declare();
-    let mut stmt = Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Stmt, Ex<'t>>>::declare();
+    let mut expr =
+        Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Expr, Ex<'t>>>::declare();
+    let mut stmt =
+        Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Stmt, Ex<'t>>>::declare();
 
     let ident = select! { Token::Ident(name) = e => Ident { name, span: sp(e.span()) } }
         .labelled("identifier")
@@ -339,16 +346,18 @@ where
                     .map_with(move |p, e| (p, sp(e.span())))
                     .or_not(),
             )
-            .map(|(t, params): (TypeExpr, Option<(Vec<TypeExpr>, Span)>)| match params {
-                None => t,
-                Some((params, pspan)) => TypeExpr {
-                    span: t.span.to(pspan),
-                    kind: TypeExprKind::Function {
-                        ret: Box::new(t),
-                        params,
+            .map(
+                |(t, params): (TypeExpr, Option<(Vec<TypeExpr>, Span)>)| match params {
+                    None => t,
+                    Some((params, pspan)) => TypeExpr {
+                        span: t.span.to(pspan),
+                        kind: TypeExprKind::Function {
+                            ret: Box::new(t),
+                            params,
+                        },
                     },
                 },
-            })
+            )
             .separated_by(just(Token::Comma))
             .collect::<Vec<TypeExpr>>()
     })
@@ -440,18 +449,12 @@ where
                 span: sp(e.span()),
             })
     };
-    let stmt_rec = stmt
-        .clone()
-        .recover_with(via_parser(stmt_recovery))
-        .boxed();
+    let stmt_rec = stmt.clone().recover_with(via_parser(stmt_recovery)).boxed();
     let block_body = stmt_rec
         .clone()
         .repeated()
         .collect::<Vec<Stmt>>()
-        .delimited_by(
-            just(Token::LBrace),
-            just(Token::RBrace).ignored().or(end()),
-        )
+        .delimited_by(just(Token::LBrace), just(Token::RBrace).ignored().or(end()))
         .boxed();
 
     // ---- expressions ----
@@ -561,16 +564,14 @@ where
                         span,
                     )
                 }
-                NewTail::Init(_) | NewTail::Nothing if dims.is_empty() => bad(
-                    "expected `[` (an array) or `(` (a function) after `new T`",
-                ),
+                NewTail::Init(_) | NewTail::Nothing if dims.is_empty() => {
+                    bad("expected `[` (an array) or `(` (a function) after `new T`")
+                }
                 tail => {
                     let init = match tail {
                         NewTail::Init(items) => {
                             if n_sizes > 0 {
-                                return bad(
-                                    "`new T[n]` takes no initialiser; write `new T[] {…}`",
-                                );
+                                return bad("`new T[n]` takes no initialiser; write `new T[] {…}`");
                             }
                             Some(items)
                         }
@@ -674,13 +675,24 @@ where
             move |s| mk(ExprKind::Error, sp(s)),
         )));
     let field = just(Token::Dot).ignore_then(ident.clone());
-    // `a--` is a decrement only where no operand follows (`a--;`, `f(a--)`); otherwise `--`
-    // is the path join `a -- b`.
-    let operand_start = any().filter(|t: &Token| t.starts_operand());
+    // `a--` is a decrement only where the expression ends with it (`a--;`, `f(a--)`,
+    // `{a--}`); anywhere else `--` is the path join `a -- b`.
+    let terminator = choice((
+        one_of([
+            Token::Semi,
+            Token::RParen,
+            Token::Comma,
+            Token::RBracket,
+            Token::RBrace,
+            Token::Colon,
+        ])
+        .ignored(),
+        end(),
+    ));
     let postfix_incdec = choice((
         just(Token::PlusPlus).to(true),
         just(Token::MinusMinus)
-            .then_ignore(operand_start.not())
+            .then_ignore(terminator.rewind())
             .to(false),
     ));
     let ternary_mid = just(Token::Question)
@@ -688,12 +700,18 @@ where
         .then_ignore(just(Token::Colon));
 
     let binary = |op: BinaryOp| {
-        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+        move |l: Expr,
+              _: Token,
+              r: Expr,
+              e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         }
     };
     let bin_fold =
-        move |l: Expr, op: BinaryOp, r: Expr, e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+        move |l: Expr,
+              op: BinaryOp,
+              r: Expr,
+              e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         };
 
@@ -801,16 +819,20 @@ where
         ),
         infix(left(4), just(Token::AndAnd), binary(BinaryOp::And)),
         infix(left(3), just(Token::OrOr), binary(BinaryOp::Or)),
-        infix(right(2), ternary_mid, move |c: Expr, t: Expr, o: Expr, e| {
-            mk(
-                ExprKind::Ternary {
-                    cond: bx(c),
-                    then: bx(t),
-                    otherwise: bx(o),
-                },
-                sp(e.span()),
-            )
-        }),
+        infix(
+            right(2),
+            ternary_mid,
+            move |c: Expr, t: Expr, o: Expr, e| {
+                mk(
+                    ExprKind::Ternary {
+                        cond: bx(c),
+                        then: bx(t),
+                        otherwise: bx(o),
+                    },
+                    sp(e.span()),
+                )
+            },
+        ),
         infix(
             right(1),
             select! {
@@ -846,20 +868,23 @@ where
         .at_least(1)
         .collect::<Vec<VarDeclarator>>()
         .boxed();
-    let var_declarators = just(Token::Var)
-        .ignore_then(declarators.clone())
-        .validate(|vars: Vec<VarDeclarator>, _, emitter| {
+    let var_declarators = just(Token::Var).ignore_then(declarators.clone()).validate(
+        |vars: Vec<VarDeclarator>, _, emitter| {
             for v in &vars {
                 if v.init.is_none() {
                     let s = v.name.span;
                     emitter.emit(Rich::custom(
                         SimpleSpan::from(s.start as usize..s.end as usize),
-                        format!("`var {}` needs an initialiser to infer its type", v.name.name),
+                        format!(
+                            "`var {}` needs an initialiser to infer its type",
+                            v.name.name
+                        ),
                     ));
                 }
             }
             vars
-        });
+        },
+    );
     // A declaration without its `;` (also the init of a `for`).
     let decl = choice((
         var_declarators.map(|vars| StmtKind::VarDecl { ty: None, vars }),
@@ -1076,7 +1101,12 @@ where
 pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Vec<(Token, SimpleSpan)> {
     tokens
         .iter()
-        .map(|(t, s)| (t.clone(), SimpleSpan::from(s.start as usize..s.end as usize)))
+        .map(|(t, s)| {
+            (
+                t.clone(),
+                SimpleSpan::from(s.start as usize..s.end as usize),
+            )
+        })
         .collect()
 }
 
