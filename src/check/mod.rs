@@ -1172,11 +1172,8 @@ impl<'s> Checker<'s> {
                 sizes,
                 init,
             } => {
-                let elem_ty = self.resolve_type(elem);
-                let mut full = elem_ty.clone();
-                for _ in 0..*dims {
-                    full = Type::array(full);
-                }
+                let _ = dims;
+                let full = Type::array(self.resolve_type(elem));
                 if let Some(items) = init {
                     let fake = Expr {
                         kind: ExprKind::ArrayLit(items.clone()),

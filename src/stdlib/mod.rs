@@ -227,12 +227,18 @@ impl<'a> Tokens<'a> {
         let first = s.chars().next()?;
         let len = if first == '"' {
             s[1..].find('"').map_or(s.len(), |i| i + 2)
-        } else if first.is_alphanumeric() || first == '_' || first == '.' || first == '-' {
+        } else if first.is_ascii_digit() || first == '-' || first == '.' {
+            // A number: digits, a point, an exponent with its sign.
+            let mut prev = ' ';
             s.char_indices()
                 .find(|&(i, c)| {
-                    !(c.is_alphanumeric() || c == '_' || c == '.' || (c == '-' && i == 0))
+                    let ok = c.is_ascii_digit() || c == '.' || c == 'e' || c == 'E' || (i == 0 && c == '-') || ((c == '-' || c == '+') && (prev == 'e' || prev == 'E'));
+                    prev = c;
+                    !ok
                 })
                 .map_or(s.len(), |(i, _)| i)
+        } else if first.is_alphanumeric() || first == '_' {
+            s.char_indices().find(|&(_, c)| !(c.is_alphanumeric() || c == '_')).map_or(s.len(), |(i, _)| i)
         } else if s.starts_with("[]") || s.starts_with("...") {
             if s.starts_with("[]") {
                 2

@@ -183,8 +183,9 @@ pub enum ExprKind {
     /// `{a, b, c}`: an array literal; its element type comes from context.
     ArrayLit(Vec<Expr>),
     /// `new real[] {1, 2}` (`init` is `Some`, `sizes` is empty) or `new real[n]` / `new real[n][m]`
-    /// (`sizes` lists the given lengths). `elem` is the element type (`real` in both examples,
-    /// `real[]` for `new real[][] {…}`); `dims` is the number of `[]`/`[n]` written.
+    /// (`sizes` lists the given lengths). `elem` is the element type of the array made (`real`
+    /// for `new real[n]`, `real[]` for `new real[][] {…}` and `new real[n][m]`); `dims` is the
+    /// number of `[]`/`[n]` written.
     NewArray {
         elem: TypeExpr,
         dims: usize,
