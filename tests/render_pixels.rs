@@ -16,8 +16,14 @@ fn centre(pm: &Pixmap) -> (u8, u8, u8) {
 
 /// A flat square patch at height z, side 2, centred on the z axis.
 fn patch(z: f64) -> Surface {
-    Surface::from_fn::<()>(|uv| Ok(Vec3::new(uv.x, uv.y, z)), Vec2::new(-1.0, -1.0), Vec2::new(1.0, 1.0), 4, 4)
-        .unwrap()
+    Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.x, uv.y, z)),
+        Vec2::new(-1.0, -1.0),
+        Vec2::new(1.0, 1.0),
+        4,
+        4,
+    )
+    .unwrap()
 }
 
 fn red() -> Pen {
@@ -56,9 +62,15 @@ fn nearer_surface_hides_farther_in_both_orders_and_views() {
                 let pm = pic.render().unwrap();
                 let c = centre(&pm);
                 if camera_z > 0.0 {
-                    assert!(is_reddish(c), "{kind:?} from +z, red_first={red_first}: {c:?}");
+                    assert!(
+                        is_reddish(c),
+                        "{kind:?} from +z, red_first={red_first}: {c:?}"
+                    );
                 } else {
-                    assert!(is_bluish(c), "{kind:?} from -z, red_first={red_first}: {c:?}");
+                    assert!(
+                        is_bluish(c),
+                        "{kind:?} from -z, red_first={red_first}: {c:?}"
+                    );
                 }
             }
         }
@@ -71,9 +83,13 @@ fn nearer_surface_hides_a_curve_behind_it_and_not_one_in_front() {
         for curve_first in [true, false] {
             let mut pic = Picture::new();
             pic.set_size(200.0, 200.0);
-            pic.projection = Projection::orthographic(Vec3::new(0.0, 0.0, camera_z)).with_up(Vec3::Y);
+            pic.projection =
+                Projection::orthographic(Vec3::new(0.0, 0.0, camera_z)).with_up(Vec3::Y);
             let thick_green = Pen::color(named_color("green").unwrap()) + Pen::width(6.0);
-            let curve = Path3::from_nodes(vec![Vec3::new(-0.8, 0.0, 1.0), Vec3::new(0.8, 0.0, 1.0)], Join::Straight);
+            let curve = Path3::from_nodes(
+                vec![Vec3::new(-0.8, 0.0, 1.0), Vec3::new(0.8, 0.0, 1.0)],
+                Join::Straight,
+            );
             if curve_first {
                 pic.draw_path3(&curve, &thick_green, ArrowSpec::NONE);
             }
@@ -98,7 +114,9 @@ fn mirror_difference(pm: &Pixmap) -> f64 {
         for x in 0..w {
             let a = rgb_at(pm, x, y);
             let b = rgb_at(pm, w - 1 - x, y);
-            total += (a.0 as f64 - b.0 as f64).abs() + (a.1 as f64 - b.1 as f64).abs() + (a.2 as f64 - b.2 as f64).abs();
+            total += (a.0 as f64 - b.0 as f64).abs()
+                + (a.1 as f64 - b.1 as f64).abs()
+                + (a.2 as f64 - b.2 as f64).abs();
         }
     }
     total / (w * h) as f64
@@ -118,9 +136,19 @@ fn symmetric_scene_renders_symmetric() {
         16,
     )
     .unwrap();
-    pic.draw_surface(&s, &Pen::color(named_color("lightgray").unwrap()), Some(&Pen::default()), false);
+    pic.draw_surface(
+        &s,
+        &Pen::color(named_color("lightgray").unwrap()),
+        Some(&Pen::default()),
+        false,
+    );
     let circle = Path3::from_nodes(
-        vec![Vec3::new(1.2, 0.0, 0.0), Vec3::new(0.0, 1.2, 0.0), Vec3::new(-1.2, 0.0, 0.0), Vec3::new(0.0, -1.2, 0.0)],
+        vec![
+            Vec3::new(1.2, 0.0, 0.0),
+            Vec3::new(0.0, 1.2, 0.0),
+            Vec3::new(-1.2, 0.0, 0.0),
+            Vec3::new(0.0, -1.2, 0.0),
+        ],
         Join::Smooth,
     )
     .close(Join::Smooth);
@@ -142,7 +170,12 @@ fn size_fits_keeping_aspect() {
         pic.set_size(w, h);
         // A wide 2-D picture: 4 × 1 units.
         let rect = Path2::from_nodes(
-            vec![Vec2::new(0.0, 0.0), Vec2::new(4.0, 0.0), Vec2::new(4.0, 1.0), Vec2::new(0.0, 1.0)],
+            vec![
+                Vec2::new(0.0, 0.0),
+                Vec2::new(4.0, 0.0),
+                Vec2::new(4.0, 1.0),
+                Vec2::new(0.0, 1.0),
+            ],
             Join::Straight,
         )
         .close(Join::Straight);
@@ -159,7 +192,14 @@ fn size_fits_keeping_aspect() {
     // 3-D too.
     let mut pic = Picture::new();
     pic.set_size(300.0, 200.0);
-    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 1.0)], Join::Smooth), &Pen::default(), ArrowSpec::end());
+    pic.draw_path3(
+        &Path3::from_nodes(
+            vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 1.0)],
+            Join::Smooth,
+        ),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
     let pm = pic.render().unwrap();
     assert!(pm.width() <= 300 && pm.height() <= 200);
     assert!(pm.width() == 300 || pm.height() == 200);
@@ -198,14 +238,27 @@ fn tex_subscript_sits_lower_than_plain_text() {
     let (p_top, p_bot) = (highest(&plain), lowest(&plain));
     let tex_extent = t_bot - t_top;
     let plain_extent = p_bot - p_top;
-    assert!(tex_extent > plain_extent + 3, "subscript extends below: {tex_extent} vs {plain_extent}");
+    assert!(
+        tex_extent > plain_extent + 3,
+        "subscript extends below: {tex_extent} vs {plain_extent}"
+    );
     // The right-most ink column's average height is lower (larger y) than the left-most's.
     let col_mean = |pm: &Pixmap, right: bool| {
         let v = ink(pm);
         let xs: Vec<u32> = v.iter().map(|p| p.0).collect();
         let (lo, hi) = (*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
         let cut = lo + (hi - lo) * 3 / 4;
-        let sel: Vec<f64> = v.iter().filter(|p| if right { p.0 >= cut } else { p.0 < lo + (hi - lo) / 4 }).map(|p| p.1 as f64).collect();
+        let sel: Vec<f64> = v
+            .iter()
+            .filter(|p| {
+                if right {
+                    p.0 >= cut
+                } else {
+                    p.0 < lo + (hi - lo) / 4
+                }
+            })
+            .map(|p| p.1 as f64)
+            .collect();
         sel.iter().sum::<f64>() / sel.len() as f64
     };
     assert!(col_mean(&tex, true) > col_mean(&tex, false) + 5.0);
@@ -216,24 +269,41 @@ fn tex_subscript_sits_lower_than_plain_text() {
 fn tex_greek_differs_from_literal_text() {
     let a = label_picture(r"$\theta$");
     let b = label_picture(r"\theta");
-    assert!(b.width() > 2 * a.width(), "one glyph vs six: {} vs {}", a.width(), b.width());
+    assert!(
+        b.width() > 2 * a.width(),
+        "one glyph vs six: {} vs {}",
+        a.width(),
+        b.width()
+    );
     assert!(!ink(&a).is_empty());
     let c = label_picture(r"$\omega$");
     assert_ne!(ink(&a), ink(&c));
 }
 
+/// Distinct colours (channels quantised to 1/64) among pixels well inside the ink, that
+/// is, with no background pixel within two pixels (anti-aliased silhouettes excluded).
 fn distinct_interior_colours(pm: &Pixmap) -> usize {
     let mut counts = std::collections::HashMap::new();
-    for y in 0..pm.height() {
-        for x in 0..pm.width() {
-            let c = rgb_at(pm, x, y);
-            if c != (255, 255, 255) {
-                *counts.entry(c).or_insert(0usize) += 1;
+    let (w, h) = (pm.width() as i64, pm.height() as i64);
+    let white = |x: i64, y: i64| {
+        x < 0
+            || y < 0
+            || x >= w
+            || y >= h
+            || rgb_at(pm, x as u32, y as u32).0 > 250 && rgb_at(pm, x as u32, y as u32).2 > 250
+    };
+    for y in 0..h {
+        for x in 0..w {
+            if (-2..=2).any(|dy| (-2..=2).any(|dx| white(x + dx, y + dy))) {
+                continue;
             }
+            let c = rgb_at(pm, x as u32, y as u32);
+            *counts
+                .entry((c.0 >> 2, c.1 >> 2, c.2 >> 2))
+                .or_insert(0usize) += 1;
         }
     }
-    // Colours covering a meaningful area (anti-aliased edges excluded).
-    counts.values().filter(|&&n| n >= 20).count()
+    counts.values().filter(|&&n| n >= 10).count()
 }
 
 fn helicoid(nu: usize, nv: usize) -> Surface {
@@ -251,17 +321,33 @@ fn helicoid(nu: usize, nv: usize) -> Surface {
 fn lit_surfaces_are_shaded_unlit_are_flat() {
     let mut lit = Picture::new();
     lit.set_size(200.0, 200.0);
-    lit.draw_surface(&helicoid(10, 40), &Pen::color(named_color("lightgray").unwrap()), None, true);
+    lit.draw_surface(
+        &helicoid(10, 40),
+        &Pen::color(named_color("lightgray").unwrap()),
+        None,
+        true,
+    );
     let n_lit = distinct_interior_colours(&lit.render().unwrap());
     assert!(n_lit >= 15, "lit helicoid shows {n_lit} shades");
     let mut flat = Picture::new();
     flat.set_size(200.0, 200.0);
-    flat.draw_surface(&helicoid(10, 40), &Pen::color(named_color("lightgray").unwrap()), None, false);
+    flat.draw_surface(
+        &helicoid(10, 40),
+        &Pen::color(named_color("lightgray").unwrap()),
+        None,
+        false,
+    );
     let n_flat = distinct_interior_colours(&flat.render().unwrap());
     assert_eq!(n_flat, 1, "unlit shows one shade");
     // A sphere too.
     let sphere = Surface::from_fn::<()>(
-        |uv| Ok(Vec3::new(uv.y.cos() * uv.x.cos(), uv.y.cos() * uv.x.sin(), uv.y.sin())),
+        |uv| {
+            Ok(Vec3::new(
+                uv.y.cos() * uv.x.cos(),
+                uv.y.cos() * uv.x.sin(),
+                uv.y.sin(),
+            ))
+        },
         Vec2::new(0.0, -1.5),
         Vec2::new(6.3, 1.5),
         24,
@@ -270,9 +356,17 @@ fn lit_surfaces_are_shaded_unlit_are_flat() {
     .unwrap();
     let mut sp = Picture::new();
     sp.set_size(150.0, 150.0);
-    sp.draw_surface(&sphere, &Pen::color(named_color("white").unwrap()), None, true);
-    let shades: HashSet<(u8, u8, u8)> = (0..150).map(|x| rgb_at(&sp.render().unwrap(), x.min(sp.render().unwrap().width() - 1), 75)).collect();
-    assert!(shades.len() > 5);
+    sp.draw_surface(
+        &sphere,
+        &Pen::color(named_color("white").unwrap()),
+        None,
+        true,
+    );
+    let pm = sp.render().unwrap();
+    let y = pm.height() / 2;
+    let shades: HashSet<(u8, u8, u8)> = (0..pm.width()).map(|x| rgb_at(&pm, x, y)).collect();
+    assert!(shades.len() > 10, "{}", shades.len());
+    assert!(distinct_interior_colours(&pm) > 10);
 }
 
 #[test]
@@ -293,27 +387,82 @@ fn degenerate_input_does_not_panic() {
     let pm = pic.render().unwrap();
     assert!(pm.width() >= 1);
     let nan = f64::NAN;
-    pic.draw_path3(&Path3::from_nodes(vec![Vec3::new(nan, 0.0, 0.0), Vec3::X, Vec3::new(f64::INFINITY, 1.0, 0.0), Vec3::Y], Join::Smooth), &Pen::default(), ArrowSpec::both());
-    pic.draw_path2(&Path2::from_nodes(vec![Vec2::new(nan, nan)], Join::Straight), &Pen::default(), ArrowSpec::end());
+    pic.draw_path3(
+        &Path3::from_nodes(
+            vec![
+                Vec3::new(nan, 0.0, 0.0),
+                Vec3::X,
+                Vec3::new(f64::INFINITY, 1.0, 0.0),
+                Vec3::Y,
+            ],
+            Join::Smooth,
+        ),
+        &Pen::default(),
+        ArrowSpec::both(),
+    );
+    pic.draw_path2(
+        &Path2::from_nodes(vec![Vec2::new(nan, nan)], Join::Straight),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
     pic.dot3(Vec3::new(nan, 1.0, 1.0), &Pen::default());
-    pic.label3("x", Vec3::new(1.0, nan, 0.0), Vec2::new(nan, 0.0), &Pen::default());
-    pic.draw_surface(&Surface { nu: 3, nv: 3, points: vec![Vec3::ZERO; 5] }, &Pen::default(), None, true);
-    pic.draw_path3(&Path3::point(Vec3::ZERO), &Pen::width(0.0), ArrowSpec::end());
-    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::ZERO], Join::Smooth), &Pen::default(), ArrowSpec::end());
+    pic.label3(
+        "x",
+        Vec3::new(1.0, nan, 0.0),
+        Vec2::new(nan, 0.0),
+        &Pen::default(),
+    );
+    pic.draw_surface(
+        &Surface {
+            nu: 3,
+            nv: 3,
+            points: vec![Vec3::ZERO; 5],
+        },
+        &Pen::default(),
+        None,
+        true,
+    );
+    pic.draw_path3(
+        &Path3::point(Vec3::ZERO),
+        &Pen::width(0.0),
+        ArrowSpec::end(),
+    );
+    pic.draw_path3(
+        &Path3::from_nodes(vec![Vec3::ZERO, Vec3::ZERO], Join::Smooth),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
     let _ = pic.render().unwrap();
     // Points behind a perspective camera are skipped.
-    pic.draw_path3(&Path3::from_nodes(vec![Vec3::new(10.0, 8.0, 4.0), Vec3::new(20.0, 16.0, 8.0)], Join::Straight), &Pen::default(), ArrowSpec::NONE);
+    pic.draw_path3(
+        &Path3::from_nodes(
+            vec![Vec3::new(10.0, 8.0, 4.0), Vec3::new(20.0, 16.0, 8.0)],
+            Join::Straight,
+        ),
+        &Pen::default(),
+        ArrowSpec::NONE,
+    );
     let _ = pic.render().unwrap();
     pic.set_size(0.0, -5.0);
     let _ = pic.render().unwrap();
     pic.set_size(f64::NAN, 1e12);
     let _ = pic.render().unwrap();
+    pic.draw_path2(
+        &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight),
+        &Pen::default(),
+        ArrowSpec::NONE,
+    );
     pic.set_unitsize(1e9);
-    assert!(pic.render().is_err());
+    let err = pic.render().unwrap_err();
+    assert!(err.message.contains("too large"), "{err}");
     pic.clear();
     assert!(pic.is_empty());
     // Nullpen draws nothing.
-    pic.draw_path2(&Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight), &Pen::null(), ArrowSpec::NONE);
+    pic.draw_path2(
+        &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight),
+        &Pen::null(),
+        ArrowSpec::NONE,
+    );
     assert!(pic.is_empty());
 }
 
@@ -321,10 +470,75 @@ fn degenerate_input_does_not_panic() {
 fn arrows_labels_dots_and_dashes_leave_ink() {
     let mut pic = Picture::new();
     pic.set_size(300.0, 300.0);
-    pic.axes3(["$x$", "$y$", "$z$"], Vec3::ZERO, Vec3::new(1.0, 1.0, 1.0), &Pen::default(), ArrowSpec::end());
-    pic.draw_path3(&Path3::from_nodes(vec![Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)], Join::Straight), &Pen::line(LineType::Dashed), ArrowSpec::NONE);
+    pic.axes3(
+        ["$x$", "$y$", "$z$"],
+        Vec3::ZERO,
+        Vec3::new(1.0, 1.0, 1.0),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
+    pic.draw_path3(
+        &Path3::from_nodes(vec![Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)], Join::Straight),
+        &Pen::line(LineType::Dashed),
+        ArrowSpec::NONE,
+    );
     pic.dot3(Vec3::new(1.0, 1.0, 1.0), &red());
-    pic.label2("$\\alpha$", Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), &Pen::default());
+    pic.label2(
+        "$\\alpha$",
+        Vec2::new(0.0, 0.0),
+        Vec2::new(1.0, 1.0),
+        &Pen::default(),
+    );
     let pm = pic.render().unwrap();
     assert!(ink(&pm).len() > 100);
+}
+
+/// Writes sample pictures for eyeballing (`cargo test --test render_pixels -- --ignored`).
+#[test]
+#[ignore]
+fn write_samples() {
+    let dir = std::env::temp_dir().join("dq-render-samples");
+    std::fs::create_dir_all(&dir).unwrap();
+    label_picture("$P_0$ and P0, $\\theta^2_{ij}$, $\\mathbf{v}\\times w'$, $90^\\circ$")
+        .save_png(dir.join("label.png"))
+        .unwrap();
+    let mut pic = Picture::new();
+    pic.draw_surface(
+        &helicoid(30, 100),
+        &Pen::color(named_color("lightgray").unwrap()),
+        Some(&(Pen::color(named_color("gray").unwrap()) + Pen::width(0.25))),
+        true,
+    );
+    for k in 0..80 {
+        let t = k as f64 / 80.0 * 2.0 * std::f64::consts::PI;
+        let p = Path3::from_nodes(
+            vec![
+                Vec3::new(-t.cos(), -t.sin(), 0.3 * t),
+                Vec3::new(t.cos(), t.sin(), 0.3 * t),
+            ],
+            Join::Straight,
+        );
+        pic.draw_path3(
+            &p,
+            &Pen::color(named_color("heavyblue").unwrap()),
+            ArrowSpec::NONE,
+        );
+    }
+    pic.axes3(
+        ["$x$", "$y$", "$z$"],
+        Vec3::ZERO,
+        Vec3::new(1.5, 1.5, 2.5),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
+    pic.label3(
+        "$\\omega_1$",
+        Vec3::new(0.0, 0.0, 2.0),
+        Vec2::new(1.0, 0.0),
+        &Pen::default(),
+    );
+    let t0 = std::time::Instant::now();
+    let pm = pic.render().unwrap();
+    println!("helicoid 3000 quads + 80 curves: {:?}", t0.elapsed());
+    pm.save_png(dir.join("helicoid.png")).unwrap();
 }

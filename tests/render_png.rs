@@ -7,7 +7,10 @@ fn picture() -> Picture {
     let mut pic = Picture::new();
     pic.set_size(64.0, 64.0);
     pic.draw_path2(
-        &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0), Vec2::new(2.0, 0.0)], Join::Smooth),
+        &Path2::from_nodes(
+            vec![Vec2::ZERO, Vec2::new(1.0, 1.0), Vec2::new(2.0, 0.0)],
+            Join::Smooth,
+        ),
         &Pen::default(),
         ArrowSpec::end(),
     );
@@ -28,7 +31,10 @@ fn successful_write_leaves_only_the_file() {
     picture().write_png(&out).unwrap();
     let bytes = std::fs::read(&out).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
-    let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names, vec![std::ffi::OsString::from("pic.png")]);
     // Overwriting replaces it whole.
     let mut p = picture();
@@ -59,7 +65,10 @@ fn unwritable_target_errors_naming_it_and_cleans_up() {
     std::fs::write(out.join("keep"), b"x").unwrap();
     let err = picture().write_png(&out).unwrap_err();
     assert!(err.message.contains("taken"), "{err}");
-    let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names, vec![std::ffi::OsString::from("taken")]);
     std::fs::remove_dir_all(&d).unwrap();
 }

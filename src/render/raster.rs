@@ -227,7 +227,7 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
                 if fill.a >= 1.0 {
                     // Cover the anti-aliasing seams between neighbouring opaque faces.
                     let st = Stroke {
-                        width: 0.6,
+                        width: 1.0,
                         line_join: LineJoin::Round,
                         ..Stroke::default()
                     };

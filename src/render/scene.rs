@@ -103,7 +103,7 @@ impl Frame {
         let x = q.dot(self.right);
         let y = q.dot(self.up);
         let (x, y) = if self.perspective {
-            if !(z > 1e-6 * self.dist) {
+            if z.is_nan() || z <= 1e-6 * self.dist {
                 return None;
             }
             (x * self.dist / z, y * self.dist / z)

@@ -211,6 +211,8 @@ enum Node {
     Char(char, Face, Class),
     Space(f64), // em
     Group(Vec<Node>),
+    /// Primes: a superscript whose glyph (′) is already raised.
+    Primes(Vec<Node>),
     Scripts {
         base: Box<Node>,
         sub: Option<Box<Node>>,
@@ -233,8 +235,7 @@ impl Parser<'_> {
     /// Parse math up to `}` (if `in_group`) or end.
     fn list(&mut self, style: Style, in_group: bool) -> Vec<Node> {
         let mut out: Vec<Node> = Vec::new();
-        loop {
-            let Some(&c) = self.chars.peek() else { break };
+        while let Some(&c) = self.chars.peek() {
             match c {
                 '}' if in_group => {
                     self.chars.next();
@@ -252,7 +253,7 @@ impl Parser<'_> {
                         self.chars.next();
                         primes.push(Node::Char('′', Face::Upright, Class::Ord));
                     }
-                    attach(&mut out, true, Node::Group(primes));
+                    attach(&mut out, true, Node::Primes(primes));
                 }
                 _ => {
                     if let Some(a) = self.atom(style) {
@@ -463,7 +464,7 @@ impl Setter<'_> {
         match node {
             Node::Char(c, f, _) => self.put(*c, *f, x, y, size),
             Node::Space(em) => *x += em * size,
-            Node::Group(v) => self.math(v, x, y, size, depth),
+            Node::Group(v) | Node::Primes(v) => self.math(v, x, y, size, depth),
             Node::Scripts { base, sub, sup } => {
                 let before = self.glyphs.len();
                 self.node(base, x, y, size, depth);
@@ -475,7 +476,11 @@ impl Setter<'_> {
                 let mut end = start;
                 if let Some(s) = sup {
                     let mut sx = start + if italic_base { 0.05 * size } else { 0.0 };
-                    self.node(s, &mut sx, y + 0.42 * size, small, depth + 1);
+                    let (raise, ssize) = match **s {
+                        Node::Primes(_) => (0.0, size),
+                        _ => (0.42 * size, small),
+                    };
+                    self.node(s, &mut sx, y + raise, ssize, depth + 1);
                     end = end.max(sx);
                 }
                 if let Some(s) = sub {
@@ -547,9 +552,9 @@ pub fn layout(text: &str, size: f64) -> Layout {
             let font = f.get(g.face);
             let upem = font.units_per_em().unwrap_or(2048.0) as f64;
             if let Some(r) = font.outline(font.glyph_id(g.ch)).map(|o| o.bounds) {
-                // Outline y is up in font units.
-                let top = g.y + r.max.y as f64 / upem * g.size;
-                let bot = g.y + r.min.y as f64 / upem * g.size;
+                // ab_glyph's outline bounds are y-up font units with min.y the top.
+                let top = g.y + r.min.y.max(r.max.y) as f64 / upem * g.size;
+                let bot = g.y + r.min.y.min(r.max.y) as f64 / upem * g.size;
                 asc = asc.max(top);
                 desc = desc.max(-bot);
                 any = true;
@@ -604,7 +609,8 @@ mod tests {
         assert!(l.glyphs[1].x > l.glyphs[2].x && l.glyphs[1].x - l.glyphs[2].x < 2.0);
         let p = layout("$P''$", 10.0);
         assert_eq!(p.glyphs.len(), 3);
-        assert!(p.glyphs[1].ch == '′' && p.glyphs[1].y > 0.0);
+        assert!(p.glyphs[1].ch == '′' && p.glyphs[2].ch == '′');
+        assert!(p.glyphs[2].x > p.glyphs[1].x);
         let g = layout(r"$\theta\Omega\varepsilon$", 10.0);
         let chars: String = g.glyphs.iter().map(|g| g.ch).collect();
         assert_eq!(chars, "θΩε");
