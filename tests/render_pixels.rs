@@ -537,6 +537,50 @@ fn write_samples() {
         Vec2::new(1.0, 0.0),
         &Pen::default(),
     );
+    let mut two = Picture::new();
+    two.set_size(300.0, 200.0);
+    let g = Path2::from_nodes(
+        vec![
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(2.0, 0.0),
+            Vec2::new(3.0, 1.0),
+        ],
+        Join::Smooth,
+    );
+    two.draw_path2(&g, &(red() + Pen::width(1.0)), ArrowSpec::end());
+    two.draw_path2(&g, &Pen::line(LineType::Dashed), ArrowSpec::NONE);
+    two.draw_path2(
+        &Path2::from_nodes(
+            vec![Vec2::new(0.0, -0.3), Vec2::new(3.0, -0.3)],
+            Join::Straight,
+        ),
+        &(Pen::line(LineType::Dotted) + Pen::width(2.0)),
+        ArrowSpec::both(),
+    );
+    for (i, &n) in g.nodes.iter().enumerate() {
+        two.dot2(n, &blue());
+        two.label2(
+            &format!("$z_{i}$"),
+            n,
+            Vec2::new(0.0, if i % 2 == 0 { -1.0 } else { 1.0 }),
+            &Pen::default(),
+        );
+    }
+    two.render().unwrap().save_png(dir.join("two.png")).unwrap();
+    let mut plain = Picture::new();
+    plain.set_size(300.0, 300.0);
+    plain.draw_surface(
+        &helicoid(30, 100),
+        &Pen::color(named_color("lightgray").unwrap()),
+        None,
+        true,
+    );
+    plain
+        .render()
+        .unwrap()
+        .save_png(dir.join("plain.png"))
+        .unwrap();
     let t0 = std::time::Instant::now();
     let pm = pic.render().unwrap();
     println!("helicoid 3000 quads + 80 curves: {:?}", t0.elapsed());

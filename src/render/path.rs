@@ -67,22 +67,17 @@ macro_rules! path_type {
                 if other.nodes.is_empty() {
                     return self;
                 }
+                // A cyclic right-hand side loses its closing join.
+                let other_joins = other.nodes.len() - 1;
                 self.joins.push(join);
+                self.joins.extend(other.joins.into_iter().take(other_joins));
                 self.nodes.extend(other.nodes);
-                let mut oj = other.joins;
-                oj.truncate(self.nodes.len());
-                self.joins.extend(oj);
-                let want = self.nodes.len() - 1;
-                self.joins.truncate(want);
                 self
             }
             /// `self -- cycle` / `self .. cycle`.
             pub fn close(mut self, join: Join) -> Self {
                 if self.nodes.is_empty() {
                     return self;
-                }
-                if self.cyclic {
-                    self.joins.truncate(self.nodes.len() - 1);
                 }
                 self.joins.truncate(self.nodes.len() - 1);
                 self.joins.push(join);
