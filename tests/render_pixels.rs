@@ -586,3 +586,44 @@ fn write_samples() {
     println!("helicoid 3000 quads + 80 curves: {:?}", t0.elapsed());
     pm.save_png(dir.join("helicoid.png")).unwrap();
 }
+
+#[test]
+fn nearer_curve_hides_farther_curve_and_2d_draws_over_3d() {
+    for camera_z in [10.0, -10.0] {
+        for red_first in [true, false] {
+            let mut pic = Picture::new();
+            pic.set_size(100.0, 100.0);
+            pic.projection =
+                Projection::orthographic(Vec3::new(0.0, 0.0, camera_z)).with_up(Vec3::Y);
+            let a = Path3::from_nodes(
+                vec![Vec3::new(-1.0, 0.0, 0.5), Vec3::new(1.0, 0.0, 0.5)],
+                Join::Straight,
+            );
+            let b = Path3::from_nodes(
+                vec![Vec3::new(0.0, -1.0, -0.5), Vec3::new(0.0, 1.0, -0.5)],
+                Join::Straight,
+            );
+            let (r, bl) = (red() + Pen::width(8.0), blue() + Pen::width(8.0));
+            if red_first {
+                pic.draw_path3(&a, &r, ArrowSpec::NONE);
+                pic.draw_path3(&b, &bl, ArrowSpec::NONE);
+            } else {
+                pic.draw_path3(&b, &bl, ArrowSpec::NONE);
+                pic.draw_path3(&a, &r, ArrowSpec::NONE);
+            }
+            let c = centre(&pic.render().unwrap());
+            if camera_z > 0.0 {
+                assert!(is_reddish(c), "{c:?}");
+            } else {
+                assert!(is_bluish(c), "{c:?}");
+            }
+        }
+    }
+    // 2-D content is drawn over the projected 3-D content.
+    let mut pic = Picture::new();
+    pic.set_size(100.0, 100.0);
+    pic.projection = Projection::orthographic(Vec3::new(0.0, 0.0, 10.0)).with_up(Vec3::Y);
+    pic.dot2(Vec2::ZERO, &(red() + Pen::width(4.0)));
+    pic.draw_surface(&patch(0.0), &blue(), None, false);
+    assert!(is_reddish(centre(&pic.render().unwrap())));
+}
