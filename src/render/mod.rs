@@ -6,7 +6,8 @@
 //! [`Picture::render`] / [`Picture::write_png`]. 3-D primitives stay in 3-D until then.
 //! At output, 3-D content is projected with [`Picture::projection`] into 2-D user units
 //! (for a perspective projection, one unit at the target's depth is one unit); 2-D content
-//! is already in user units and is drawn over the projected 3-D content, in drawing order.
+//! is already in user units and is drawn over the projected 3-D content, in drawing order;
+//! the projection's target lands at the 2-D origin, its right/up directions along x/y.
 //!
 //! # Depth
 //! A painter's algorithm over small primitives: surface faces (one polygon per grid quad),
