@@ -280,18 +280,30 @@ fn tex_greek_differs_from_literal_text() {
     assert_ne!(ink(&a), ink(&c));
 }
 
+/// Distinct colours (channels quantised to 1/64) among pixels well inside the ink, that
+/// is, with no background pixel within two pixels (anti-aliased silhouettes excluded).
 fn distinct_interior_colours(pm: &Pixmap) -> usize {
     let mut counts = std::collections::HashMap::new();
-    for y in 0..pm.height() {
-        for x in 0..pm.width() {
-            let c = rgb_at(pm, x, y);
-            if c != (255, 255, 255) {
-                *counts.entry(c).or_insert(0usize) += 1;
+    let (w, h) = (pm.width() as i64, pm.height() as i64);
+    let white = |x: i64, y: i64| {
+        x < 0
+            || y < 0
+            || x >= w
+            || y >= h
+            || rgb_at(pm, x as u32, y as u32).0 > 250 && rgb_at(pm, x as u32, y as u32).2 > 250
+    };
+    for y in 0..h {
+        for x in 0..w {
+            if (-2..=2).any(|dy| (-2..=2).any(|dx| white(x + dx, y + dy))) {
+                continue;
             }
+            let c = rgb_at(pm, x as u32, y as u32);
+            *counts
+                .entry((c.0 >> 2, c.1 >> 2, c.2 >> 2))
+                .or_insert(0usize) += 1;
         }
     }
-    // Colours covering a meaningful area (anti-aliased edges excluded).
-    counts.values().filter(|&&n| n >= 20).count()
+    counts.values().filter(|&&n| n >= 10).count()
 }
 
 fn helicoid(nu: usize, nv: usize) -> Surface {
@@ -350,16 +362,11 @@ fn lit_surfaces_are_shaded_unlit_are_flat() {
         None,
         true,
     );
-    let shades: HashSet<(u8, u8, u8)> = (0..150)
-        .map(|x| {
-            rgb_at(
-                &sp.render().unwrap(),
-                x.min(sp.render().unwrap().width() - 1),
-                75,
-            )
-        })
-        .collect();
-    assert!(shades.len() > 5);
+    let pm = sp.render().unwrap();
+    let y = pm.height() / 2;
+    let shades: HashSet<(u8, u8, u8)> = (0..pm.width()).map(|x| rgb_at(&pm, x, y)).collect();
+    assert!(shades.len() > 10, "{}", shades.len());
+    assert!(distinct_interior_colours(&pm) > 10);
 }
 
 #[test]
@@ -440,8 +447,14 @@ fn degenerate_input_does_not_panic() {
     let _ = pic.render().unwrap();
     pic.set_size(f64::NAN, 1e12);
     let _ = pic.render().unwrap();
+    pic.draw_path2(
+        &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight),
+        &Pen::default(),
+        ArrowSpec::NONE,
+    );
     pic.set_unitsize(1e9);
-    assert!(pic.render().is_err());
+    let err = pic.render().unwrap_err();
+    assert!(err.message.contains("too large"), "{err}");
     pic.clear();
     assert!(pic.is_empty());
     // Nullpen draws nothing.
@@ -478,4 +491,139 @@ fn arrows_labels_dots_and_dashes_leave_ink() {
     );
     let pm = pic.render().unwrap();
     assert!(ink(&pm).len() > 100);
+}
+
+/// Writes sample pictures for eyeballing (`cargo test --test render_pixels -- --ignored`).
+#[test]
+#[ignore]
+fn write_samples() {
+    let dir = std::env::temp_dir().join("dq-render-samples");
+    std::fs::create_dir_all(&dir).unwrap();
+    label_picture("$P_0$ and P0, $\\theta^2_{ij}$, $\\mathbf{v}\\times w'$, $90^\\circ$")
+        .save_png(dir.join("label.png"))
+        .unwrap();
+    let mut pic = Picture::new();
+    pic.draw_surface(
+        &helicoid(30, 100),
+        &Pen::color(named_color("lightgray").unwrap()),
+        Some(&(Pen::color(named_color("gray").unwrap()) + Pen::width(0.25))),
+        true,
+    );
+    for k in 0..80 {
+        let t = k as f64 / 80.0 * 2.0 * std::f64::consts::PI;
+        let p = Path3::from_nodes(
+            vec![
+                Vec3::new(-t.cos(), -t.sin(), 0.3 * t),
+                Vec3::new(t.cos(), t.sin(), 0.3 * t),
+            ],
+            Join::Straight,
+        );
+        pic.draw_path3(
+            &p,
+            &Pen::color(named_color("heavyblue").unwrap()),
+            ArrowSpec::NONE,
+        );
+    }
+    pic.axes3(
+        ["$x$", "$y$", "$z$"],
+        Vec3::ZERO,
+        Vec3::new(1.5, 1.5, 2.5),
+        &Pen::default(),
+        ArrowSpec::end(),
+    );
+    pic.label3(
+        "$\\omega_1$",
+        Vec3::new(0.0, 0.0, 2.0),
+        Vec2::new(1.0, 0.0),
+        &Pen::default(),
+    );
+    let mut two = Picture::new();
+    two.set_size(300.0, 200.0);
+    let g = Path2::from_nodes(
+        vec![
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(2.0, 0.0),
+            Vec2::new(3.0, 1.0),
+        ],
+        Join::Smooth,
+    );
+    two.draw_path2(&g, &(red() + Pen::width(1.0)), ArrowSpec::end());
+    two.draw_path2(&g, &Pen::line(LineType::Dashed), ArrowSpec::NONE);
+    two.draw_path2(
+        &Path2::from_nodes(
+            vec![Vec2::new(0.0, -0.3), Vec2::new(3.0, -0.3)],
+            Join::Straight,
+        ),
+        &(Pen::line(LineType::Dotted) + Pen::width(2.0)),
+        ArrowSpec::both(),
+    );
+    for (i, &n) in g.nodes.iter().enumerate() {
+        two.dot2(n, &blue());
+        two.label2(
+            &format!("$z_{i}$"),
+            n,
+            Vec2::new(0.0, if i % 2 == 0 { -1.0 } else { 1.0 }),
+            &Pen::default(),
+        );
+    }
+    two.render().unwrap().save_png(dir.join("two.png")).unwrap();
+    let mut plain = Picture::new();
+    plain.set_size(300.0, 300.0);
+    plain.draw_surface(
+        &helicoid(30, 100),
+        &Pen::color(named_color("lightgray").unwrap()),
+        None,
+        true,
+    );
+    plain
+        .render()
+        .unwrap()
+        .save_png(dir.join("plain.png"))
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    let pm = pic.render().unwrap();
+    println!("helicoid 3000 quads + 80 curves: {:?}", t0.elapsed());
+    pm.save_png(dir.join("helicoid.png")).unwrap();
+}
+
+#[test]
+fn nearer_curve_hides_farther_curve_and_2d_draws_over_3d() {
+    for camera_z in [10.0, -10.0] {
+        for red_first in [true, false] {
+            let mut pic = Picture::new();
+            pic.set_size(100.0, 100.0);
+            pic.projection =
+                Projection::orthographic(Vec3::new(0.0, 0.0, camera_z)).with_up(Vec3::Y);
+            let a = Path3::from_nodes(
+                vec![Vec3::new(-1.0, 0.0, 0.5), Vec3::new(1.0, 0.0, 0.5)],
+                Join::Straight,
+            );
+            let b = Path3::from_nodes(
+                vec![Vec3::new(0.0, -1.0, -0.5), Vec3::new(0.0, 1.0, -0.5)],
+                Join::Straight,
+            );
+            let (r, bl) = (red() + Pen::width(8.0), blue() + Pen::width(8.0));
+            if red_first {
+                pic.draw_path3(&a, &r, ArrowSpec::NONE);
+                pic.draw_path3(&b, &bl, ArrowSpec::NONE);
+            } else {
+                pic.draw_path3(&b, &bl, ArrowSpec::NONE);
+                pic.draw_path3(&a, &r, ArrowSpec::NONE);
+            }
+            let c = centre(&pic.render().unwrap());
+            if camera_z > 0.0 {
+                assert!(is_reddish(c), "{c:?}");
+            } else {
+                assert!(is_bluish(c), "{c:?}");
+            }
+        }
+    }
+    // 2-D content is drawn over the projected 3-D content.
+    let mut pic = Picture::new();
+    pic.set_size(100.0, 100.0);
+    pic.projection = Projection::orthographic(Vec3::new(0.0, 0.0, 10.0)).with_up(Vec3::Y);
+    pic.dot2(Vec2::ZERO, &(red() + Pen::width(4.0)));
+    pic.draw_surface(&patch(0.0), &blue(), None, false);
+    assert!(is_reddish(centre(&pic.render().unwrap())));
 }

@@ -232,13 +232,20 @@ impl<'a> Tokens<'a> {
             let mut prev = ' ';
             s.char_indices()
                 .find(|&(i, c)| {
-                    let ok = c.is_ascii_digit() || c == '.' || c == 'e' || c == 'E' || (i == 0 && c == '-') || ((c == '-' || c == '+') && (prev == 'e' || prev == 'E'));
+                    let ok = c.is_ascii_digit()
+                        || c == '.'
+                        || c == 'e'
+                        || c == 'E'
+                        || (i == 0 && c == '-')
+                        || ((c == '-' || c == '+') && (prev == 'e' || prev == 'E'));
                     prev = c;
                     !ok
                 })
                 .map_or(s.len(), |(i, _)| i)
         } else if first.is_alphanumeric() || first == '_' {
-            s.char_indices().find(|&(_, c)| !(c.is_alphanumeric() || c == '_')).map_or(s.len(), |(i, _)| i)
+            s.char_indices()
+                .find(|&(_, c)| !(c.is_alphanumeric() || c == '_'))
+                .map_or(s.len(), |(i, _)| i)
         } else if s.starts_with("[]") || s.starts_with("...") {
             if s.starts_with("[]") {
                 2
