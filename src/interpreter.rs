@@ -282,20 +282,31 @@ pub fn runtime_diagnostic(e: RtError) -> Diagnostic {
         Some(s) => Diagnostic::new(Phase::Runtime, s, e.message),
         None => Diagnostic::unplaced(Phase::Runtime, e.message),
     };
-    for (i, s) in e.trace.iter().enumerate() {
-        if i < 12 {
-            d = d.with_secondary(
-                *s,
-                if i == 0 {
-                    "called from here"
-                } else {
-                    "which was called from here"
-                },
-            );
+    // Runs of one call site (recursion) are shown once, with their count.
+    let mut runs: Vec<(crate::syntax::ast::Span, usize)> = Vec::new();
+    for s in &e.trace {
+        match runs.last_mut() {
+            Some((last, n)) if last == s => *n += 1,
+            _ => runs.push((*s, 1)),
         }
     }
-    if e.trace.len() > 12 {
-        d = d.with_note(format!("… {} more calls", e.trace.len() - 12));
+    const SHOWN: usize = 12;
+    for (i, (s, n)) in runs.iter().take(SHOWN).enumerate() {
+        let what = if i == 0 {
+            "called from here"
+        } else {
+            "which was called from here"
+        };
+        let label = if *n > 1 {
+            format!("{what} ({n} times, recursively)")
+        } else {
+            what.to_string()
+        };
+        d = d.with_secondary(*s, label);
+    }
+    if runs.len() > SHOWN {
+        let rest: usize = runs[SHOWN..].iter().map(|(_, n)| n).sum();
+        d = d.with_note(format!("… and {rest} more calls"));
     }
     d
 }

@@ -265,9 +265,11 @@ pub struct Checker<'s> {
     import_stack: Vec<PathBuf>,
     /// Expression nesting, to end pathological input with an error instead of a stack overflow.
     depth: usize,
+    /// Top-level declarations of the program, for "declared later" hints.
+    declared: HashMap<Rc<str>, Span>,
 }
 
-const MAX_EXPR_DEPTH: usize = 20_000;
+const MAX_EXPR_DEPTH: usize = 5_000;
 
 /// The result of checking one top-level program.
 pub struct Checked {
@@ -302,12 +304,30 @@ impl<'s> Checker<'s> {
             }],
             import_stack: Vec::new(),
             depth: 0,
+            declared: HashMap::new(),
         }
     }
 
     /// Checks a whole program at top level. On success the session keeps its declarations.
     pub fn check_program(mut self, program: &ast::Program) -> Result<Checked, Vec<Diagnostic>> {
         let saved = self.session.clone();
+        for st in &program.stmts {
+            match &st.kind {
+                StmtKind::VarDecl { vars, .. } => {
+                    for v in vars {
+                        self.declared
+                            .entry(v.name.name.clone())
+                            .or_insert(v.name.span);
+                    }
+                }
+                StmtKind::Function(f) => {
+                    if let Some(n) = &f.name {
+                        self.declared.entry(n.name.clone()).or_insert(n.span);
+                    }
+                }
+                _ => {}
+            }
+        }
         let body = self.top_level(&program.stmts);
         self.finish(body, saved)
     }
@@ -533,8 +553,19 @@ impl<'s> Checker<'s> {
     fn unknown_name(&mut self, id: &ast::Ident) {
         let mut d = err(id.span, format!("unknown name `{}`", id.name))
             .with_label("not declared here or in any enclosing scope");
-        if let Some(s) = self.suggest(&id.name) {
-            d = d.with_note(format!("did you mean `{s}`?"));
+        match self.declared.get(&id.name) {
+            Some(at) if at.start > id.span.start && at.file == id.span.file => {
+                let (line, _) = self.session.sources.line_col(at.file, at.start);
+                d = d.with_note(format!(
+                    "`{}` is declared later, on line {line}: move the declaration above its first use",
+                    id.name
+                ));
+            }
+            _ => {
+                if let Some(s) = self.suggest(&id.name) {
+                    d = d.with_note(format!("did you mean `{s}`?"));
+                }
+            }
         }
         self.diags.push(d);
     }
@@ -621,7 +652,10 @@ impl<'s> Checker<'s> {
                     let (init, ty) = match (&declared, &v.init) {
                         (Some(t), Some(e)) => {
                             let (x, xt) = self.expr(e, Some(t));
-                            (self.coerce(x, &xt, t, e.span, "initialise"), t.clone())
+                            (
+                                self.coerce(x, &xt, t, e.span, "as the initial value"),
+                                t.clone(),
+                            )
                         }
                         (Some(t), None) => (self.default_value(t, v.name.span), t.clone()),
                         (None, Some(e)) => {
@@ -779,7 +813,7 @@ impl<'s> Checker<'s> {
                     }
                     (Some(e), t) => {
                         let (x, xt) = self.expr(e, Some(t));
-                        Some(self.coerce(x, &xt, t, e.span, "return"))
+                        Some(self.coerce(x, &xt, t, e.span, "as the return value"))
                     }
                 };
                 out.push(st(StKind::Return(value)));
@@ -950,7 +984,7 @@ impl<'s> Checker<'s> {
         for (p, ps) in def.params.iter().zip(&sig.params) {
             defaults.push(p.default.as_ref().map(|d| {
                 let (x, t) = self.expr(d, Some(&ps.ty));
-                self.coerce(x, &t, &ps.ty, d.span, "use as the default of")
+                self.coerce(x, &t, &ps.ty, d.span, "as the default value")
             }));
         }
         let mut boxed_params = Vec::new();
@@ -1068,7 +1102,11 @@ impl<'s> Checker<'s> {
             ));
             (ex(ExKind::Const(Value::Void), e.span), Type::Error)
         } else {
-            self.expr_inner(e, expected)
+            stacker::maybe_grow(
+                crate::eval::STACK_RED_ZONE,
+                crate::eval::STACK_GROWTH,
+                || self.expr_inner(e, expected),
+            )
         };
         self.depth -= 1;
         r
@@ -1089,7 +1127,7 @@ impl<'s> Checker<'s> {
                 let mut xs = Vec::new();
                 for it in items {
                     let (x, t) = self.expr(it, Some(&Type::Real));
-                    xs.push(self.coerce(x, &t, &Type::Real, it.span, "use as a coordinate"));
+                    xs.push(self.coerce(x, &t, &Type::Real, it.span, "as a coordinate"));
                 }
                 let consts: Option<Vec<f64>> = xs
                     .iter()
@@ -1162,7 +1200,7 @@ impl<'s> Checker<'s> {
                 let items = xs
                     .into_iter()
                     .zip(items)
-                    .map(|((x, t), it)| self.coerce(x, &t, &elem, it.span, "put in an array of"))
+                    .map(|((x, t), it)| self.coerce(x, &t, &elem, it.span, "as an array element"))
                     .collect();
                 (k(ExKind::MakeArray(items)), Type::array(elem))
             }
@@ -1180,12 +1218,15 @@ impl<'s> Checker<'s> {
                         span,
                     };
                     let (x, t) = self.expr(&fake, Some(&full));
-                    (self.coerce(x, &t, &full, span, "initialise"), full)
+                    (
+                        self.coerce(x, &t, &full, span, "as the initial value"),
+                        full,
+                    )
                 } else {
                     let mut sz = Vec::new();
                     for s in sizes {
                         let (x, t) = self.expr(s, Some(&Type::Int));
-                        sz.push(self.coerce(x, &t, &Type::Int, s.span, "use as an array length"));
+                        sz.push(self.coerce(x, &t, &Type::Int, s.span, "as an array length"));
                     }
                     // The innermost sized level holds zeros of what remains.
                     let mut inner = full.clone();
@@ -1281,15 +1322,15 @@ impl<'s> Checker<'s> {
                     ));
                     Type::Error
                 };
-                let a = self.coerce(a, &at, &t, then.span, "use as");
-                let b = self.coerce(b, &bt, &t, otherwise.span, "use as");
+                let a = self.coerce(a, &at, &t, then.span, "for this branch");
+                let b = self.coerce(b, &bt, &t, otherwise.span, "for this branch");
                 (k(ExKind::Ternary(Box::new(c), Box::new(a), Box::new(b))), t)
             }
             ExprKind::Call { callee, args } => self.call(callee, args, span),
             ExprKind::Index { target, index } => {
                 let (a, at) = self.expr(target, None);
                 let (i, it) = self.expr(index, Some(&Type::Int));
-                let i = self.coerce(i, &it, &Type::Int, index.span, "use as an index");
+                let i = self.coerce(i, &it, &Type::Int, index.span, "as an index");
                 let t = match &at {
                     Type::Array(e) => (**e).clone(),
                     Type::Error => Type::Error,
@@ -1457,11 +1498,8 @@ impl<'s> Checker<'s> {
                 x
             }
             None => {
-                let mut d = err(
-                    span,
-                    format!("cannot {verb} {to} with a value of type {from}"),
-                );
-                d = d.with_label(format!("this is {from}, expected {to}"));
+                let mut d = err(span, format!("expected {to} {verb}, found {from}"));
+                d = d.with_label(format!("this is {from}"));
                 if from.widening_cost(to).is_none() && to.widening_cost(from).is_some() {
                     d = d.with_note(format!(
                         "DQ never narrows implicitly: {from} does not become {to}"
@@ -1852,7 +1890,7 @@ impl<'s> Checker<'s> {
                 Slot::Arg(ai) => {
                     let a = vals.get_mut(*ai).and_then(Option::take)?;
                     let to = sig.params.get(pi).map_or(Type::Any, |p| p.ty.clone());
-                    Some(self.arg_into(a, &to, "pass"))
+                    Some(self.arg_into(a, &to, "as this argument"))
                 }
                 Slot::Default => None,
             })
@@ -1941,14 +1979,14 @@ impl<'s> Checker<'s> {
         match (&*field.name, positional.as_slice()) {
             ("push", [a]) => {
                 let (v, t) = self.expr(&a.value, Some(elem));
-                let v = self.coerce(v, &t, elem, a.value.span, "push onto an array of");
+                let v = self.coerce(v, &t, elem, a.value.span, "as an array element");
                 (k(ExKind::ArrayPush(Box::new(x), Box::new(v))), Type::Void)
             }
             ("pop", []) => (k(ExKind::ArrayPop(Box::new(x))), elem.clone()),
             ("append", [a]) => {
                 let at = Type::array(elem.clone());
                 let (v, t) = self.expr(&a.value, Some(&at));
-                let v = self.coerce(v, &t, &at, a.value.span, "append to");
+                let v = self.coerce(v, &t, &at, a.value.span, "to append");
                 (k(ExKind::ArrayAppend(Box::new(x), Box::new(v))), Type::Void)
             }
             ("push" | "pop" | "append", _) => {
@@ -2081,7 +2119,7 @@ impl<'s> Checker<'s> {
                 let vector = |t: &Type| matches!(t, Triple | Pair);
                 let scalar = |t: &Type| matches!(t, Int | Real);
                 if op == BinaryOp::Mul && vector(&lt) && scalar(&rt) {
-                    let y = self.coerce(y, &rt, &Real, rspan, "scale by");
+                    let y = self.coerce(y, &rt, &Real, rspan, "as a scale factor");
                     return mk(
                         self,
                         BinOp::Scale {
@@ -2093,11 +2131,11 @@ impl<'s> Checker<'s> {
                     );
                 }
                 if op == BinaryOp::Mul && scalar(&lt) && vector(&rt) {
-                    let x = self.coerce(x, &lt, &Real, lspan, "scale by");
+                    let x = self.coerce(x, &lt, &Real, lspan, "as a scale factor");
                     return mk(self, BinOp::Scale { scalar_first: true }, x, y, rt);
                 }
                 if op == BinaryOp::Div && vector(&lt) && scalar(&rt) {
-                    let y = self.coerce(y, &rt, &Real, rspan, "divide by");
+                    let y = self.coerce(y, &rt, &Real, rspan, "as a divisor");
                     return mk(self, BinOp::ScaleDiv, x, y, lt);
                 }
                 if (lt == Pair && rt == Pair) && matches!(op, BinaryOp::Add | BinaryOp::Sub) {
@@ -2110,11 +2148,11 @@ impl<'s> Checker<'s> {
                     return mk(self, BinOp::PenCombine, x, y, Pen);
                 }
                 if op == BinaryOp::Add && lt == Pen && scalar(&rt) {
-                    let y = self.coerce(y, &rt, &Real, rspan, "use as a width");
+                    let y = self.coerce(y, &rt, &Real, rspan, "as a line width");
                     return mk(self, BinOp::PenWidth { real_first: false }, x, y, Pen);
                 }
                 if op == BinaryOp::Add && scalar(&lt) && rt == Pen {
-                    let x = self.coerce(x, &lt, &Real, lspan, "use as a width");
+                    let x = self.coerce(x, &lt, &Real, lspan, "as a line width");
                     return mk(self, BinOp::PenWidth { real_first: true }, x, y, Pen);
                 }
                 if op == BinaryOp::Mul {
@@ -2145,8 +2183,8 @@ impl<'s> Checker<'s> {
                 if op == BinaryOp::Div && t == Int {
                     t = Real; // int / int is real, as in Asymptote
                 }
-                let x = self.coerce(x, &lt, &t, lspan, "use");
-                let y = self.coerce(y, &rt, &t, rspan, "use");
+                let x = self.coerce(x, &lt, &t, lspan, "here");
+                let y = self.coerce(y, &rt, &t, rspan, "here");
                 mk(self, bop, x, y, t)
             }
             BinaryOp::IntDiv => {
@@ -2159,8 +2197,8 @@ impl<'s> Checker<'s> {
             BinaryOp::Mod => match (&lt, &rt) {
                 (Int, Int) => mk(self, BinOp::Mod, x, y, Int),
                 (Int | Real, Int | Real) => {
-                    let x = self.coerce(x, &lt, &Real, lspan, "use");
-                    let y = self.coerce(y, &rt, &Real, rspan, "use");
+                    let x = self.coerce(x, &lt, &Real, lspan, "here");
+                    let y = self.coerce(y, &rt, &Real, rspan, "here");
                     mk(self, BinOp::Mod, x, y, Real)
                 }
                 _ => fail(self),
@@ -2169,8 +2207,8 @@ impl<'s> Checker<'s> {
                 (Int, Int) => {
                     if let ExKind::Const(Value::Int(n)) = y.kind {
                         if n < 0 {
-                            let x = self.coerce(x, &lt, &Real, lspan, "use");
-                            let y = self.coerce(y, &rt, &Real, rspan, "use");
+                            let x = self.coerce(x, &lt, &Real, lspan, "here");
+                            let y = self.coerce(y, &rt, &Real, rspan, "here");
                             return mk(self, BinOp::Pow, x, y, Real);
                         }
                     }
@@ -2180,8 +2218,8 @@ impl<'s> Checker<'s> {
                     if rt == Int && lt == Real {
                         return mk(self, BinOp::PowInt, x, y, Real);
                     }
-                    let x = self.coerce(x, &lt, &Real, lspan, "use");
-                    let y = self.coerce(y, &rt, &Real, rspan, "use");
+                    let x = self.coerce(x, &lt, &Real, lspan, "here");
+                    let y = self.coerce(y, &rt, &Real, rspan, "here");
                     mk(self, BinOp::Pow, x, y, Real)
                 }
                 (Dual | Quat | DualQuat, Int) => mk(self, BinOp::PowInt, x, y, lt.clone()),
@@ -2204,8 +2242,8 @@ impl<'s> Checker<'s> {
                 match (&lt, &rt) {
                     (Int, Int) | (String, String) => mk(self, bop, x, y, Bool),
                     (Int | Real, Int | Real) => {
-                        let x = self.coerce(x, &lt, &Real, lspan, "compare");
-                        let y = self.coerce(y, &rt, &Real, rspan, "compare");
+                        let x = self.coerce(x, &lt, &Real, lspan, "in this comparison");
+                        let y = self.coerce(y, &rt, &Real, rspan, "in this comparison");
                         mk(self, bop, x, y, Bool)
                     }
                     _ => fail(self),
@@ -2236,8 +2274,8 @@ impl<'s> Checker<'s> {
                 }
                 if arith {
                     if let Some(t) = Type::arithmetic_join(&lt, &rt) {
-                        let x = self.coerce(x, &lt, &t, lspan, "compare");
-                        let y = self.coerce(y, &rt, &t, rspan, "compare");
+                        let x = self.coerce(x, &lt, &t, lspan, "in this comparison");
+                        let y = self.coerce(y, &rt, &t, rspan, "in this comparison");
                         return mk(self, bop, x, y, Bool);
                     }
                 }
@@ -2318,11 +2356,11 @@ impl<'s> Checker<'s> {
             ElemShape::Both => (x, y),
             ElemShape::ArrayScalar => {
                 let s = y.span;
-                (x, self.coerce(y, &rt, &elem, s, "use"))
+                (x, self.coerce(y, &rt, &elem, s, "here"))
             }
             ElemShape::ScalarArray => {
                 let s = x.span;
-                (self.coerce(x, &lt, &elem, s, "use"), y)
+                (self.coerce(x, &lt, &elem, s, "here"), y)
             }
         };
         let t = Type::array(elem);
@@ -2404,7 +2442,7 @@ impl<'s> Checker<'s> {
                 match op {
                     None => {
                         let (v, vt) = self.expr(value, Some(&ty));
-                        let v = self.coerce(v, &vt, &ty, value.span, "assign");
+                        let v = self.coerce(v, &vt, &ty, value.span, "in this assignment");
                         (k(ExKind::Store(place, Box::new(v))), ty)
                     }
                     Some(op) => {
@@ -2424,7 +2462,7 @@ impl<'s> Checker<'s> {
             ExprKind::Index { target: arr, index } => {
                 let (a, at) = self.expr(arr, None);
                 let (i, it) = self.expr(index, Some(&Type::Int));
-                let i = self.coerce(i, &it, &Type::Int, index.span, "use as an index");
+                let i = self.coerce(i, &it, &Type::Int, index.span, "as an index");
                 let elem = match &at {
                     Type::Array(e) => (**e).clone(),
                     Type::Error => Type::Error,
@@ -2439,7 +2477,7 @@ impl<'s> Checker<'s> {
                 match op {
                     None => {
                         let (v, vt) = self.expr(value, Some(&elem));
-                        let v = self.coerce(v, &vt, &elem, value.span, "assign");
+                        let v = self.coerce(v, &vt, &elem, value.span, "in this assignment");
                         (
                             k(ExKind::StoreIndex {
                                 array: Box::new(a),
@@ -2506,7 +2544,7 @@ impl<'s> Checker<'s> {
                     ));
                 }
                 let (v, vt) = self.expr(value, Some(&ft));
-                let v = self.coerce(v, &vt, &ft, value.span, "assign");
+                let v = self.coerce(v, &vt, &ft, value.span, "in this assignment");
                 (
                     k(ExKind::StoreField {
                         place,

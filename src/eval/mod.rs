@@ -540,8 +540,11 @@ impl Machine {
                 ops::unary(*op, v).map_err(|m| RtError::new(m).at(e.span))
             }
             ExKind::Binary(op, a, b) => {
-                let x = self.eval(a)?;
-                let y = self.eval(b)?;
+                // Long operator chains nest deeply; grow the stack instead of overflowing it.
+                let (x, y) =
+                    stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || -> Result<_, RtError> {
+                        Ok((self.eval(a)?, self.eval(b)?))
+                    })?;
                 binary(*op, x, y).map_err(|m| RtError::new(m).at(e.span))
             }
             ExKind::And(a, b) => Ok(Value::Bool(self.eval_bool(a)? && self.eval_bool(b)?)),
@@ -777,7 +780,7 @@ impl Machine {
             .resize(new_base + func.frame_size.max(func.arity), Value::Void);
         let saved_base = std::mem::replace(&mut self.base, new_base);
         let saved_captures = std::mem::replace(&mut self.captures, captures);
-        let result = self.run_body(func);
+        let result = stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || self.run_body(func));
         self.base = saved_base;
         self.captures = saved_captures;
         self.stack.truncate(new_base);
@@ -808,6 +811,11 @@ impl Machine {
         }
     }
 }
+
+/// When less than this much stack is left, recursion continues on a fresh segment…
+pub(crate) const STACK_RED_ZONE: usize = 128 * 1024;
+/// …of this size.
+pub(crate) const STACK_GROWTH: usize = 4 * 1024 * 1024;
 
 fn index_error(i: i64, len: usize) -> RtError {
     RtError::new(format!(
