@@ -28,7 +28,10 @@ fn unterminated_string() {
 
 #[test]
 fn unterminated_comment() {
-    insta::assert_snapshot!(render("comment.dq", "real x = 1; /* a comment\nwith no end\n"));
+    insta::assert_snapshot!(render(
+        "comment.dq",
+        "real x = 1; /* a comment\nwith no end\n"
+    ));
 }
 
 #[test]

@@ -24,7 +24,14 @@ struct Front {
 
 fn front(src: &str, file: FileId) -> Front {
     let (tokens, lex_diags) = lexer::lex(src, file);
-    let scan = parser::prescan(&tokens);
+    let mut scan = parser::prescan(&tokens);
+    // An unterminated string or comment swallows the rest of the input, closers included.
+    if lex_diags
+        .iter()
+        .any(|d| d.message.starts_with("unterminated"))
+    {
+        scan.diags.retain(|d| !d.message.starts_with("unclosed"));
+    }
     Front {
         tokens,
         lex_diags,
@@ -38,7 +45,7 @@ fn front(src: &str, file: FileId) -> Front {
 fn filter_syntax(
     front: &Front,
     src_len: usize,
-    errors: Vec<Diagnostic>,
+    errors: Vec<(u32, Diagnostic)>,
     unclosed: bool,
 ) -> Vec<Diagnostic> {
     let eoi = src_len as u32;
@@ -55,10 +62,14 @@ fn filter_syntax(
         })
         .collect();
     let mut out: Vec<Diagnostic> = Vec::new();
-    for d in errors {
-        let start = d.span.map_or(eoi, |s| s.start);
+    for (start, d) in errors {
         if after_lex.contains(&start)
             || front.scan.error_starts.contains(&start)
+            || front
+                .scan
+                .suppress
+                .iter()
+                .any(|&(a, b)| a < start && start <= b)
             || (unclosed && start >= eoi)
         {
             continue;
@@ -89,9 +100,14 @@ pub fn parse_program(src: &str, file: FileId) -> (ast::Program, Vec<Diagnostic>)
         .program
         .parse(parser::input(&toks, src.len()))
         .into_output_errors();
-    let syntax: Vec<Diagnostic> = errs
+    let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
-        .map(|e| parser::rich_to_diagnostic(e, file))
+        .map(|e| {
+            (
+                e.span().start as u32,
+                parser::rich_to_diagnostic(e, file, &f.tokens),
+            )
+        })
         .collect();
     let unclosed = f
         .scan
@@ -120,9 +136,14 @@ pub fn parse_expression(src: &str, file: FileId) -> Result<ast::Expr, Vec<Diagno
         .expression
         .parse(parser::input(&toks, src.len()))
         .into_output_errors();
-    let syntax: Vec<Diagnostic> = errs
+    let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
-        .map(|e| parser::rich_to_diagnostic(e, file))
+        .map(|e| {
+            (
+                e.span().start as u32,
+                parser::rich_to_diagnostic(e, file, &f.tokens),
+            )
+        })
         .collect();
     let unclosed = f
         .scan

@@ -31,6 +31,9 @@ pub(crate) struct Prescan {
     pub open_at_end: bool,
     /// Byte offsets at which a delimiter error was reported (to drop duplicates from chumsky).
     pub error_starts: Vec<u32>,
+    /// Byte ranges `(opener, closer]` between an unclosed or mismatched bracket and the token
+    /// that closed it: chumsky's errors there only repeat the delimiter error.
+    pub suppress: Vec<(u32, u32)>,
 }
 
 struct Frame {
@@ -55,6 +58,7 @@ pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
         too_deep: false,
         open_at_end: false,
         error_starts: Vec::new(),
+        suppress: Vec::new(),
     };
     let mut stack: Vec<Frame> = Vec::new();
     // Prefix operators (`-`, `!`, `++` …) in a row, and statement keywords (`if`, `while` …)
@@ -104,35 +108,55 @@ pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
             prefix_run = 0;
             stmt_run = 0;
         } else if matches!(tok, Token::RParen | Token::RBracket | Token::RBrace) {
-            match stack.pop() {
-                Some(frame) => {
-                    saved -= frame.saved_prefix + frame.saved_stmt;
-                    prefix_run = 0;
-                    stmt_run = if *tok == Token::RBrace {
-                        0
-                    } else {
-                        frame.saved_stmt
-                    };
-                    if closer_of(&frame.open).as_ref() != Some(tok) {
-                        let want = closer_of(&frame.open).map_or(String::new(), |t| t.to_string());
-                        out.error_starts.push(span.start);
-                        out.diags.push(
-                            Diagnostic::new(
-                                Phase::Syntax,
-                                *span,
-                                format!("mismatched `{tok}`: expected `{want}`"),
-                            )
-                            .with_label(format!("expected `{want}` here"))
-                            .with_secondary(frame.span, format!("to close this `{}`", frame.open)),
-                        );
-                    }
-                }
-                None => {
+            // A closer that matches an opener further down closes the ones above it, which
+            // are reported unclosed; otherwise it is taken for the closer of the innermost.
+            let matching = stack
+                .iter()
+                .rposition(|f| closer_of(&f.open).as_ref() == Some(tok));
+            let pops = match matching {
+                Some(i) => stack.len() - i,
+                None => usize::from(!stack.is_empty()),
+            };
+            if pops == 0 {
+                out.error_starts.push(span.start);
+                out.diags.push(
+                    Diagnostic::new(Phase::Syntax, *span, format!("unmatched `{tok}`"))
+                        .with_label("nothing to close here"),
+                );
+            }
+            for _ in 0..pops {
+                let Some(frame) = stack.pop() else { break };
+                saved -= frame.saved_prefix + frame.saved_stmt;
+                prefix_run = 0;
+                stmt_run = if *tok == Token::RBrace {
+                    0
+                } else {
+                    frame.saved_stmt
+                };
+                let want = closer_of(&frame.open).map_or(String::new(), |t| t.to_string());
+                if matching.is_none() {
                     out.error_starts.push(span.start);
                     out.diags.push(
-                        Diagnostic::new(Phase::Syntax, *span, format!("unmatched `{tok}`"))
-                            .with_label("nothing to close here"),
+                        Diagnostic::new(
+                            Phase::Syntax,
+                            *span,
+                            format!("mismatched `{tok}`: expected `{want}`"),
+                        )
+                        .with_label(format!("expected `{want}` here"))
+                        .with_secondary(frame.span, format!("to close this `{}`", frame.open)),
                     );
+                    out.suppress.push((frame.span.start, span.start));
+                } else if closer_of(&frame.open).as_ref() != Some(tok) {
+                    out.diags.push(
+                        Diagnostic::new(
+                            Phase::Syntax,
+                            frame.span,
+                            format!("unclosed `{}`", frame.open),
+                        )
+                        .with_label(format!("this `{}` is never closed", frame.open))
+                        .with_secondary(*span, format!("expected `{want}` before this `{tok}`")),
+                    );
+                    out.suppress.push((frame.span.start, span.start));
                 }
             }
         }
@@ -216,7 +240,13 @@ fn join_alternatives(items: &[String]) -> String {
     }
 }
 
-pub(crate) fn rich_to_diagnostic(err: &Rich<'_, Token, SimpleSpan>, file: FileId) -> Diagnostic {
+/// Converts a chumsky error; `tokens` are the lexed tokens, so that a missing `;` can be shown
+/// after the token it should follow rather than at the next line.
+pub(crate) fn rich_to_diagnostic(
+    err: &Rich<'_, Token, SimpleSpan>,
+    file: FileId,
+    tokens: &[(Token, Span)],
+) -> Diagnostic {
     let s = err.span();
     let span = Span::new(file, s.start, s.end);
     match err.reason() {
@@ -249,16 +279,31 @@ pub(crate) fn rich_to_diagnostic(err: &Rich<'_, Token, SimpleSpan>, file: FileId
                 Some(t) => t.describe(),
                 None => "end of input".to_string(),
             };
-            let mut expected_text = join_alternatives(&items);
+            let base = join_alternatives(&items);
+            let mut expected_text = base.clone();
             if after_expr && items.len() == 1 && items[..] == ["`;`".to_string()] {
                 expected_text.push_str(" after the expression");
             }
-            Diagnostic::new(
-                Phase::Syntax,
-                span,
-                format!("expected {expected_text}, found {found_text}"),
-            )
-            .with_label(format!("expected {expected_text}"))
+            let message = format!("expected {expected_text}, found {found_text}");
+            let wants_semi = items.iter().any(|i| i == "`;`");
+            let prev = tokens
+                .iter()
+                .rev()
+                .find(|(_, t)| t.end <= span.start)
+                .map(|(_, t)| *t);
+            match prev {
+                Some(prev) if wants_semi => Diagnostic::new(Phase::Syntax, prev, message)
+                    .with_label(format!("expected {base} after this"))
+                    .with_secondary(
+                        span,
+                        match found {
+                            Some(t) => format!("found {}", t.describe()),
+                            None => "the input ends here".to_string(),
+                        },
+                    ),
+                _ => Diagnostic::new(Phase::Syntax, span, message)
+                    .with_label(format!("expected {expected_text}")),
+            }
         }
     }
 }

@@ -692,7 +692,7 @@ fn lexical_errors_do_not_cascade() {
     let d = errs("real x = 1 @ 2;");
     assert_eq!(d.len(), 1, "{d:?}");
     let d = errs("write(\"abc);");
-    assert_eq!(d.len(), 2, "{d:?}"); // the string, and the unclosed `(`
+    assert_eq!(d.len(), 1, "{d:?}"); // the string; the `(` it swallowed is not reported
 }
 
 #[test]
