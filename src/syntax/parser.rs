@@ -126,7 +126,7 @@ pub(crate) fn prescan(tokens: &[(Token, Span)]) -> Prescan {
             }
             for _ in 0..pops {
                 let Some(frame) = stack.pop() else { break };
-                saved -= frame.saved_prefix + frame.saved_stmt;
+                saved = saved.saturating_sub(frame.saved_prefix + frame.saved_stmt);
                 prefix_run = 0;
                 stmt_run = if *tok == Token::RBrace {
                     0
@@ -624,7 +624,10 @@ where
                         _ => None,
                     };
                     let spans: Vec<Span> = dims.iter().map(|d| d.span).collect();
-                    let elem = wrap_arrays(base, spans.get(..spans.len() - 1).unwrap_or(&[]));
+                    let elem = wrap_arrays(
+                        base,
+                        spans.get(..spans.len().saturating_sub(1)).unwrap_or(&[]),
+                    );
                     let sizes = dims.into_iter().filter_map(|d| d.size).collect();
                     mk(
                         ExprKind::NewArray {

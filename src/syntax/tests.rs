@@ -403,6 +403,9 @@ fn implicit_scaling() {
     assert_eq!(e("1/2x"), "(/ 1 (* 2 x))");
     assert_eq!(e("1.5e2x"), "(* 150.0 x)");
     assert_eq!(e("2a[1]"), "(* 2 (idx a 1))");
+    assert_eq!(e("x^2y"), "(* (^ x 2) y)");
+    assert_eq!(e("2x/3"), "(/ (* 2 x) 3)");
+    assert!(parse_expression("2/**/x", 0).is_err());
 }
 
 #[test]
