@@ -403,6 +403,9 @@ fn implicit_scaling() {
     assert_eq!(e("1/2x"), "(/ 1 (* 2 x))");
     assert_eq!(e("1.5e2x"), "(* 150.0 x)");
     assert_eq!(e("2a[1]"), "(* 2 (idx a 1))");
+    assert_eq!(e("x^2y"), "(* (^ x 2) y)");
+    assert_eq!(e("2x/3"), "(/ (* 2 x) 3)");
+    assert!(parse_expression("2/**/x", 0).is_err());
 }
 
 #[test]
@@ -692,7 +695,7 @@ fn lexical_errors_do_not_cascade() {
     let d = errs("real x = 1 @ 2;");
     assert_eq!(d.len(), 1, "{d:?}");
     let d = errs("write(\"abc);");
-    assert_eq!(d.len(), 2, "{d:?}"); // the string, and the unclosed `(`
+    assert_eq!(d.len(), 1, "{d:?}"); // the string; the `(` it swallowed is not reported
 }
 
 #[test]
