@@ -2,8 +2,8 @@
 //! computed with plain trigonometry, independently of the dual-quaternion code.
 
 use dq::algebra::geometry::{
-    line, line_dir, line_point, motor, point, rotor, screw, to_point, transform,
-    transform_line, transform_point,
+    line, line_dir, line_point, motor, point, rotor, screw, to_point, transform, transform_line,
+    transform_point,
 };
 use dq::algebra::{screw as sc, Dual, DualQuat, Quat, Vec3};
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
@@ -51,20 +51,40 @@ fn example_2_helicoid() {
         let (s, c) = (nf * PI / 40.0).sin_cos();
         let h = nf * PI / 80.0;
         let tol = 1e-13 * nf;
-        assert!(vclose(to_point(p1).unwrap(), Vec3::new(c, s, h), tol), "P1 at {n}");
-        assert!(vclose(to_point(p2).unwrap(), Vec3::new(-c, -s, h), tol), "P2 at {n}");
-        assert!(vclose(line_dir(l), Vec3::new(c, s, 0.0), tol), "L dir at {n}");
-        assert!(vclose(line_point(l).unwrap(), Vec3::new(0.0, 0.0, h), tol), "L at {n}");
+        assert!(
+            vclose(to_point(p1).unwrap(), Vec3::new(c, s, h), tol),
+            "P1 at {n}"
+        );
+        assert!(
+            vclose(to_point(p2).unwrap(), Vec3::new(-c, -s, h), tol),
+            "P2 at {n}"
+        );
+        assert!(
+            vclose(line_dir(l), Vec3::new(c, s, 0.0), tol),
+            "L dir at {n}"
+        );
+        assert!(
+            vclose(line_point(l).unwrap(), Vec3::new(0.0, 0.0, h), tol),
+            "L at {n}"
+        );
         // n steps at once: Λⁿ = motor(nΘ, Oz)
         if n % 40 == 0 {
             let mn = step.powi(n).unwrap();
             let direct = motor(Dual::new(nf * PI / 40.0, h), OZ).unwrap();
             assert!(dqclose(mn, direct, 1e-13) || dqclose(mn, -direct, 1e-13));
-            assert!(vclose(transform(mn, Vec3::X).unwrap(), Vec3::new(c, s, h), tol));
+            assert!(vclose(
+                transform(mn, Vec3::X).unwrap(),
+                Vec3::new(c, s, h),
+                tol
+            ));
         }
     }
-    // after 80 steps the points have made a full turn and risen by π
-    assert!(vclose(to_point(p1).unwrap(), Vec3::new(1.0, 0.0, 200.0 * PI / 80.0), 1e-11));
+    // after 200 steps P₁ has turned by 5π (two and a half turns) and risen by 5π/2
+    assert!(vclose(
+        to_point(p1).unwrap(),
+        Vec3::new(-1.0, 0.0, 2.5 * PI),
+        1e-11
+    ));
 }
 
 /// Example 3: the Plücker conoid. For t in [0, 2π], Θ = t + sin(2t)ε about Oz moves the segment
@@ -79,10 +99,17 @@ fn example_3_plucker_conoid() {
         let a = transform(m, Vec3::ZERO).unwrap();
         let b = transform(m, Vec3::X).unwrap();
         assert!(vclose(a, Vec3::new(0.0, 0.0, z), 1e-14), "start at t={t}");
-        assert!(vclose(b, Vec3::new(t.cos(), t.sin(), z), 1e-14), "end at t={t}");
+        assert!(
+            vclose(b, Vec3::new(t.cos(), t.sin(), z), 1e-14),
+            "end at t={t}"
+        );
         let l = transform_line(m, seg);
         assert!(vclose(line_dir(l), Vec3::new(t.cos(), t.sin(), 0.0), 1e-14));
-        assert!(vclose(line_point(l).unwrap(), Vec3::new(0.0, 0.0, z), 1e-14));
+        assert!(vclose(
+            line_point(l).unwrap(),
+            Vec3::new(0.0, 0.0, z),
+            1e-14
+        ));
         // the conoid's equation z (x² + y²) = 2xy at the moved end
         assert!((b.z * (b.x * b.x + b.y * b.y) - 2.0 * b.x * b.y).abs() < 1e-14);
     }

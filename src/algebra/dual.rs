@@ -210,7 +210,7 @@ impl Dual {
 
     /// log_c z = log_c a + b/(a ln c) ε; an error for a ≤ 0, or c ≤ 0, or c = 1.
     pub fn log_base(self, base: f64) -> Result<Dual> {
-        if !(base > 0.0) || base == 1.0 || !base.is_finite() {
+        if base.is_nan() || base <= 0.0 || base == 1.0 || base.is_infinite() {
             return err(format!(
                 "log of {self} to the invalid base {}",
                 fmt_real(base)
@@ -259,7 +259,7 @@ impl Dual {
 
     /// arcsin z = arcsin a + b/√(1−a²) ε; an error unless |a| < 1.
     pub fn asin(self) -> Result<Dual> {
-        if !(self.a.abs() < 1.0) {
+        if self.a.is_nan() || self.a.abs() >= 1.0 {
             return err(format!(
                 "asin of a dual number with real part outside (-1, 1) ({self})"
             ));
@@ -269,7 +269,7 @@ impl Dual {
 
     /// arccos z = arccos a − b/√(1−a²) ε; an error unless |a| < 1.
     pub fn acos(self) -> Result<Dual> {
-        if !(self.a.abs() < 1.0) {
+        if self.a.is_nan() || self.a.abs() >= 1.0 {
             return err(format!(
                 "acos of a dual number with real part outside (-1, 1) ({self})"
             ));
@@ -590,7 +590,8 @@ mod tests {
     fn elementary_functions_carry_the_derivative() {
         let x = 0.3;
         let z = Dual::new(x, 1.0);
-        let checks: Vec<(Dual, fn(f64) -> f64)> = vec![
+        type Real = fn(f64) -> f64;
+        let checks: Vec<(Dual, Real)> = vec![
             (z.sin(), f64::sin),
             (z.cos(), f64::cos),
             (z.tan().unwrap(), f64::tan),
@@ -672,7 +673,7 @@ mod tests {
             let z = Dual::new(a, b);
             let mut p = Dual::ONE;
             let base = if n < 0 { z.inverse().unwrap() } else { z };
-            for _ in 0..n.abs() { p = p * base; }
+            for _ in 0..n.abs() { p *= base; }
             let q = z.powi(n).unwrap();
             let tol = 1e-9 * (1.0 + p.a.abs() + p.b.abs());
             prop_assert!((p.a - q.a).abs() < tol && (p.b - q.b).abs() < tol);

@@ -241,7 +241,7 @@ impl DualQuat {
         let mut acc = DualQuat::IDENTITY;
         while k > 0 {
             if k & 1 == 1 {
-                acc = acc * base;
+                acc *= base;
             }
             k >>= 1;
             if k > 0 {

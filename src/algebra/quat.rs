@@ -185,7 +185,7 @@ impl Quat {
         let mut acc = Quat::IDENTITY;
         while k > 0 {
             if k & 1 == 1 {
-                acc = acc * base;
+                acc *= base;
             }
             k >>= 1;
             if k > 0 {

@@ -95,7 +95,7 @@ pub fn exp(x: DualQuat) -> Result<DualQuat> {
             .into_iter()
             .chain(x.qo.to_array())
             .fold(1.0, |m: f64, c| m.max(c.abs()));
-    if !x.is_finite() || !(x.q.w.abs() <= tol && x.qo.w.abs() <= tol) {
+    if !(x.is_finite() && x.q.w.abs() <= tol && x.qo.w.abs() <= tol) {
         return err(format!("exp of a dual quaternion that is not pure ({x})"));
     }
     let v = x.q.vector();
