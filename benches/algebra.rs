@@ -1,7 +1,7 @@
 //! The dual-quaternion product and moving a point, beside nalgebra's.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dq::algebra::geometry::{line, motor, transform};
+use dq::algebra::geometry::{line, motor, transform, transform_unit};
 use dq::algebra::{Dual, DualQuat, Vec3};
 use nalgebra as na;
 use std::hint::black_box;
@@ -44,6 +44,9 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("transform_point");
     g.bench_function("dq_transform", |bn| {
         bn.iter(|| transform(black_box(a), black_box(p)))
+    });
+    g.bench_function("dq_transform_unit", |bn| {
+        bn.iter(|| transform_unit(black_box(a), black_box(p)))
     });
     g.bench_function("nalgebra_isometry", |bn| {
         bn.iter(|| black_box(iso).transform_point(&black_box(np)))

@@ -174,9 +174,7 @@ pub fn transform_plane(m: DualQuat, pl: DualQuat) -> DualQuat {
 pub fn transform(m: DualQuat, p: Vec3) -> Result<Vec3> {
     let n2 = m.q.norm_squared();
     if n2 == 0.0 || !n2.is_finite() {
-        return err(format!(
-            "transform by a dual quaternion with zero principal part ({m})"
-        ));
+        return Err(transform_error(m));
     }
     let s = 2.0 / n2;
     let (w, wo) = (m.q.w, m.qo.w);
@@ -185,6 +183,29 @@ pub fn transform(m: DualQuat, p: Vec3) -> Result<Vec3> {
     let c = v.cross(p) * s;
     let t = (vo * w - v * wo + v.cross(vo)) * s;
     Ok(p + c * w + v.cross(c) + t)
+}
+
+/// [`transform`] for a motor already known to be unit (|λ| = 1, (λ, λ°) = 0), without the
+/// division by |λ|²: **p**′ = **p** + 2w **v** × **p** + 2**v** × (**v** × **p**) + **t**,
+/// **t** = 2(w**v**° − w°**v** + **v** × **v**°). Infallible; for a non-unit Λ the result is
+/// not a rigid motion of **p** (use [`transform`]).
+#[inline]
+pub fn transform_unit(m: DualQuat, p: Vec3) -> Vec3 {
+    let (w, wo) = (m.q.w, m.qo.w);
+    let v = Vec3::new(m.q.x, m.q.y, m.q.z);
+    let vo = Vec3::new(m.qo.x, m.qo.y, m.qo.z);
+    let c = v.cross(p) * 2.0;
+    let t = (vo * w - v * wo + v.cross(vo)) * 2.0;
+    p + c * w + v.cross(c) + t
+}
+
+/// The error of `transform`, kept out of line so that the fast path stays small.
+#[cold]
+#[inline(never)]
+fn transform_error(m: DualQuat) -> super::AlgebraError {
+    super::AlgebraError::new(format!(
+        "transform by a dual quaternion with zero principal part ({m})"
+    ))
 }
 
 /// The Rodrigues–Hamilton form of ΛLΛ* for Λ = motor(Θ, A):
@@ -479,6 +500,7 @@ mod tests {
             let fast = transform(m, p).unwrap();
             let slow = to_point(transform_point(m, point(p))).unwrap();
             prop_assert!(vclose(fast, slow, 1e-12));
+            prop_assert!(vclose(transform_unit(m, p), slow, 1e-12));
             // also for a non-unit Λ (scaled, or with a non-orthogonal dual part)
             let mm = DualQuat::new(m.q * scale, m.qo * scale + m.q * d.0 + Quat::I * d.1);
             let fast = transform(mm, p).unwrap();

@@ -20,24 +20,30 @@ pub struct Vec3 {
 impl Vec2 {
     pub const ZERO: Vec2 = Vec2 { x: 0.0, y: 0.0 };
 
+    #[inline]
     pub const fn new(x: f64, y: f64) -> Self {
         Vec2 { x, y }
     }
     /// The dot product x₁x₂ + y₁y₂.
+    #[inline]
     pub fn dot(self, o: Vec2) -> f64 {
         self.x * o.x + self.y * o.y
     }
     /// The scalar cross product x₁y₂ − y₁x₂.
+    #[inline]
     pub fn cross(self, o: Vec2) -> f64 {
         self.x * o.y - self.y * o.x
     }
+    #[inline]
     pub fn norm_squared(self) -> f64 {
         self.dot(self)
     }
+    #[inline]
     pub fn norm(self) -> f64 {
         self.x.hypot(self.y)
     }
     /// The unit vector along `self`, or `None` for the zero vector.
+    #[inline]
     pub fn try_unit(self) -> Option<Vec2> {
         let n = self.norm();
         (n > 0.0 && n.is_finite()).then(|| self / n)
@@ -66,14 +72,17 @@ impl Vec3 {
         z: 1.0,
     };
 
+    #[inline]
     pub const fn new(x: f64, y: f64, z: f64) -> Self {
         Vec3 { x, y, z }
     }
     /// The dot product (a, b) = a₁b₁ + a₂b₂ + a₃b₃.
+    #[inline]
     pub fn dot(self, o: Vec3) -> f64 {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
     /// The cross product a × b.
+    #[inline]
     pub fn cross(self, o: Vec3) -> Vec3 {
         Vec3::new(
             self.y * o.z - self.z * o.y,
@@ -81,20 +90,25 @@ impl Vec3 {
             self.x * o.y - self.y * o.x,
         )
     }
+    #[inline]
     pub fn norm_squared(self) -> f64 {
         self.dot(self)
     }
+    #[inline]
     pub fn norm(self) -> f64 {
         self.norm_squared().sqrt()
     }
     /// The unit vector along `self`, or `None` for the zero (or non-finite) vector.
+    #[inline]
     pub fn try_unit(self) -> Option<Vec3> {
         let n = self.norm();
         (n > 0.0 && n.is_finite()).then(|| self / n)
     }
+    #[inline]
     pub fn to_array(self) -> [f64; 3] {
         [self.x, self.y, self.z]
     }
+    #[inline]
     pub fn from_array(a: [f64; 3]) -> Self {
         Vec3::new(a[0], a[1], a[2])
     }
@@ -147,6 +161,7 @@ vector_ops!(Vec3 { x, y, z });
 
 impl Index<usize> for Vec3 {
     type Output = f64;
+    #[inline]
     fn index(&self, i: usize) -> &f64 {
         match i {
             0 => &self.x,
