@@ -110,7 +110,8 @@ pub fn format_real(x: f64, out: &mut String) {
 
 /// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.
 fn format_term(x: f64, out: &mut String) {
-    if !(x < 0.0) && !x.is_nan() {
+    // -0 prints as +0: a sign on zero says nothing to the reader.
+    if x >= 0.0 || x == 0.0 {
         out.push('+');
     }
     format_real(x, out);

@@ -79,10 +79,10 @@ fn example_2_helicoid() {
             ));
         }
     }
-    // after 80 steps the points have made a full turn and risen by π
+    // after 200 steps P₁ has turned by 5π (two and a half turns) and risen by 5π/2
     assert!(vclose(
         to_point(p1).unwrap(),
-        Vec3::new(1.0, 0.0, 200.0 * PI / 80.0),
+        Vec3::new(-1.0, 0.0, 2.5 * PI),
         1e-11
     ));
 }

@@ -55,6 +55,8 @@ cases! {
     assert_message => 1,
     int_overflow => 1,
     recursion => 1,
+    cycle_a => 1,
+    bad_import => 1,
 }
 
 #[test]

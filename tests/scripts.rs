@@ -62,5 +62,6 @@ scripts!(
     write_format,
     widening,
     functions,
-    formulas
+    formulas,
+    imports
 );

@@ -311,6 +311,15 @@ impl<'s> Checker<'s> {
     /// Checks a whole program at top level. On success the session keeps its declarations.
     pub fn check_program(mut self, program: &ast::Program) -> Result<Checked, Vec<Diagnostic>> {
         let saved = self.session.clone();
+        // The root file counts as being imported, so that importing it back is a cycle.
+        let root = program
+            .stmts
+            .first()
+            .and_then(|s| self.session.file_paths.get(&s.span.file).cloned());
+        if let Some(root) = root {
+            self.import_stack
+                .push(std::fs::canonicalize(&root).unwrap_or(root));
+        }
         for st in &program.stmts {
             match &st.kind {
                 StmtKind::VarDecl { vars, .. } => {
@@ -342,7 +351,10 @@ impl<'s> Checker<'s> {
             self.grow_globals(globals);
             Ok(t)
         } else {
+            // Keep the sources read (imports), so that the diagnostics can show them.
+            let sources = std::mem::take(&mut self.session.sources);
             *self.session = saved;
+            self.session.sources = sources;
             Err(self.diags)
         }
     }
@@ -359,7 +371,10 @@ impl<'s> Checker<'s> {
                 globals,
             })
         } else {
+            // Keep the sources read (imports), so that the diagnostics can show them.
+            let sources = std::mem::take(&mut self.session.sources);
             *self.session = saved;
+            self.session.sources = sources;
             Err(self.diags)
         }
     }
@@ -867,7 +882,7 @@ impl<'s> Checker<'s> {
                 if self.import_stack.contains(&key) {
                     self.diags.push(err(
                         *pspan,
-                        format!("import cycle: `{path}` is already being imported"),
+                        format!("import cycle: `{path}` is already being imported (directly or through other files)"),
                     ));
                     return;
                 }
@@ -989,9 +1004,8 @@ impl<'s> Checker<'s> {
         }
         let mut boxed_params = Vec::new();
         for (p, ps) in def.params.iter().zip(&sig.params) {
-            match self.declare_var(&p.name, ps.ty.clone()) {
-                Place::LocalCell(slot) => boxed_params.push(slot),
-                _ => {}
+            if let Place::LocalCell(slot) = self.declare_var(&p.name, ps.ty.clone()) {
+                boxed_params.push(slot);
             }
         }
         let mut body = Vec::new();

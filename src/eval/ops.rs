@@ -226,7 +226,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             }
         }
         BinOp::ScaleDiv => match (a, b) {
-            (_, Real(s)) if s == 0.0 => Err("division by zero (vector / 0)".into()),
+            (_, Real(0.0)) => Err("division by zero (vector / 0)".into()),
             (Triple(v), Real(s)) => Ok(Triple(v / s)),
             (Pair(v), Real(s)) => Ok(Pair(v / s)),
             (a, b) => Err(mismatch("/", &a, &b)),
