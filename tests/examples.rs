@@ -1,0 +1,163 @@
+//! Every script in `examples/` runs with exit status 0, and every figure among them renders a
+//! non-empty picture of the size it asks for.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The figure examples and the `size(w, h)` each one asks for.
+const FIGURES: &[(&str, u32, u32)] = &[
+    ("helicoid", 500, 500),
+    ("plucker_conoid", 500, 500),
+    ("line_screw", 500, 500),
+    ("nontrivial_line", 500, 500),
+    ("dual_angle", 500, 500),
+    ("sclerp", 500, 500),
+];
+
+fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")
+}
+
+fn all_examples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(examples_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "dq"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem().unwrap().to_string_lossy().into_owned()
+}
+
+fn figure(name: &str) -> Option<(u32, u32)> {
+    FIGURES
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, w, h)| (w, h))
+}
+
+/// A fresh, empty directory under Cargo's per-target scratch space.
+fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("examples-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Width and height from a PNG's IHDR chunk (bytes 16..24, big-endian).
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    assert!(bytes.len() > 24, "too short for a PNG");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "not a PNG signature");
+    assert_eq!(&bytes[12..16], b"IHDR", "the first chunk is not IHDR");
+    let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
+    (w, h)
+}
+
+/// `size(w, h)` fits the picture into w × h keeping its aspect ratio: one side is exact, the
+/// other no larger.
+fn fits(got: (u32, u32), want: (u32, u32)) -> bool {
+    got.0 <= want.0 && got.1 <= want.1 && (got.0 == want.0 || got.1 == want.1)
+}
+
+#[test]
+fn the_figure_table_lists_only_existing_examples() {
+    let names: Vec<String> = all_examples().iter().map(|p| stem(p)).collect();
+    for (n, _, _) in FIGURES {
+        assert!(names.iter().any(|x| x == n), "examples/{n}.dq is missing");
+    }
+    assert!(names.len() >= FIGURES.len() + 2, "{names:?}");
+}
+
+#[test]
+fn every_example_runs_with_the_binary_and_writes_its_picture_here() {
+    for path in all_examples() {
+        let name = stem(&path);
+        let dir = scratch(&name);
+        let out = Command::new(env!("CARGO_BIN_EXE_dq"))
+            .arg(&path)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "examples/{name}.dq exited with {:?}\n{}",
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            out.stderr.is_empty(),
+            "examples/{name}.dq wrote to stderr:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let png = dir.join(format!("{name}.png"));
+        match figure(&name) {
+            Some(want) => {
+                let bytes = std::fs::read(&png)
+                    .unwrap_or_else(|e| panic!("examples/{name}.dq wrote no {name}.png: {e}"));
+                let got = png_size(&bytes);
+                assert!(fits(got, want), "{name}.png is {got:?}, asked {want:?}");
+            }
+            None => assert!(!png.exists(), "examples/{name}.dq drew a picture"),
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
+#[test]
+fn figures_render_in_process_with_ink() {
+    for &(name, w, h) in FIGURES {
+        let path = examples_dir().join(format!("{name}.dq"));
+        let mut interp = dq::Interpreter::new();
+        interp.capture_output();
+        if let Err(d) = interp.run_path(&path) {
+            panic!("examples/{name}.dq failed:\n{}", interp.render(&d, false));
+        }
+        let pixmap = interp.picture().render().unwrap();
+        let got = (pixmap.width(), pixmap.height());
+        assert!(fits(got, (w, h)), "{name}: {got:?}, asked ({w}, {h})");
+        let total = pixmap.pixels().len();
+        let inked = pixmap
+            .pixels()
+            .iter()
+            .filter(|p| {
+                let c = p.demultiply();
+                c.red() < 250 || c.green() < 250 || c.blue() < 250
+            })
+            .count();
+        // A real figure covers more than a sliver of its canvas.
+        assert!(
+            inked * 100 > total,
+            "{name}: only {inked} of {total} pixels are not white"
+        );
+    }
+}
+
+#[test]
+fn the_computing_examples_print_what_the_docs_say() {
+    let run = |name: &str| {
+        let mut interp = dq::Interpreter::new();
+        interp.capture_output();
+        let path = examples_dir().join(format!("{name}.dq"));
+        if let Err(d) = interp.run_path(&path) {
+            panic!("examples/{name}.dq failed:\n{}", interp.render(&d, false));
+        }
+        interp.take_output()
+    };
+    let first = run("first");
+    assert!(
+        first.contains("through (0,0,1) along (0,0.9999999999999998,0)"),
+        "{first}"
+    );
+    let dual = run("dual_numbers");
+    assert!(dual.contains("z1 z2   = 3+10ε"), "{dual}");
+    assert!(dual.contains("diff    = 0.9873281197977843"), "{dual}");
+    let helicoid = run("helicoid");
+    assert!(
+        helicoid.contains("P1 at (1.0000000000000058,6.800116025829144e-16,3.1415926535897998)"),
+        "{helicoid}"
+    );
+}
