@@ -12,6 +12,7 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("nontrivial_line", 500, 500),
     ("dual_angle", 500, 500),
     ("sclerp", 500, 500),
+    ("tutorial_helix", 300, 300),
 ];
 
 fn examples_dir() -> PathBuf {
@@ -160,4 +161,22 @@ fn the_computing_examples_print_what_the_docs_say() {
         helicoid.contains("P1 at (1.0000000000000058,6.800116025829144e-16,3.1415926535897998)"),
         "{helicoid}"
     );
+}
+
+#[test]
+fn the_gallery_shows_each_figure_script_as_it_is() {
+    let gallery =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/gallery.md"))
+            .unwrap();
+    for (name, _, _) in FIGURES {
+        let script = std::fs::read_to_string(examples_dir().join(format!("{name}.dq"))).unwrap();
+        assert!(
+            gallery.contains(script.trim_end()),
+            "docs/gallery.md does not show the current examples/{name}.dq"
+        );
+        assert!(
+            gallery.contains(&format!("images/{name}.png")),
+            "docs/gallery.md does not show images/{name}.png"
+        );
+    }
 }
