@@ -1,5 +1,321 @@
-// TEMPORARY placeholder until the REPL lands (not committed).
-pub fn run(_interp: crate::Interpreter) -> std::process::ExitCode {
-    eprintln!("the REPL is not built yet");
-    std::process::ExitCode::from(2)
+//! The interactive REPL (`dq` with no arguments, or `dq repl`).
+//!
+//! Each input is either a `:command`, an expression (evaluated, and its value echoed in
+//! `write`'s format unless it is `void` or an assignment) or a program (declarations and
+//! statements, run in the same session, so names persist). Input that the parser finds
+//! unfinished continues on the next line after `...> `.
+
+mod command;
+mod helper;
+mod help;
+
+use crate::diagnostic::Phase;
+use crate::syntax::{self, ast::ExprKind};
+use crate::{Diagnostics, Interpreter, Value};
+use command::Command;
+use helper::{input_incomplete, join, DqHelper};
+use rustyline::error::ReadlineError;
+use rustyline::history::FileHistory;
+use rustyline::{CompletionType, Config, Editor};
+use std::ffi::OsString;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+const PROMPT: &str = "dq> ";
+const CONTINUATION: &str = "...> ";
+
+/// Runs the REPL until `:quit` or Ctrl-D.
+pub fn run(mut interp: Interpreter) -> ExitCode {
+    interp.session_mut().allow_redeclare = true;
+    let config = Config::builder()
+        .max_history_size(1000)
+        .and_then(|b| b.history_ignore_dups(true))
+        .map(|b| {
+            b.completion_type(CompletionType::List)
+                .auto_add_history(false)
+                .build()
+        })
+        .unwrap_or_default();
+    let mut rl: Editor<DqHelper, FileHistory> = match Editor::with_config(config) {
+        Ok(rl) => rl,
+        Err(e) => {
+            eprintln!("dq: cannot start the line editor: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    rl.set_helper(Some(DqHelper::new(&interp.session().visible_names())));
+    let history = history_path(std::env::var_os("DQ_HISTORY"), dirs::data_dir());
+    if let Some(path) = &history {
+        if let Some(dir) = path.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        // A missing file is the first session; an unreadable one only costs the history.
+        let _ = rl.load_history(path);
+    }
+    println!(
+        "DQ {} — dual numbers, quaternions, dual quaternions. Type :help for help, Ctrl-D to leave.",
+        env!("CARGO_PKG_VERSION")
+    );
+    let mut repl = Repl {
+        interp,
+        color: use_color(),
+    };
+    let mut pending = String::new();
+    loop {
+        if let Some(h) = rl.helper_mut() {
+            h.pending.clone_from(&pending);
+        }
+        let prompt = if pending.is_empty() {
+            PROMPT
+        } else {
+            CONTINUATION
+        };
+        match rl.readline(prompt) {
+            Ok(line) => {
+                if input_incomplete(&pending, &line) {
+                    pending = join(&pending, &line);
+                    continue;
+                }
+                let input = join(&pending, &line);
+                pending.clear();
+                if input.trim().is_empty() {
+                    continue;
+                }
+                let _ = rl.add_history_entry(input.as_str());
+                if let Some(path) = &history {
+                    // Saved after every input, so a crash or a kill loses nothing.
+                    let _ = rl.append_history(path);
+                }
+                let flow = repl.handle(&input);
+                let _ = std::io::stdout().flush();
+                if flow == Flow::Quit {
+                    break;
+                }
+                if let Some(h) = rl.helper_mut() {
+                    h.set_session_names(&repl.interp.session().visible_names());
+                }
+            }
+            // Ctrl-C drops what was typed, including earlier lines of an unfinished input.
+            Err(ReadlineError::Interrupted) => pending.clear(),
+            Err(ReadlineError::Eof) => break,
+            Err(e) => {
+                eprintln!("dq: cannot read the input: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+/// Where the history lives: `$DQ_HISTORY` if set (empty: keep none), else
+/// `DATA_DIR/dq/history`.
+fn history_path(env: Option<OsString>, data_dir: Option<PathBuf>) -> Option<PathBuf> {
+    match env {
+        Some(p) if p.is_empty() => None,
+        Some(p) => Some(PathBuf::from(p)),
+        None => data_dir.map(|d| d.join("dq").join("history")),
+    }
+}
+
+/// Colour diagnostics when they go to a terminal and `NO_COLOR` is not set.
+fn use_color() -> bool {
+    std::io::stderr().is_terminal()
+        && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+        && std::env::var_os("TERM").is_none_or(|t| t != "dumb")
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Flow {
+    Continue,
+    Quit,
+}
+
+struct Repl {
+    interp: Interpreter,
+    color: bool,
+}
+
+/// How a (complete) input is to be run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    /// An expression whose value is echoed.
+    Echo,
+    /// An expression evaluated for its effect (an assignment).
+    Quiet,
+    /// Declarations and statements.
+    Program,
+}
+
+fn kind_of(input: &str) -> Kind {
+    match syntax::parse_expression(input, 0) {
+        Ok(e) if matches!(e.kind, ExprKind::Assign { .. }) => Kind::Quiet,
+        Ok(_) => Kind::Echo,
+        Err(_) => Kind::Program,
+    }
+}
+
+impl Repl {
+    fn handle(&mut self, input: &str) -> Flow {
+        match command::parse(input) {
+            Some(Ok(cmd)) => self.command(cmd),
+            Some(Err(e)) => {
+                eprintln!("{e}");
+                Flow::Continue
+            }
+            None => {
+                self.evaluate(input);
+                Flow::Continue
+            }
+        }
+    }
+
+    fn report(&self, d: &Diagnostics) {
+        let text = self.interp.render(d, self.color);
+        eprint!("{text}");
+        if !text.ends_with('\n') {
+            eprintln!();
+        }
+    }
+
+    fn evaluate(&mut self, input: &str) {
+        let kind = kind_of(input);
+        if kind == Kind::Program {
+            return self.run_program(input);
+        }
+        match self.interp.eval(input) {
+            Ok(v) => {
+                if kind == Kind::Echo && !matches!(v, Value::Void) {
+                    println!("{v}");
+                }
+            }
+            // `{ … }` reads as an array literal and as a block: if it is no array, it is a
+            // block (nothing ran, as checking failed).
+            Err(d)
+                if input.trim_start().starts_with('{')
+                    && d.items.iter().all(|i| i.phase != Phase::Runtime) =>
+            {
+                self.run_program(input)
+            }
+            Err(d) => self.report(&d),
+        }
+    }
+
+    fn run_program(&mut self, input: &str) {
+        if let Err(d) = self.interp.run("<input>", input) {
+            self.report(&d);
+        }
+    }
+
+    fn command(&mut self, cmd: Command) -> Flow {
+        match cmd {
+            Command::Help(None) => print!("{}", help::overview()),
+            Command::Help(Some(name)) => print!("{}", help::about(&self.interp, &name)),
+            Command::Type(expr) => match self.interp.type_of(&expr) {
+                Ok(t) => println!("{t}"),
+                Err(d) => self.report(&d),
+            },
+            Command::Vars => print!("{}", help::vars(&self.interp)),
+            Command::Save(file) => self.save(&file),
+            Command::Clear => {
+                self.interp.picture_mut().clear();
+                println!("the picture is cleared");
+            }
+            Command::Load(file) => {
+                if let Err(d) = self.interp.run_path(Path::new(&file)) {
+                    self.report(&d);
+                }
+            }
+            Command::Quit => return Flow::Quit,
+        }
+        Flow::Continue
+    }
+
+    fn save(&mut self, file: &str) {
+        let path = match png_path(file) {
+            Ok(p) => p,
+            Err(msg) => return eprintln!("{msg}"),
+        };
+        let picture = self.interp.picture();
+        if picture.is_empty() {
+            return eprintln!("nothing to save: the picture is empty (draw something first)");
+        }
+        match picture.write_png(&path) {
+            Ok(()) => println!("wrote {}", path.display()),
+            Err(e) => eprintln!("{}", e.message),
+        }
+    }
+}
+
+/// The file `:save` writes: `.png` is added when there is no extension.
+fn png_path(file: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(file);
+    match path.extension().and_then(|e| e.to_str()) {
+        None => Ok(path.with_extension("png")),
+        Some(e) if e.eq_ignore_ascii_case("png") => Ok(path),
+        Some(e) => Err(format!(
+            "`:save` writes PNG pictures, not .{e}: give a name ending in .png"
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_history_lives_where_the_environment_says() {
+        let data = Some(PathBuf::from("/data"));
+        assert_eq!(
+            history_path(None, data.clone()),
+            Some(PathBuf::from("/data/dq/history"))
+        );
+        assert_eq!(
+            history_path(Some("/tmp/h".into()), data.clone()),
+            Some(PathBuf::from("/tmp/h"))
+        );
+        assert_eq!(history_path(Some("".into()), data), None);
+        assert_eq!(history_path(None, None), None);
+    }
+
+    #[test]
+    fn expressions_echo_and_statements_run() {
+        assert_eq!(kind_of("dual(1,2)*dual(3,4)"), Kind::Echo);
+        assert_eq!(kind_of("1+2;"), Kind::Echo);
+        assert_eq!(kind_of("write(1)"), Kind::Echo);
+        assert_eq!(kind_of("x = 3"), Kind::Quiet);
+        assert_eq!(kind_of("real x = 1;"), Kind::Program);
+        assert_eq!(kind_of("real f(real x) { return x; }"), Kind::Program);
+        assert_eq!(kind_of("for (int i = 0; i < 2; ++i) write(i);"), Kind::Program);
+        assert_eq!(kind_of("write(1); write(2);"), Kind::Program);
+    }
+
+    #[test]
+    fn save_wants_png() {
+        assert_eq!(png_path("a.png"), Ok(PathBuf::from("a.png")));
+        assert_eq!(png_path("a.PNG"), Ok(PathBuf::from("a.PNG")));
+        assert_eq!(png_path("pic"), Ok(PathBuf::from("pic.png")));
+        assert!(png_path("a.svg").unwrap_err().contains(".png"));
+    }
+
+    #[test]
+    fn a_session_keeps_its_state_through_errors() {
+        let mut repl = Repl {
+            interp: Interpreter::new(),
+            color: false,
+        };
+        repl.interp.session_mut().allow_redeclare = true;
+        repl.interp.capture_output();
+        repl.evaluate("real k = 2;");
+        repl.evaluate("real k = k +;");
+        repl.evaluate("undefined_thing(1);");
+        repl.evaluate("write(k)");
+        assert_eq!(repl.interp.take_output(), "2\n");
+        repl.evaluate("int k = 5;");
+        repl.evaluate("k = k + 1");
+        repl.evaluate("{ write(k); }");
+        assert_eq!(repl.interp.take_output(), "6\n");
+        assert_eq!(repl.handle(":q"), Flow::Quit);
+        assert_eq!(repl.handle(":vars"), Flow::Continue);
+    }
 }

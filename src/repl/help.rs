@@ -1,0 +1,225 @@
+//! The text of `:help`, `:help NAME` and `:vars`.
+
+use super::command::COMMANDS;
+use crate::stdlib;
+use crate::types::Type;
+use crate::Interpreter;
+use std::fmt::Write;
+
+/// `:help` with no name.
+pub fn overview() -> String {
+    let mut out = String::from(
+        "DQ computes with dual numbers, quaternions and dual quaternions, and draws the screw\n\
+         motions they describe. Type a declaration or a statement and it runs; type an\n\
+         expression and its value is shown. Names you declare stay until you redeclare them.\n\n\
+         Commands (any unique prefix works, e.g. :q):\n",
+    );
+    let width = COMMANDS
+        .iter()
+        .map(|(c, a, _)| c.len() + a.len())
+        .max()
+        .unwrap_or(0)
+        + 3;
+    for (c, a, what) in COMMANDS {
+        let usage = if a.is_empty() {
+            format!(":{c}")
+        } else {
+            format!(":{c} {a}")
+        };
+        let _ = writeln!(out, "  {usage:<width$} {what}");
+    }
+    out.push_str(
+        "\nExamples:\n  \
+         dual(1,2)*dual(3,4)                     // 3+10ε\n  \
+         dual Θ = dual(pi/4, 1);                 // turn π/4, slide 1\n  \
+         dualquat M = motor(Θ, line(O, Z));      // the screw about the z axis\n  \
+         write(transform_line(M, line(O, X)));\n  \
+         :help motor\n\n\
+         Keys: Tab completes names, Up/Down walk the history, Ctrl-C drops the input,\n\
+         Ctrl-D leaves. An unfinished input (an open bracket, a statement without `;`)\n\
+         continues on the next line after `...> `.\n",
+    );
+    out
+}
+
+/// `:help NAME`: every overload of a function with its doc, or a constant's type and doc, or
+/// what a variable of the session holds.
+pub fn about(interp: &Interpreter, name: &str) -> String {
+    let name = name.trim();
+    if let Some(cmd) = name.strip_prefix(':') {
+        if let Some((c, a, what)) = COMMANDS.iter().find(|(c, _, _)| *c == cmd) {
+            let usage = if a.is_empty() {
+                format!(":{c}")
+            } else {
+                format!(":{c} {a}")
+            };
+            return format!("{usage}\n    {what}\n");
+        }
+    }
+    let mut out = String::new();
+    let session = interp.session();
+    let sigs = session.signatures(name);
+    for sig in &sigs {
+        let _ = writeln!(out, "{sig}");
+        let doc = stdlib::builtins()
+            .iter()
+            .find(|e| e.sig == **sig)
+            .map_or("defined in this session", |e| e.doc);
+        let _ = writeln!(out, "    {doc}");
+    }
+    let user_var = session.user_globals.iter().any(|(n, _)| &**n == name);
+    if user_var {
+        if let Some((_, ty)) = session.lookup_global(name) {
+            let _ = writeln!(out, "{ty} {name}");
+            let value = interp
+                .global(name)
+                .map_or_else(|| "no value".to_string(), |v| short(&v.to_string()));
+            let _ = writeln!(out, "    a variable of this session, now {value}");
+        }
+    } else if let Some((c, ty)) = stdlib::constants().iter().find(|(c, _)| c.name == name) {
+        let _ = writeln!(out, "{ty} {name}");
+        let _ = writeln!(out, "    {}", c.doc);
+    }
+    if out.is_empty() {
+        if crate::syntax::keywords().contains(&name) {
+            return format!("`{name}` is a keyword of the language.\n");
+        }
+        if Type::NAMES.contains(&name) {
+            return format!("`{name}` is a built-in type.\n");
+        }
+        out = format!("nothing is called `{name}`");
+        if let Some(s) = suggest(interp, name) {
+            let _ = write!(out, "; did you mean `{s}`?");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The closest visible name, if it is close enough to be a likely misspelling.
+fn suggest(interp: &Interpreter, name: &str) -> Option<String> {
+    let limit = if name.chars().count() <= 3 { 1 } else { 2 };
+    interp
+        .session()
+        .visible_names()
+        .iter()
+        .filter(|n| !n.starts_with("__"))
+        .map(|n| (edit_distance(n, name), n))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, n)| n.to_string())
+}
+
+/// Levenshtein distance over characters.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != cb);
+            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// Long values are cut so a listing stays readable.
+pub fn short(s: &str) -> String {
+    const MAX: usize = 200;
+    match s.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
+}
+
+/// `:vars`: the user's variables with type and value, then their functions.
+pub fn vars(interp: &Interpreter) -> String {
+    let session = interp.session();
+    let mut out = String::new();
+    for (name, slot) in &session.user_globals {
+        let ty = session
+            .global_types
+            .get(*slot as usize)
+            .map_or_else(|| "?".to_string(), |t| t.to_string());
+        let value = interp
+            .global(name)
+            .map_or_else(|| "no value".to_string(), |v| short(&v.to_string()));
+        let _ = writeln!(out, "{ty} {name} = {value}");
+    }
+    let mut functions = Vec::new();
+    for name in session.visible_names() {
+        for sig in session.signatures(&name) {
+            if !stdlib::builtins().iter().any(|e| e.sig == *sig) {
+                functions.push(sig.to_string());
+            }
+        }
+    }
+    for f in &functions {
+        let _ = writeln!(out, "{f}");
+    }
+    if out.is_empty() {
+        out.push_str("no variables or functions yet\n");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn help_shows_every_overload_with_its_doc() {
+        let interp = Interpreter::new();
+        let h = about(&interp, "motor");
+        assert!(h.contains("dualquat motor(dual Theta, dualquat A)"), "{h}");
+        let entry = stdlib::builtins()
+            .iter()
+            .find(|e| &*e.sig.name == "motor")
+            .unwrap();
+        assert!(h.contains(entry.doc), "{h}");
+    }
+
+    #[test]
+    fn help_knows_constants_keywords_types_and_misspellings() {
+        let interp = Interpreter::new();
+        assert!(about(&interp, "pi").starts_with("real pi\n"));
+        assert!(about(&interp, "for").contains("keyword"));
+        assert!(about(&interp, "dualquat").contains("type"));
+        assert!(about(&interp, "motr").contains("did you mean `motor`?"));
+        assert!(about(&interp, ":vars").starts_with(":vars\n"));
+    }
+
+    #[test]
+    fn the_session_s_own_names_are_described() {
+        let mut interp = Interpreter::new();
+        interp
+            .run("<t>", "real twice(real x) { return 2x; } real k = 3;")
+            .unwrap();
+        assert!(about(&interp, "twice").contains("real twice(real x)\n    defined in this session"));
+        assert!(about(&interp, "k").contains("real k\n    a variable of this session, now 3"));
+        let v = vars(&interp);
+        assert!(v.contains("real k = 3"), "{v}");
+        assert!(v.contains("real twice(real x)"), "{v}");
+        assert_eq!(vars(&Interpreter::new()), "no variables or functions yet\n");
+    }
+
+    #[test]
+    fn the_overview_lists_the_commands() {
+        let o = overview();
+        for (c, _, _) in COMMANDS {
+            assert!(o.contains(&format!(":{c}")), "{c}");
+        }
+    }
+
+    #[test]
+    fn distances_and_cuts() {
+        assert_eq!(edit_distance("motor", "motr"), 1);
+        assert_eq!(edit_distance("Θ", "Λ"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(short("abc"), "abc");
+        assert_eq!(short(&"é".repeat(300)).chars().count(), 201);
+    }
+}
