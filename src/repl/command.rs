@@ -147,7 +147,9 @@ mod tests {
     }
 
     fn err(line: &str) -> CommandError {
-        parse(line).expect("a command").expect_err("an invalid command")
+        parse(line)
+            .expect("a command")
+            .expect_err("an invalid command")
     }
 
     #[test]
@@ -175,7 +177,10 @@ mod tests {
     #[test]
     fn whitespace_and_quotes_are_forgiven() {
         assert_eq!(ok("  :help   Θ  "), Command::Help(Some("Θ".into())));
-        assert_eq!(ok(":save \"my pic.png\""), Command::Save("my pic.png".into()));
+        assert_eq!(
+            ok(":save \"my pic.png\""),
+            Command::Save("my pic.png".into())
+        );
         assert_eq!(ok(":load\t'x y.dq'"), Command::Load("x y.dq".into()));
     }
 

@@ -315,7 +315,9 @@ mod tests {
     #[test]
     fn the_names_hold_keywords_types_and_the_session() {
         let n = names();
-        for w in ["for", "while", "dualquat", "real", "motor", "mine", "pi", "x"] {
+        for w in [
+            "for", "while", "dualquat", "real", "motor", "mine", "pi", "x",
+        ] {
             assert!(n.iter().any(|m| m == w), "{w} missing");
         }
         assert!(!n.iter().any(|m| m.starts_with("__")));

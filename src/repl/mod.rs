@@ -6,8 +6,8 @@
 //! unfinished continues on the next line after `...> `.
 
 mod command;
-mod helper;
 mod help;
+mod helper;
 
 use crate::diagnostic::Phase;
 use crate::syntax::{self, ast::ExprKind};
@@ -286,7 +286,10 @@ mod tests {
         assert_eq!(kind_of("x = 3"), Kind::Quiet);
         assert_eq!(kind_of("real x = 1;"), Kind::Program);
         assert_eq!(kind_of("real f(real x) { return x; }"), Kind::Program);
-        assert_eq!(kind_of("for (int i = 0; i < 2; ++i) write(i);"), Kind::Program);
+        assert_eq!(
+            kind_of("for (int i = 0; i < 2; ++i) write(i);"),
+            Kind::Program
+        );
         assert_eq!(kind_of("write(1); write(2);"), Kind::Program);
     }
 
