@@ -96,9 +96,10 @@ pub fn parse(line: &str) -> Option<Result<Command, CommandError>> {
 fn parse_parts(name: &str, arg: &str) -> Result<Command, CommandError> {
     let cmd = match COMMANDS.iter().find(|(c, _, _)| *c == name) {
         Some((c, _, _)) => *c,
+        None if name.is_empty() => return Err(CommandError::Unknown(String::new())),
         None => match names_starting_with(name).as_slice() {
-            [c] if !name.is_empty() => c,
-            [] | [_] => return Err(CommandError::Unknown(name.to_string())),
+            [c] => c,
+            [] => return Err(CommandError::Unknown(name.to_string())),
             many => return Err(CommandError::Ambiguous(name.to_string(), many.to_vec())),
         },
     };

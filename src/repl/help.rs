@@ -57,6 +57,9 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
         }
     }
     let mut out = String::new();
+    if Type::NAMES.contains(&name) {
+        let _ = writeln!(out, "`{name}` is a built-in type.");
+    }
     let session = interp.session();
     let sigs = session.signatures(name);
     for sig in &sigs {
@@ -83,9 +86,6 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
     if out.is_empty() {
         if crate::syntax::keywords().contains(&name) {
             return format!("`{name}` is a keyword of the language.\n");
-        }
-        if Type::NAMES.contains(&name) {
-            return format!("`{name}` is a built-in type.\n");
         }
         out = format!("nothing is called `{name}`");
         if let Some(s) = suggest(interp, name) {
@@ -187,7 +187,8 @@ mod tests {
         let interp = Interpreter::new();
         assert!(about(&interp, "pi").starts_with("real pi\n"));
         assert!(about(&interp, "for").contains("keyword"));
-        assert!(about(&interp, "dualquat").contains("type"));
+        assert!(about(&interp, "dualquat").starts_with("`dualquat` is a built-in type.\n"));
+        assert!(about(&interp, "int").starts_with("`int` is a built-in type.\n"));
         assert!(about(&interp, "motr").contains("did you mean `motor`?"));
         assert!(about(&interp, ":vars").starts_with(":vars\n"));
     }
