@@ -1,5 +1,61 @@
 //! The embedding API: an interpreter a host program creates, feeds source to, and reads
 //! values, output and pictures from.
+//!
+//! An [`Interpreter`] holds one session: what a [`run`](Interpreter::run) declares stays for
+//! the next run and for [`eval`](Interpreter::eval). Nothing runs unless the whole source
+//! checks, and every failure comes back as [`Diagnostics`], which render as plain or coloured
+//! text with [`Interpreter::render`].
+//!
+//! ```
+//! use dq::{Interpreter, Limits, Value};
+//! use std::time::Duration;
+//!
+//! let mut dq = Interpreter::new();
+//! dq.capture_output(); // `write` goes to a buffer instead of stdout
+//! dq.set_limits(Limits {
+//!     max_steps: Some(1_000_000),
+//!     timeout: Some(Duration::from_secs(2)),
+//!     ..Limits::default()
+//! });
+//!
+//! // A host function, type-checked like a built-in.
+//! dq.register("real twice(real x)", |args| {
+//!     Ok(Value::Real(2.0 * args[0].as_real().unwrap()))
+//! })
+//! .unwrap();
+//!
+//! // Globals from the host.
+//! dq.set_global_value("turns", Value::Int(3)).unwrap();
+//!
+//! dq.run("motion.dq", r#"
+//!     dualquat M = motor(dual(pi/2, 1), quat(0, 0, 0, 1));
+//!     write("twice:", twice(turns));
+//! "#)
+//! .unwrap();
+//! assert_eq!(dq.take_output(), "twice: 6\n");
+//!
+//! // Values back out, with typed accessors.
+//! let m = dq.global("M").unwrap().as_dualquat().unwrap();
+//! assert!((m.q.w - (std::f64::consts::FRAC_PI_4).cos()).abs() < 1e-12);
+//! assert_eq!(dq.eval("twice(1.5) + 1").unwrap().as_real(), Some(4.0));
+//!
+//! // Errors come back as diagnostics.
+//! let err = dq.run("bad.dq", "real x = \"text\";").unwrap_err();
+//! assert_eq!(err.exit_code(), 1);
+//! assert!(dq.render(&err, false).contains("bad.dq"));
+//! ```
+//!
+//! A runaway script ends in a runtime error once a [`Limits`] bound is reached:
+//!
+//! ```
+//! # use dq::{Interpreter, Limits};
+//! let mut dq = Interpreter::new();
+//! dq.set_limits(Limits { max_steps: Some(10_000), ..Limits::default() });
+//! let err = dq.run("loop.dq", "while (true) {}").unwrap_err();
+//! assert!(err.to_string().contains("step limit"));
+//! ```
+//!
+//! `docs/embedding.md` walks through all of it.
 
 use crate::check::{Checker, Session};
 use crate::diagnostic::{Diagnostic, Phase, SourceMap};
@@ -175,7 +231,18 @@ impl Interpreter {
             .map_err(Diagnostics::from)
     }
 
-    /// Sets a global variable, declaring it (with the value's type) if it does not exist.
+    /// Sets a global variable of type `ty`, declaring it if no global of that name and type
+    /// exists (a global of another type is replaced). The value must be of type `ty`.
+    ///
+    /// ```
+    /// use dq::{Interpreter, Type, Value};
+    /// use std::rc::Rc;
+    /// let mut dq = Interpreter::new();
+    /// // An empty array needs its type spelt out.
+    /// dq.set_global("xs", Value::array(vec![]), Type::Array(Rc::new(Type::Real)));
+    /// dq.run("t.dq", "xs.push(1.5);").unwrap();
+    /// assert_eq!(dq.eval("xs.length").unwrap().as_int(), Some(1));
+    /// ```
     pub fn set_global(&mut self, name: &str, value: Value, ty: Type) {
         let slot = match self.session.lookup_global(name) {
             Some((slot, t)) if t == ty => slot,
@@ -187,7 +254,35 @@ impl Interpreter {
         self.machine.globals[slot] = value;
     }
 
+    /// Sets a global variable with the type of `value` (see [`value_type`]); an error for
+    /// values whose type cannot be told from the value (`void`, an empty array, a function).
+    ///
+    /// ```
+    /// use dq::{Interpreter, Value};
+    /// use dq::algebra::Dual;
+    /// let mut dq = Interpreter::new();
+    /// dq.set_global_value("d", Value::Dual(Dual { a: 1.0, b: 2.0 })).unwrap();
+    /// dq.set_global_value("ns", vec![1i64, 2, 3].into()).unwrap();
+    /// assert_eq!(dq.eval("d * d").unwrap().to_string(), "1+4ε");
+    /// assert_eq!(dq.eval("ns[2]").unwrap().as_int(), Some(3));
+    /// assert!(dq.set_global_value("v", Value::Void).is_err());
+    /// ```
+    pub fn set_global_value(&mut self, name: &str, value: Value) -> Result<(), String> {
+        let ty = value_type(&value).ok_or_else(|| {
+            format!("cannot tell the DQ type of {value} for global `{name}`; use set_global")
+        })?;
+        self.set_global(name, value, ty);
+        Ok(())
+    }
+
     /// The value of a global variable.
+    ///
+    /// ```
+    /// let mut dq = dq::Interpreter::new();
+    /// dq.run("t.dq", "quat q = quat(1, 2, 3, 4);").unwrap();
+    /// assert_eq!(dq.global("q").unwrap().as_quat().unwrap().z, 4.0);
+    /// assert!(dq.global("nope").is_none());
+    /// ```
     pub fn global(&self, name: &str) -> Option<Value> {
         let (slot, _) = self.session.lookup_global(name)?;
         match self.machine.globals.get(slot as usize)? {
@@ -197,7 +292,37 @@ impl Interpreter {
     }
 
     /// Registers a host function under a DQ signature such as `"real twice(real x)"`;
-    /// scripts call it with full type checking.
+    /// scripts call it with full type checking, and it may overload a name (several
+    /// signatures, or a built-in's). The function receives its arguments already converted
+    /// to the parameter types (defaults filled in) and must return a value of the return
+    /// type; an `Err(message)` becomes a runtime error at the call.
+    ///
+    /// ```
+    /// use dq::{Interpreter, Value};
+    /// let mut dq = Interpreter::new();
+    /// dq.register("real hypot(real x, real y)", |a| {
+    ///     Ok(Value::Real(a[0].as_real().unwrap().hypot(a[1].as_real().unwrap())))
+    /// })
+    /// .unwrap();
+    /// dq.register("real hypot(pair p)", |a| {
+    ///     let p = a[0].as_pair().unwrap();
+    ///     Ok(Value::Real(p.x.hypot(p.y)))
+    /// })
+    /// .unwrap();
+    /// dq.register("int safe_div(int a, int b)", |a| match (a[0].as_int(), a[1].as_int()) {
+    ///     (Some(_), Some(0)) => Err("division by zero".into()),
+    ///     (Some(x), Some(y)) => Ok(Value::Int(x / y)),
+    ///     _ => unreachable!("the checker ensures two ints"),
+    /// })
+    /// .unwrap();
+    /// assert_eq!(dq.eval("hypot(3, 4)").unwrap().as_real(), Some(5.0));
+    /// assert_eq!(dq.eval("hypot((6, 8))").unwrap().as_real(), Some(10.0));
+    /// // A wrong argument type is a type error, found before anything runs.
+    /// assert!(dq.check("t.dq", "hypot(\"3\", 4);").is_err());
+    /// // The host's error is a runtime error with the call's span.
+    /// let err = dq.run("t.dq", "int z = safe_div(1, 0);").unwrap_err();
+    /// assert!(dq.render(&err, false).contains("division by zero"));
+    /// ```
     pub fn register(
         &mut self,
         signature: &str,
@@ -210,6 +335,14 @@ impl Interpreter {
     }
 
     /// From now on `write` appends to a buffer read by [`Interpreter::take_output`].
+    ///
+    /// ```
+    /// let mut dq = dq::Interpreter::new();
+    /// dq.capture_output();
+    /// dq.run("t.dq", "write(dual(1,2)*dual(3,4));").unwrap();
+    /// assert_eq!(dq.take_output(), "3+10ε\n");
+    /// assert_eq!(dq.take_output(), "");
+    /// ```
     pub fn capture_output(&mut self) {
         if let Output::Stdout = self.machine.output {
             self.machine.output = Output::Buffer(String::new());
@@ -224,10 +357,25 @@ impl Interpreter {
         }
     }
 
+    /// Bounds for every later run and eval: steps (loop iterations plus calls), call depth,
+    /// array length, bytes written and wall time. Each run starts its step count, output
+    /// count and clock afresh; reaching a bound is a runtime error that names it.
+    ///
+    /// ```
+    /// use dq::{Interpreter, Limits};
+    /// let mut dq = Interpreter::new();
+    /// dq.capture_output();
+    /// dq.set_limits(Limits { max_array_len: 1000, max_output: 100, ..Limits::default() });
+    /// let err = dq.run("t.dq", "real[] a = new real[10^9];").unwrap_err();
+    /// assert!(err.to_string().contains("exceeds the limit of 1000"));
+    /// let err = dq.run("t.dq", "while (true) write(\"spam\");").unwrap_err();
+    /// assert!(err.to_string().contains("output limit"));
+    /// ```
     pub fn set_limits(&mut self, limits: Limits) {
         self.machine.limits = limits;
     }
 
+    /// The limits in force.
     pub fn limits(&self) -> &Limits {
         &self.machine.limits
     }
@@ -239,6 +387,13 @@ impl Interpreter {
     }
 
     /// The picture as PNG bytes.
+    ///
+    /// ```
+    /// let mut dq = dq::Interpreter::new();
+    /// dq.run("t.dq", "draw((0,0)--(1,1), red);").unwrap();
+    /// let png = dq.png().unwrap();
+    /// assert_eq!(&png[1..4], b"PNG");
+    /// ```
     pub fn png(&mut self) -> Result<Vec<u8>, crate::render::RenderError> {
         self.picture().to_png()
     }
@@ -257,7 +412,16 @@ impl Interpreter {
         &self.session.sources
     }
 
-    /// Renders diagnostics with ariadne (`color` adds ANSI colours).
+    /// Renders diagnostics with ariadne (`color` adds ANSI colours): file, line and column,
+    /// the source line and a labelled caret.
+    ///
+    /// ```
+    /// let mut dq = dq::Interpreter::new();
+    /// let err = dq.run("typo.dq", "real x = sni(1);").unwrap_err();
+    /// let text = dq.render(&err, false);
+    /// assert!(text.contains("typo.dq:1:"), "{text}");
+    /// assert!(dq.render(&err, true).contains("\x1b["));
+    /// ```
     pub fn render(&self, diagnostics: &Diagnostics, color: bool) -> String {
         self.session.sources.render(&diagnostics.items, color)
     }
@@ -309,4 +473,47 @@ pub fn runtime_diagnostic(e: RtError) -> Diagnostic {
         d = d.with_note(format!("… and {rest} more calls"));
     }
     d
+}
+
+/// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
+/// functions, and arrays that are empty or whose elements differ in type.
+///
+/// ```
+/// use dq::{interpreter::value_type, Type, Value};
+/// assert_eq!(value_type(&Value::Real(1.0)), Some(Type::Real));
+/// assert_eq!(value_type(&vec![1i64].into()).unwrap().to_string(), "int[]");
+/// assert_eq!(value_type(&Value::array(vec![])), None);
+/// ```
+pub fn value_type(value: &Value) -> Option<Type> {
+    Some(match value {
+        Value::Void | Value::Function(_) => return None,
+        Value::Bool(_) => Type::Bool,
+        Value::Int(_) => Type::Int,
+        Value::Real(_) => Type::Real,
+        Value::Pair(_) => Type::Pair,
+        Value::Triple(_) => Type::Triple,
+        Value::Dual(_) => Type::Dual,
+        Value::Quat(_) => Type::Quat,
+        Value::DualQuat(_) => Type::DualQuat,
+        Value::Str(_) => Type::String,
+        Value::Pen(_) => Type::Pen,
+        Value::Path(_) => Type::Path,
+        Value::Path3(_) => Type::Path3,
+        Value::Surface(_) => Type::Surface,
+        Value::Projection(_) => Type::Projection,
+        Value::Light(_) => Type::Light,
+        Value::Arrow(_) => Type::Arrow,
+        Value::Cycle => Type::Cycle,
+        Value::Array(a) => {
+            let items = a.borrow();
+            let first = value_type(items.first()?)?;
+            for v in items.iter().skip(1) {
+                if value_type(v)? != first {
+                    return None;
+                }
+            }
+            Type::Array(Rc::new(first))
+        }
+        Value::Cell(c) => return value_type(&c.borrow()),
+    })
 }

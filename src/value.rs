@@ -46,12 +46,176 @@ impl Value {
     pub fn string(s: impl Into<Rc<str>>) -> Value {
         Value::Str(s.into())
     }
+    /// The number as a real: a `real`, or an `int` widened as DQ widens it.
+    ///
+    /// ```
+    /// use dq::Value;
+    /// assert_eq!(Value::Real(2.5).as_real(), Some(2.5));
+    /// assert_eq!(Value::Int(3).as_real(), Some(3.0));
+    /// assert_eq!(Value::Bool(true).as_real(), None);
+    /// ```
     pub fn as_real(&self) -> Option<f64> {
         match *self {
             Value::Real(x) => Some(x),
             Value::Int(n) => Some(n as f64),
             _ => None,
         }
+    }
+}
+
+/// Typed accessors for hosts: each returns `Some` only for a value of that type (no
+/// widening, except [`Value::as_real`], which also accepts an `int`).
+///
+/// ```
+/// use dq::Value;
+/// use dq::algebra::Dual;
+/// let v = Value::Dual(Dual { a: 1.0, b: 2.0 });
+/// assert_eq!(v.as_dual(), Some(Dual { a: 1.0, b: 2.0 }));
+/// assert_eq!(v.as_quat(), None);
+/// let a = Value::array(vec![Value::Int(1), Value::Int(2)]);
+/// let ints: Vec<i64> = a.as_array().unwrap().iter().filter_map(Value::as_int).collect();
+/// assert_eq!(ints, [1, 2]);
+/// ```
+impl Value {
+    /// Whether this is `void` (what a `void` function or a statement yields).
+    pub fn is_void(&self) -> bool {
+        matches!(self, Value::Void)
+    }
+    pub fn as_bool(&self) -> Option<bool> {
+        match *self {
+            Value::Bool(b) => Some(b),
+            _ => None,
+        }
+    }
+    pub fn as_int(&self) -> Option<i64> {
+        match *self {
+            Value::Int(n) => Some(n),
+            _ => None,
+        }
+    }
+    pub fn as_pair(&self) -> Option<Vec2> {
+        match *self {
+            Value::Pair(p) => Some(p),
+            _ => None,
+        }
+    }
+    pub fn as_triple(&self) -> Option<Vec3> {
+        match *self {
+            Value::Triple(p) => Some(p),
+            _ => None,
+        }
+    }
+    pub fn as_dual(&self) -> Option<Dual> {
+        match *self {
+            Value::Dual(d) => Some(d),
+            _ => None,
+        }
+    }
+    pub fn as_quat(&self) -> Option<Quat> {
+        match *self {
+            Value::Quat(q) => Some(q),
+            _ => None,
+        }
+    }
+    pub fn as_dualquat(&self) -> Option<DualQuat> {
+        match *self {
+            Value::DualQuat(q) => Some(q),
+            _ => None,
+        }
+    }
+    pub fn as_str(&self) -> Option<&str> {
+        match self {
+            Value::Str(s) => Some(s),
+            _ => None,
+        }
+    }
+    /// A copy of an array's elements (arrays are shared; see [`Value::as_shared_array`]).
+    pub fn as_array(&self) -> Option<Vec<Value>> {
+        match self {
+            Value::Array(a) => Some(a.borrow().clone()),
+            _ => None,
+        }
+    }
+    /// The array itself: changes through it are seen by the script.
+    pub fn as_shared_array(&self) -> Option<&Array> {
+        match self {
+            Value::Array(a) => Some(a),
+            _ => None,
+        }
+    }
+    pub fn as_function(&self) -> Option<&Rc<crate::eval::Closure>> {
+        match self {
+            Value::Function(f) => Some(f),
+            _ => None,
+        }
+    }
+    pub fn as_pen(&self) -> Option<&Pen> {
+        match self {
+            Value::Pen(p) => Some(p),
+            _ => None,
+        }
+    }
+    pub fn as_path(&self) -> Option<&Path2> {
+        match self {
+            Value::Path(p) => Some(p),
+            _ => None,
+        }
+    }
+    pub fn as_path3(&self) -> Option<&Path3> {
+        match self {
+            Value::Path3(p) => Some(p),
+            _ => None,
+        }
+    }
+    pub fn as_surface(&self) -> Option<&Surface> {
+        match self {
+            Value::Surface(s) => Some(s),
+            _ => None,
+        }
+    }
+    pub fn as_projection(&self) -> Option<&Projection> {
+        match self {
+            Value::Projection(p) => Some(p),
+            _ => None,
+        }
+    }
+}
+
+macro_rules! value_from {
+    ($($t:ty => $v:ident),* $(,)?) => {
+        $(impl From<$t> for Value {
+            fn from(x: $t) -> Value {
+                Value::$v(x)
+            }
+        })*
+    };
+}
+
+value_from!(bool => Bool, i64 => Int, f64 => Real, Vec2 => Pair, Vec3 => Triple, Dual => Dual,
+    Quat => Quat, DualQuat => DualQuat);
+
+impl From<&str> for Value {
+    fn from(s: &str) -> Value {
+        Value::string(s)
+    }
+}
+
+impl From<String> for Value {
+    fn from(s: String) -> Value {
+        Value::string(s)
+    }
+}
+
+impl From<i32> for Value {
+    fn from(n: i32) -> Value {
+        Value::Int(n.into())
+    }
+}
+
+impl<T: Into<Value>> From<Vec<T>> for Value {
+    /// A fresh array.
+    fn from(items: Vec<T>) -> Value {
+        Value::array(items.into_iter().map(Into::into).collect())
     }
 }
 

@@ -180,7 +180,9 @@ impl Machine {
 
     /// Runs top-level statements; globals must already have room for every slot they use.
     pub fn run(&mut self, program: &[St]) -> Result<(), RtError> {
+        // The limits apply to each run (and each `eval_top`) afresh.
         self.steps = 0;
+        self.written = 0;
         self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
@@ -197,6 +199,8 @@ impl Machine {
 
     /// Evaluates one expression at top level (for the REPL and the embedding API).
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
+        self.steps = 0;
+        self.written = 0;
         self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
