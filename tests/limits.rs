@@ -1,0 +1,209 @@
+//! The `dq` command's limit flags, end to end: each runaway script ends quickly, with exit
+//! status 1 and a message that names the limit.
+
+use std::io::Read;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+struct Run {
+    status: i32,
+    stdout: String,
+    stderr: String,
+    took: Duration,
+}
+
+/// Runs `dq ARGS…`, killing it (and failing the test) if it takes more than 20 s.
+fn dq(args: &[&str]) -> Run {
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dq"))
+        .args(args)
+        .current_dir(std::env::temp_dir())
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("dq runs");
+    let mut out = child.stdout.take().unwrap();
+    let mut err = child.stderr.take().unwrap();
+    let out_reader = std::thread::spawn(move || {
+        let mut s = Vec::new();
+        let _ = out.read_to_end(&mut s);
+        s
+    });
+    let err_reader = std::thread::spawn(move || {
+        let mut s = Vec::new();
+        let _ = err.read_to_end(&mut s);
+        s
+    });
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(20) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("dq {args:?} hung");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    Run {
+        status: status.code().expect("dq exits, not killed by a signal"),
+        stdout: String::from_utf8_lossy(&out_reader.join().unwrap()).into_owned(),
+        stderr: String::from_utf8_lossy(&err_reader.join().unwrap()).into_owned(),
+        took: start.elapsed(),
+    }
+}
+
+fn assert_limit(r: &Run, message: &str) {
+    assert_eq!(r.status, 1, "stderr: {}", r.stderr);
+    assert!(
+        r.stderr.contains(message),
+        "expected {message:?} in stderr:\n{}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+    assert!(r.took < Duration::from_secs(15), "took {:?}", r.took);
+}
+
+#[test]
+fn a_runaway_loop_ends_at_the_step_limit() {
+    let r = dq(&["--max-steps", "100000", "-e", "while (true) {}"]);
+    assert_limit(&r, "step limit reached: more than 100000 steps");
+    assert!(r.stderr.contains("<"), "the diagnostic is placed: {}", r.stderr);
+}
+
+#[test]
+fn a_runaway_loop_ends_at_the_time_limit() {
+    let r = dq(&["--timeout", "0.5", "-e", "int i = 0; while (true) { ++i; }"]);
+    assert_limit(&r, "time limit reached");
+    assert!(r.took >= Duration::from_millis(500), "took {:?}", r.took);
+}
+
+#[test]
+fn a_runaway_for_loop_inside_a_function_ends_at_the_step_limit() {
+    let r = dq(&[
+        "--max-steps",
+        "5000",
+        "-e",
+        "void spin() { for (int i = 0; ; ++i) {} }\nspin();",
+    ]);
+    assert_limit(&r, "step limit reached");
+    assert!(r.stderr.contains("called from here"), "{}", r.stderr);
+}
+
+#[test]
+fn the_timeout_must_be_positive() {
+    let r = dq(&["--timeout=-1", "-e", "write(1);"]);
+    assert_eq!(r.status, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("--timeout"), "{}", r.stderr);
+}
+
+#[test]
+fn deep_recursion_ends_at_the_depth_limit() {
+    let r = dq(&[
+        "--max-depth",
+        "100",
+        "-e",
+        "int f(int n) { return f(n + 1); }\nf(0);",
+    ]);
+    assert_limit(&r, "recursion too deep: more than 100 nested calls");
+    assert!(r.stderr.contains("times, recursively"), "{}", r.stderr);
+}
+
+#[test]
+fn deep_recursion_ends_at_the_default_depth_limit() {
+    let r = dq(&["-e", "int f(int n) { return 1 + f(n + 1); }\nf(0);"]);
+    assert_limit(&r, "recursion too deep: more than 10000 nested calls");
+}
+
+#[test]
+fn recursion_within_the_depth_limit_runs() {
+    let r = dq(&[
+        "--max-depth",
+        "1000",
+        "-e",
+        "int f(int n) { return n == 0 ? 0 : 1 + f(n - 1); }\nwrite(f(900));",
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert_eq!(r.stdout, "900\n");
+}
+
+#[test]
+fn a_huge_array_ends_at_the_array_limit() {
+    let r = dq(&["--max-array", "1000000", "-e", "real[] a = new real[10^9];"]);
+    assert_limit(&r, "array of 1000000000 elements exceeds the limit of 1000000");
+}
+
+#[test]
+fn growing_an_array_ends_at_the_array_limit() {
+    let r = dq(&[
+        "--max-array",
+        "1000",
+        "-e",
+        "int[] a; while (true) a.push(1);",
+    ]);
+    assert_limit(&r, "exceeds the limit of 1000");
+}
+
+#[test]
+fn huge_output_ends_at_the_output_limit() {
+    let r = dq(&[
+        "--max-output",
+        "10000",
+        "-e",
+        "while (true) write(\"all work and no play\");",
+    ]);
+    assert_limit(&r, "output limit reached: more than 10000 bytes written");
+    assert!(r.stdout.len() <= 10000, "{} bytes", r.stdout.len());
+    assert!(r.stdout.len() > 9000, "{} bytes", r.stdout.len());
+}
+
+#[test]
+fn limits_combine() {
+    let r = dq(&[
+        "--max-steps",
+        "1000000",
+        "--timeout",
+        "5",
+        "--max-depth",
+        "50",
+        "--max-array",
+        "10",
+        "--max-output",
+        "100",
+        "-e",
+        "int[] a = {1, 2, 3}; write(a.length);",
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert_eq!(r.stdout, "3\n");
+}
+
+/// Runs a script written to a file (too long for the command line).
+fn dq_file(name: &str, source: &str) -> Run {
+    let path = std::env::temp_dir().join(format!("dq-limits-{}-{name}.dq", std::process::id()));
+    std::fs::write(&path, source).unwrap();
+    let r = dq(&[path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    r
+}
+
+#[test]
+fn deeply_nested_source_ends_in_a_clear_error() {
+    for (name, source) in [
+        (
+            "parens",
+            format!("write({}1{});", "(".repeat(100_000), ")".repeat(100_000)),
+        ),
+        ("unary", format!("write({}1);", "-".repeat(100_000))),
+        (
+            "blocks",
+            format!("{}{}", "{".repeat(50_000), "}".repeat(50_000)),
+        ),
+        ("sum", format!("write(1{});", "+1".repeat(20_000))),
+    ] {
+        let r = dq_file(name, &source);
+        assert!(r.status == 0 || r.status == 1, "{name}: {}", r.stderr);
+        assert!(!r.stderr.contains("panicked"), "{name}: {}", r.stderr);
+        assert!(r.took < Duration::from_secs(15), "{name}: took {:?}", r.took);
+    }
+}
