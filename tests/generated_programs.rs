@@ -1,0 +1,602 @@
+//! Generated programs through the library: well-formed ones (type-correct by construction)
+//! either run or end in a runtime error, never a type error; token soup gives diagnostics;
+//! nothing panics and every diagnostic renders.
+//!
+//! The well-formed generator reads its decisions from a proptest-generated `Vec<u32>`, so
+//! proptest shrinks a failing program by shrinking the decisions (toward fewer, smaller ones:
+//! shorter programs, literals, the first alternatives).
+
+use dq::{Interpreter, Limits, Phase};
+use proptest::prelude::*;
+use std::time::Duration;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Ty {
+    Bool,
+    Int,
+    Real,
+    Dual,
+    Quat,
+    DualQuat,
+}
+
+impl Ty {
+    fn name(self) -> &'static str {
+        match self {
+            Ty::Bool => "bool",
+            Ty::Int => "int",
+            Ty::Real => "real",
+            Ty::Dual => "dual",
+            Ty::Quat => "quat",
+            Ty::DualQuat => "dualquat",
+        }
+    }
+    const VALUES: [Ty; 6] = [
+        Ty::Bool,
+        Ty::Int,
+        Ty::Real,
+        Ty::Dual,
+        Ty::Quat,
+        Ty::DualQuat,
+    ];
+    const NUMBERS: [Ty; 5] = [Ty::Int, Ty::Real, Ty::Dual, Ty::Quat, Ty::DualQuat];
+    /// The types that widen implicitly to this one (one step).
+    fn narrower(self) -> &'static [Ty] {
+        match self {
+            Ty::Bool | Ty::Int => &[],
+            Ty::Real => &[Ty::Int],
+            Ty::Dual | Ty::Quat => &[Ty::Real],
+            Ty::DualQuat => &[Ty::Dual, Ty::Quat],
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Var {
+    name: String,
+    ty: Ty,
+    array: bool,
+}
+
+#[derive(Clone, Debug)]
+struct Func {
+    name: String,
+    ret: Ty,
+    params: Vec<Ty>,
+}
+
+/// Builds a program from a stream of decisions; when they run out, every choice is 0, which
+/// always leads to a short, finite program.
+struct Gen<'a> {
+    choices: &'a [u32],
+    at: usize,
+    vars: Vec<Var>,
+    funcs: Vec<Func>,
+    fresh: usize,
+    out: String,
+}
+
+impl<'a> Gen<'a> {
+    fn new(choices: &'a [u32]) -> Self {
+        Gen {
+            choices,
+            at: 0,
+            vars: Vec::new(),
+            funcs: Vec::new(),
+            fresh: 0,
+            out: String::new(),
+        }
+    }
+
+    fn pick(&mut self, n: usize) -> usize {
+        let c = self.choices.get(self.at).copied().unwrap_or(0);
+        self.at += 1;
+        c as usize % n.max(1)
+    }
+
+    fn fresh(&mut self, prefix: &str) -> String {
+        self.fresh += 1;
+        format!("{prefix}{}", self.fresh)
+    }
+
+    fn real_literal(&mut self) -> String {
+        const LITS: [&str; 8] = ["0", "1", "2.5", "0.125", "3", "1e3", "0.5", "100"];
+        LITS[self.pick(LITS.len())].to_string()
+    }
+
+    fn int_literal(&mut self) -> String {
+        const LITS: [&str; 7] = ["0", "1", "2", "3", "7", "10", "1000"];
+        LITS[self.pick(LITS.len())].to_string()
+    }
+
+    fn var_of(&mut self, ty: Ty, array: bool) -> Option<String> {
+        let names: Vec<String> = self
+            .vars
+            .iter()
+            .filter(|v| v.ty == ty && v.array == array)
+            .map(|v| v.name.clone())
+            .collect();
+        if names.is_empty() {
+            None
+        } else {
+            Some(names[self.pick(names.len())].clone())
+        }
+    }
+
+    /// An expression of type `ty` (possibly of a narrower type that widens to it).
+    fn expr(&mut self, ty: Ty, depth: u32) -> String {
+        if depth == 0 {
+            return self.leaf(ty);
+        }
+        let d = depth - 1;
+        match self.pick(8) {
+            0 | 1 => self.leaf(ty),
+            2 => {
+                let narrower = ty.narrower();
+                if narrower.is_empty() {
+                    self.leaf(ty)
+                } else {
+                    let t = narrower[self.pick(narrower.len())];
+                    self.expr(t, d)
+                }
+            }
+            3 => {
+                // A call of an earlier function returning this type.
+                let fs: Vec<Func> = self.funcs.iter().filter(|f| f.ret == ty).cloned().collect();
+                if fs.is_empty() {
+                    return self.leaf(ty);
+                }
+                let f = fs[self.pick(fs.len())].clone();
+                let args: Vec<String> = f.params.iter().map(|&p| self.expr(p, d)).collect();
+                format!("{}({})", f.name, args.join(", "))
+            }
+            4 => {
+                // An element of an array of this type.
+                match self.var_of(ty, true) {
+                    Some(a) => {
+                        let i = self.expr(Ty::Int, d.min(1));
+                        format!("{a}[{i}]")
+                    }
+                    None => self.leaf(ty),
+                }
+            }
+            5 => {
+                let c = self.expr(Ty::Bool, d);
+                let a = self.exact(ty, d);
+                let b = self.exact(ty, d);
+                format!("({c} ? {a} : {b})")
+            }
+            _ => self.operation(ty, d),
+        }
+    }
+
+    /// An expression of exactly type `ty` (for overloaded built-ins and `?:` branches, where
+    /// a narrower argument could be ambiguous).
+    fn exact(&mut self, ty: Ty, depth: u32) -> String {
+        if depth == 0 {
+            return self.leaf(ty);
+        }
+        match self.pick(3) {
+            0 => self.leaf(ty),
+            _ => self.operation(ty, depth - 1),
+        }
+    }
+
+    fn operation(&mut self, ty: Ty, d: u32) -> String {
+        match ty {
+            Ty::Bool => match self.pick(5) {
+                0 => {
+                    let t = [Ty::Int, Ty::Real][self.pick(2)];
+                    let op = ["<", "<=", ">", ">=", "==", "!="][self.pick(6)];
+                    format!("({} {op} {})", self.expr(t, d), self.expr(t, d))
+                }
+                1 => format!("({} && {})", self.expr(ty, d), self.expr(ty, d)),
+                2 => format!("({} || {})", self.expr(ty, d), self.expr(ty, d)),
+                3 => format!("!{}", self.expr(ty, d)),
+                _ => {
+                    let t = Ty::NUMBERS[self.pick(5)];
+                    format!("({} == {})", self.expr(t, d), self.expr(t, d))
+                }
+            },
+            Ty::Int => {
+                let op = ["+", "-", "*", "#", "%"][self.pick(5)];
+                if self.pick(6) == 0 {
+                    if let Some(a) = self.var_of_any_array() {
+                        return format!("{a}.length");
+                    }
+                }
+                if self.pick(6) == 0 {
+                    return format!("-({})", self.expr(ty, d));
+                }
+                format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+            }
+            Ty::Real => match self.pick(6) {
+                0 => format!("sin({})", self.exact(ty, d)),
+                1 => format!("sqrt({})", self.exact(ty, d)),
+                2 => {
+                    let t = [Ty::Dual, Ty::Quat][self.pick(2)];
+                    format!("abs({})", self.exact(t, d))
+                }
+                3 => format!("-({})", self.expr(ty, d)),
+                _ => {
+                    let op = ["+", "-", "*", "/"][self.pick(4)];
+                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                }
+            },
+            Ty::Dual => match self.pick(5) {
+                0 => format!("dual({}, {})", self.expr(Ty::Real, d), self.expr(Ty::Real, d)),
+                1 => format!("conj({})", self.exact(ty, d)),
+                2 => format!("exp({})", self.exact(ty, d)),
+                _ => {
+                    let op = ["+", "-", "*"][self.pick(3)];
+                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                }
+            },
+            Ty::Quat => match self.pick(5) {
+                0 => format!(
+                    "quat({}, {}, {}, {})",
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d)
+                ),
+                1 => format!("conj({})", self.exact(ty, d)),
+                2 => format!("exp({})", self.exact(ty, d)),
+                _ => {
+                    let op = ["+", "-", "*"][self.pick(3)];
+                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                }
+            },
+            Ty::DualQuat => match self.pick(5) {
+                0 => format!(
+                    "dualquat({}, {})",
+                    self.expr(Ty::Quat, d),
+                    self.expr(Ty::Quat, d)
+                ),
+                1 => format!("dagger({})", self.exact(ty, d)),
+                2 => format!("motor({}, {})", self.exact(Ty::Dual, d), self.exact(ty, d)),
+                _ => {
+                    let op = ["+", "-", "*"][self.pick(3)];
+                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                }
+            },
+        }
+    }
+
+    fn var_of_any_array(&mut self) -> Option<String> {
+        let names: Vec<String> = self
+            .vars
+            .iter()
+            .filter(|v| v.array)
+            .map(|v| v.name.clone())
+            .collect();
+        if names.is_empty() {
+            None
+        } else {
+            Some(names[self.pick(names.len())].clone())
+        }
+    }
+
+    fn leaf(&mut self, ty: Ty) -> String {
+        if self.pick(2) == 0 {
+            if let Some(v) = self.var_of(ty, false) {
+                return v;
+            }
+        }
+        match ty {
+            Ty::Bool => ["true", "false"][self.pick(2)].to_string(),
+            Ty::Int => self.int_literal(),
+            Ty::Real => self.real_literal(),
+            Ty::Dual => format!("dual({}, {})", self.real_literal(), self.real_literal()),
+            Ty::Quat => format!(
+                "quat({}, {}, {}, {})",
+                self.real_literal(),
+                self.real_literal(),
+                self.real_literal(),
+                self.real_literal()
+            ),
+            Ty::DualQuat => match self.pick(3) {
+                0 => "point((1, 2, 3))".to_string(),
+                1 => "line((0, 0, 0), (0, 0, 1))".to_string(),
+                _ => format!(
+                    "dualquat({}, {})",
+                    self.leaf(Ty::Quat),
+                    self.leaf(Ty::Quat)
+                ),
+            },
+        }
+    }
+
+    fn line(&mut self, indent: usize, text: &str) {
+        for _ in 0..indent {
+            self.out.push_str("  ");
+        }
+        self.out.push_str(text);
+        self.out.push('\n');
+    }
+
+    fn statements(&mut self, n: usize, indent: usize, depth: u32) {
+        for _ in 0..n {
+            self.statement(indent, depth);
+        }
+    }
+
+    fn block(&mut self, indent: usize, depth: u32) {
+        let mark = self.vars.len();
+        let n = 1 + self.pick(3);
+        self.statements(n, indent + 1, depth.saturating_sub(1));
+        self.vars.truncate(mark);
+    }
+
+    fn statement(&mut self, indent: usize, depth: u32) {
+        let choice = if depth == 0 {
+            self.pick(4)
+        } else {
+            self.pick(10)
+        };
+        match choice {
+            0 | 1 => {
+                let ty = Ty::VALUES[self.pick(6)];
+                let e = self.expr(ty, 3);
+                let name = self.fresh("v");
+                self.line(indent, &format!("{} {name} = {e};", ty.name()));
+                self.vars.push(Var {
+                    name,
+                    ty,
+                    array: false,
+                });
+            }
+            2 => {
+                let ty = Ty::VALUES[self.pick(6)];
+                match self.var_of(ty, false) {
+                    Some(v) => {
+                        let e = self.expr(ty, 3);
+                        self.line(indent, &format!("{v} = {e};"));
+                    }
+                    None => {
+                        let e = self.expr(ty, 2);
+                        self.line(indent, &format!("write({e});"));
+                    }
+                }
+            }
+            3 => {
+                let ty = Ty::VALUES[self.pick(6)];
+                let e = self.expr(ty, 2);
+                self.line(indent, &format!("write({e});"));
+            }
+            4 => {
+                // An array: declared, grown and indexed.
+                let ty = Ty::NUMBERS[self.pick(5)];
+                let n = self.pick(4);
+                let items: Vec<String> = (0..n).map(|_| self.expr(ty, 1)).collect();
+                let name = self.fresh("a");
+                self.line(
+                    indent,
+                    &format!("{}[] {name} = {{{}}};", ty.name(), items.join(", ")),
+                );
+                let e = self.expr(ty, 1);
+                self.line(indent, &format!("{name}.push({e});"));
+                self.vars.push(Var {
+                    name,
+                    ty,
+                    array: true,
+                });
+            }
+            5 => {
+                let c = self.expr(Ty::Bool, 2);
+                self.line(indent, &format!("if ({c}) {{"));
+                self.block(indent, depth);
+                if self.pick(2) == 0 {
+                    self.line(indent, "} else {");
+                    self.block(indent, depth);
+                }
+                self.line(indent, "}");
+            }
+            6 => {
+                let i = self.fresh("i");
+                let k = 1 + self.pick(5);
+                self.line(indent, &format!("for (int {i} = 0; {i} < {k}; ++{i}) {{"));
+                self.vars.push(Var {
+                    name: i,
+                    ty: Ty::Int,
+                    array: false,
+                });
+                self.block(indent, depth);
+                self.vars.pop();
+                self.line(indent, "}");
+            }
+            7 => {
+                let w = self.fresh("w");
+                let k = 1 + self.pick(5);
+                self.line(indent, &format!("int {w} = 0;"));
+                self.line(indent, &format!("while ({w} < {k}) {{"));
+                self.line(indent + 1, &format!("++{w};"));
+                self.block(indent, depth);
+                self.line(indent, "}");
+                self.vars.push(Var {
+                    name: w,
+                    ty: Ty::Int,
+                    array: false,
+                });
+            }
+            8 => {
+                let ty = Ty::NUMBERS[self.pick(5)];
+                if let Some(a) = self.var_of(ty, true) {
+                    let i = self.fresh("k");
+                    let e = self.expr(ty, 1);
+                    self.line(
+                        indent,
+                        &format!("for (int {i} = 0; {i} < {a}.length; ++{i}) {a}[{i}] = {a}[{i}] * {e};"),
+                    );
+                } else {
+                    self.line(indent, ";");
+                }
+            }
+            _ => {
+                let e = self.expr(Ty::Int, 2);
+                self.line(indent, &format!("assert({e} == {e});"));
+            }
+        }
+    }
+
+    /// A function over its parameters only, at top level.
+    fn function(&mut self) {
+        let ret = Ty::NUMBERS[self.pick(5)];
+        let nparams = self.pick(3);
+        let params: Vec<Ty> = (0..nparams).map(|_| Ty::VALUES[self.pick(6)]).collect();
+        let name = self.fresh("f");
+        let saved = std::mem::take(&mut self.vars);
+        let mut decl = Vec::new();
+        for &p in &params {
+            let pname = self.fresh("p");
+            decl.push(format!("{} {pname}", p.name()));
+            self.vars.push(Var {
+                name: pname,
+                ty: p,
+                array: false,
+            });
+        }
+        self.line(0, &format!("{} {name}({}) {{", ret.name(), decl.join(", ")));
+        let n = self.pick(3);
+        self.statements(n, 1, 1);
+        let e = self.expr(ret, 3);
+        self.line(1, &format!("return {e};"));
+        self.line(0, "}");
+        self.vars = saved;
+        self.funcs.push(Func { name, ret, params });
+    }
+
+    fn program(mut self) -> String {
+        let n = 1 + self.pick(12);
+        for _ in 0..n {
+            if self.pick(4) == 0 {
+                self.function();
+            } else {
+                self.statement(0, 2);
+            }
+        }
+        self.out
+    }
+}
+
+fn limited() -> Interpreter {
+    let mut dq = Interpreter::new();
+    dq.capture_output();
+    dq.set_limits(Limits {
+        max_steps: Some(100_000),
+        max_call_depth: 100,
+        max_array_len: 10_000,
+        max_output: 1 << 16,
+        timeout: Some(Duration::from_secs(2)),
+    });
+    dq
+}
+
+/// Runs a source through the library; every diagnostic must render.
+fn run(source: &str) -> Result<(), (Vec<Phase>, String)> {
+    let mut dq = limited();
+    match dq.run("generated.dq", source) {
+        Ok(()) => {
+            let _ = dq.take_output();
+            Ok(())
+        }
+        Err(diags) => {
+            assert!(!diags.items.is_empty());
+            let plain = dq.render(&diags, false);
+            let coloured = dq.render(&diags, true);
+            assert!(!plain.is_empty() && !coloured.is_empty());
+            let _ = diags.to_string();
+            Err((diags.items.iter().map(|d| d.phase).collect(), plain))
+        }
+    }
+}
+
+const TOKENS: &[&str] = &[
+    "int", "real", "bool", "dual", "quat", "dualquat", "triple", "pair", "string", "void", "(",
+    ")", "{", "}", "[", "]", ";", ",", ".", "=", "+=", "-=", "*=", "++", "--", "+", "-", "*",
+    "/", "#", "%", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||", "!", "?", ":", "..",
+    "...", "if", "else", "while", "for", "do", "return", "break", "continue", "new", "import",
+    "typedef", "using", "true", "false", "0", "1", "2.5", "1e308", "9223372036854775807", "x",
+    "y", "f", "a", "write", "sin", "dual", "motor", "point", "line", "draw", "eps", "ε", "i",
+    "pi", "\"s\"", "\"", "//", "/*", "*/", "\n", " ", "'", "@", "$", "\\", "é",
+];
+
+fn token_soup() -> impl Strategy<Value = String> {
+    prop::collection::vec(prop::sample::select(TOKENS), 0..80).prop_map(|ts| ts.join(" "))
+}
+
+/// Well-formed programs with a token or two replaced (near misses).
+fn mutated() -> impl Strategy<Value = String> {
+    (
+        prop::collection::vec(any::<u32>(), 0..200),
+        prop::collection::vec((any::<prop::sample::Index>(), prop::sample::select(TOKENS)), 1..4),
+    )
+        .prop_map(|(choices, edits)| {
+            let mut src = Gen::new(&choices).program();
+            for (at, tok) in edits {
+                if src.is_empty() {
+                    src.push_str(tok);
+                    continue;
+                }
+                let mut i = at.index(src.len());
+                while !src.is_char_boundary(i) {
+                    i -= 1;
+                }
+                src.insert_str(i, tok);
+            }
+            src
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+
+    #[test]
+    fn well_formed_programs_run_or_fail_at_runtime(
+        choices in prop::collection::vec(any::<u32>(), 0..400)
+    ) {
+        let source = Gen::new(&choices).program();
+        if let Err((phases, text)) = run(&source) {
+            prop_assert!(
+                phases == [Phase::Runtime],
+                "a generated program failed to check:\n{source}\n{text}"
+            );
+        }
+    }
+
+    #[test]
+    fn token_soup_gives_diagnostics_not_panics(source in token_soup()) {
+        let _ = run(&source);
+    }
+
+    #[test]
+    fn near_misses_give_diagnostics_not_panics(source in mutated()) {
+        let _ = run(&source);
+    }
+}
+
+#[test]
+fn the_generator_makes_varied_programs_that_mostly_run() {
+    // Fixed pseudo-random decision streams: the programs use every construct, and most run.
+    let mut seed = 0x2545_f491_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 32) as u32
+    };
+    let (mut ran, mut all) = (0, String::new());
+    for _ in 0..40 {
+        let choices: Vec<u32> = (0..300).map(|_| next()).collect();
+        let source = Gen::new(&choices).program();
+        match run(&source) {
+            Ok(()) => ran += 1,
+            Err((phases, text)) => assert_eq!(phases, [Phase::Runtime], "{source}\n{text}"),
+        }
+        all.push_str(&source);
+    }
+    assert!(ran >= 10, "only {ran} of 40 ran");
+    for construct in ["for (", "while (", "if (", "return", "[] ", ".push(", "dualquat", "? "] {
+        assert!(all.contains(construct), "no {construct:?} in:\n{all}");
+    }
+}
