@@ -517,3 +517,8 @@ pub fn value_type(value: &Value) -> Option<Type> {
         Value::Cell(c) => return value_type(&c.borrow()),
     })
 }
+
+/// The code in `docs/embedding.md`, run as doc tests so that the guide stays right.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/embedding.md")]
+pub struct EmbeddingGuide;
