@@ -64,9 +64,7 @@ fn main() {
     println!("eval(\"topoint(P)\") = {p}");
 
     // A type error in the script, caught before anything runs.
-    let err = dq
-        .run("typo.dq", "real r = radius((1, 2));")
-        .unwrap_err();
+    let err = dq.run("typo.dq", "real r = radius((1, 2));").unwrap_err();
     print!("a type error, rendered:\n{}", dq.render(&err, false));
 
     // Untrusted code: limits end a runaway loop with a clear runtime error.

@@ -122,7 +122,9 @@ fn eval_gives_values_of_every_type() {
         Some(Dual { a: 3.0, b: 10.0 })
     );
     assert_eq!(
-        dq.eval("quat(0, 1, 0, 0) * quat(0, 0, 1, 0)").unwrap().as_quat(),
+        dq.eval("quat(0, 1, 0, 0) * quat(0, 0, 1, 0)")
+            .unwrap()
+            .as_quat(),
         Some(Quat {
             w: 0.0,
             x: 0.0,
@@ -143,7 +145,11 @@ fn eval_gives_values_of_every_type() {
     assert!(dq.eval("red").unwrap().as_pen().is_some());
     assert!(dq.eval("(0,0)--(1,1)").unwrap().as_path().is_some());
     assert!(dq.eval("(0,0,0)--(1,1,1)").unwrap().as_path3().is_some());
-    assert!(dq.eval("currentprojection").unwrap().as_projection().is_some());
+    assert!(dq
+        .eval("currentprojection")
+        .unwrap()
+        .as_projection()
+        .is_some());
     dq.run("g.dq", "real g(real x) { return x; }").unwrap();
     let g = dq.eval("g").unwrap();
     assert_eq!(g.as_function().unwrap().name(), "g");
@@ -184,7 +190,10 @@ fn shared_arrays_are_seen_by_the_script() {
     let mut dq = interpreter();
     dq.run("a.dq", "int[] xs = {1, 2};").unwrap();
     let xs = dq.global("xs").unwrap();
-    xs.as_shared_array().unwrap().borrow_mut().push(Value::Int(3));
+    xs.as_shared_array()
+        .unwrap()
+        .borrow_mut()
+        .push(Value::Int(3));
     assert_eq!(dq.eval("xs.length").unwrap().as_int(), Some(3));
 }
 
@@ -238,10 +247,7 @@ fn set_global_value_infers_the_type() {
          triple moved = topoint(M * point((0, 0, 0)) * dagger(M));\n",
     )
     .unwrap();
-    assert_eq!(
-        dq.take_output(),
-        "true 5 1 1 3 1+2ε -1+0i+0j+0k hi! 2 1\n"
-    );
+    assert_eq!(dq.take_output(), "true 5 1 1 3 1+2ε -1+0i+0j+0k hi! 2 1\n");
     assert!(dq.global("moved").unwrap().as_triple().is_some());
     assert_eq!(dq.type_of("grid").unwrap().to_string(), "int[][]");
 }
@@ -256,7 +262,8 @@ fn set_global_value_refuses_what_it_cannot_type() {
         .is_err());
     // With the type given, an empty array is fine.
     dq.set_global("e", Value::array(vec![]), Type::Array(Rc::new(Type::Dual)));
-    dq.run("e.dq", "e.push(dual(1, 2)); write(e.length);").unwrap();
+    dq.run("e.dq", "e.push(dual(1, 2)); write(e.length);")
+        .unwrap();
     assert_eq!(dq.take_output(), "1\n");
 }
 
@@ -268,7 +275,8 @@ fn globals_are_read_and_replaced() {
     dq.set_global_value("r", Value::Real(10.0)).unwrap();
     assert_eq!(dq.eval("r + 1").unwrap().as_real(), Some(11.0));
     // A different type replaces the declaration.
-    dq.set_global_value("r", Value::string("now a string")).unwrap();
+    dq.set_global_value("r", Value::string("now a string"))
+        .unwrap();
     assert_eq!(dq.type_of("r").unwrap(), Type::String);
     assert!(dq.check("g.dq", "real z = r;").is_err());
     assert!(dq.global("never").is_none());
@@ -322,7 +330,9 @@ fn with_natives() -> Interpreter {
     .unwrap();
     dq.register("real[] range(int n)", |a| {
         let n = a[0].as_int().unwrap();
-        Ok(Value::array((0..n).map(|i| Value::Real(i as f64)).collect()))
+        Ok(Value::array(
+            (0..n).map(|i| Value::Real(i as f64)).collect(),
+        ))
     })
     .unwrap();
     dq
@@ -471,8 +481,10 @@ fn the_step_limit_ends_a_runaway_loop() {
     assert!(err.to_string().contains("step limit"), "{err}");
     assert!(err.items[0].span.is_some(), "{err:?}");
     // The count starts afresh for the next run and eval.
-    dq.run("ok.dq", "for (int i = 0; i < 9000; ++i) {}").unwrap();
-    dq.run("ok.dq", "for (int i = 0; i < 9000; ++i) {}").unwrap();
+    dq.run("ok.dq", "for (int i = 0; i < 9000; ++i) {}")
+        .unwrap();
+    dq.run("ok.dq", "for (int i = 0; i < 9000; ++i) {}")
+        .unwrap();
     assert!(dq.eval("1 + 1").is_ok());
     assert_eq!(dq.limits().max_steps, Some(10_000));
 }
@@ -533,11 +545,15 @@ fn the_array_limit_ends_huge_arrays() {
         ..Limits::default()
     });
     let err = dq.run("a.dq", "real[] a = new real[10^9];").unwrap_err();
-    assert!(err.to_string().contains("exceeds the limit of 1000"), "{err}");
-    let err = dq
-        .run("a.dq", "int[] b; for (;;) b.push(1);")
-        .unwrap_err();
-    assert!(err.to_string().contains("exceeds the limit of 1000"), "{err}");
+    assert!(
+        err.to_string().contains("exceeds the limit of 1000"),
+        "{err}"
+    );
+    let err = dq.run("a.dq", "int[] b; for (;;) b.push(1);").unwrap_err();
+    assert!(
+        err.to_string().contains("exceeds the limit of 1000"),
+        "{err}"
+    );
     dq.run("a.dq", "real[] ok = new real[1000];").unwrap();
 }
 

@@ -64,7 +64,14 @@ fn fuzz_regressions_end_cleanly_in_the_command() {
     for path in cases() {
         let start = Instant::now();
         let mut child = Command::new(env!("CARGO_BIN_EXE_dq"))
-            .args(["--max-steps", "20000", "--timeout", "5", "--max-array", "10000"])
+            .args([
+                "--max-steps",
+                "20000",
+                "--timeout",
+                "5",
+                "--max-array",
+                "10000",
+            ])
             .args(["--max-output", "65536", "-o"])
             .arg(std::env::temp_dir().join("dq-fuzz-regression.png"))
             .arg(&path)

@@ -224,7 +224,11 @@ impl<'a> Gen<'a> {
                 }
             },
             Ty::Dual => match self.pick(5) {
-                0 => format!("dual({}, {})", self.expr(Ty::Real, d), self.expr(Ty::Real, d)),
+                0 => format!(
+                    "dual({}, {})",
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d)
+                ),
                 1 => format!("conj({})", self.exact(ty, d)),
                 2 => format!("exp({})", self.exact(ty, d)),
                 _ => {
@@ -298,11 +302,7 @@ impl<'a> Gen<'a> {
             Ty::DualQuat => match self.pick(3) {
                 0 => "point((1, 2, 3))".to_string(),
                 1 => "line((0, 0, 0), (0, 0, 1))".to_string(),
-                _ => format!(
-                    "dualquat({}, {})",
-                    self.leaf(Ty::Quat),
-                    self.leaf(Ty::Quat)
-                ),
+                _ => format!("dualquat({}, {})", self.leaf(Ty::Quat), self.leaf(Ty::Quat)),
             },
         }
     }
@@ -426,7 +426,9 @@ impl<'a> Gen<'a> {
                     let e = self.expr(ty, 1);
                     self.line(
                         indent,
-                        &format!("for (int {i} = 0; {i} < {a}.length; ++{i}) {a}[{i}] = {a}[{i}] * {e};"),
+                        &format!(
+                            "for (int {i} = 0; {i} < {a}.length; ++{i}) {a}[{i}] = {a}[{i}] * {e};"
+                        ),
                     );
                 } else {
                     self.line(indent, ";");
@@ -512,13 +514,97 @@ fn run(source: &str) -> Result<(), (Vec<Phase>, String)> {
 }
 
 const TOKENS: &[&str] = &[
-    "int", "real", "bool", "dual", "quat", "dualquat", "triple", "pair", "string", "void", "(",
-    ")", "{", "}", "[", "]", ";", ",", ".", "=", "+=", "-=", "*=", "++", "--", "+", "-", "*",
-    "/", "#", "%", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||", "!", "?", ":", "..",
-    "...", "if", "else", "while", "for", "do", "return", "break", "continue", "new", "import",
-    "typedef", "using", "true", "false", "0", "1", "2.5", "1e308", "9223372036854775807", "x",
-    "y", "f", "a", "write", "sin", "dual", "motor", "point", "line", "draw", "eps", "ε", "i",
-    "pi", "\"s\"", "\"", "//", "/*", "*/", "\n", " ", "'", "@", "$", "\\", "é",
+    "int",
+    "real",
+    "bool",
+    "dual",
+    "quat",
+    "dualquat",
+    "triple",
+    "pair",
+    "string",
+    "void",
+    "(",
+    ")",
+    "{",
+    "}",
+    "[",
+    "]",
+    ";",
+    ",",
+    ".",
+    "=",
+    "+=",
+    "-=",
+    "*=",
+    "++",
+    "--",
+    "+",
+    "-",
+    "*",
+    "/",
+    "#",
+    "%",
+    "^",
+    "<",
+    "<=",
+    ">",
+    ">=",
+    "==",
+    "!=",
+    "&&",
+    "||",
+    "!",
+    "?",
+    ":",
+    "..",
+    "...",
+    "if",
+    "else",
+    "while",
+    "for",
+    "do",
+    "return",
+    "break",
+    "continue",
+    "new",
+    "import",
+    "typedef",
+    "using",
+    "true",
+    "false",
+    "0",
+    "1",
+    "2.5",
+    "1e308",
+    "9223372036854775807",
+    "x",
+    "y",
+    "f",
+    "a",
+    "write",
+    "sin",
+    "dual",
+    "motor",
+    "point",
+    "line",
+    "draw",
+    "eps",
+    "ε",
+    "i",
+    "pi",
+    "\"s\"",
+    "\"",
+    "//",
+    "/*",
+    "*/",
+    "\n",
+    " ",
+    "'",
+    "@",
+    "$",
+    "\\",
+    "é",
 ];
 
 fn token_soup() -> impl Strategy<Value = String> {
@@ -529,7 +615,10 @@ fn token_soup() -> impl Strategy<Value = String> {
 fn mutated() -> impl Strategy<Value = String> {
     (
         prop::collection::vec(any::<u32>(), 0..200),
-        prop::collection::vec((any::<prop::sample::Index>(), prop::sample::select(TOKENS)), 1..4),
+        prop::collection::vec(
+            (any::<prop::sample::Index>(), prop::sample::select(TOKENS)),
+            1..4,
+        ),
     )
         .prop_map(|(choices, edits)| {
             let mut src = Gen::new(&choices).program();
@@ -596,7 +685,9 @@ fn the_generator_makes_varied_programs_that_mostly_run() {
         all.push_str(&source);
     }
     assert!(ran >= 10, "only {ran} of 40 ran");
-    for construct in ["for (", "while (", "if (", "return", "[] ", ".push(", "dualquat", "? "] {
+    for construct in [
+        "for (", "while (", "if (", "return", "[] ", ".push(", "dualquat", "? ",
+    ] {
         assert!(all.contains(construct), "no {construct:?} in:\n{all}");
     }
 }

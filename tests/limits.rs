@@ -69,7 +69,11 @@ fn assert_limit(r: &Run, message: &str) {
 fn a_runaway_loop_ends_at_the_step_limit() {
     let r = dq(&["--max-steps", "100000", "-e", "while (true) {}"]);
     assert_limit(&r, "step limit reached: more than 100000 steps");
-    assert!(r.stderr.contains("<"), "the diagnostic is placed: {}", r.stderr);
+    assert!(
+        r.stderr.contains("<"),
+        "the diagnostic is placed: {}",
+        r.stderr
+    );
 }
 
 #[test]
@@ -131,7 +135,10 @@ fn recursion_within_the_depth_limit_runs() {
 #[test]
 fn a_huge_array_ends_at_the_array_limit() {
     let r = dq(&["--max-array", "1000000", "-e", "real[] a = new real[10^9];"]);
-    assert_limit(&r, "array of 1000000000 elements exceeds the limit of 1000000");
+    assert_limit(
+        &r,
+        "array of 1000000000 elements exceeds the limit of 1000000",
+    );
 }
 
 #[test]
@@ -204,6 +211,10 @@ fn deeply_nested_source_ends_in_a_clear_error() {
         let r = dq_file(name, &source);
         assert!(r.status == 0 || r.status == 1, "{name}: {}", r.stderr);
         assert!(!r.stderr.contains("panicked"), "{name}: {}", r.stderr);
-        assert!(r.took < Duration::from_secs(15), "{name}: took {:?}", r.took);
+        assert!(
+            r.took < Duration::from_secs(15),
+            "{name}: took {:?}",
+            r.took
+        );
     }
 }
