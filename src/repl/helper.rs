@@ -182,8 +182,8 @@ pub fn classify(src: &str) -> Vec<(std::ops::Range<usize>, Class)> {
         if rest.starts_with("//") {
             i = rest.find('\n').map_or(src.len(), |n| i + n);
             out.push((start..i, Class::Comment));
-        } else if rest.starts_with("/*") {
-            i = rest[2..].find("*/").map_or(src.len(), |n| i + 2 + n + 2);
+        } else if let Some(body) = rest.strip_prefix("/*") {
+            i = body.find("*/").map_or(src.len(), |n| i + 2 + n + 2);
             out.push((start..i, Class::Comment));
         } else if c == '"' || c == '\'' {
             // `"..."` escapes only `\"` and `\\`; `'...'` takes C escapes: either way a
