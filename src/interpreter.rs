@@ -132,6 +132,12 @@ impl Interpreter {
 
     /// Runs a file from disk; its imports resolve relative to it.
     pub fn run_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
+        let (file, source) = self.read_file(path)?;
+        self.run_file_id(file, &source)
+    }
+
+    /// Reads a script from disk into the source map (its imports resolve relative to it).
+    fn read_file(&mut self, path: &Path) -> Result<(FileId, String), Diagnostics> {
         let source = std::fs::read_to_string(path).map_err(|e| {
             Diagnostics::from(vec![Diagnostic::unplaced(
                 Phase::Io,
@@ -143,7 +149,7 @@ impl Interpreter {
             .sources
             .add(path.display().to_string(), source.as_str());
         self.session.set_file_path(file, path.to_path_buf());
-        self.run_file_id(file, &source)
+        Ok((file, source))
     }
 
     fn run_file_id(&mut self, file: FileId, source: &str) -> Result<(), Diagnostics> {
@@ -161,7 +167,15 @@ impl Interpreter {
         source: &str,
     ) -> Result<crate::check::Checked, Diagnostics> {
         let (program, mut diags) = syntax::parse_program(source, file);
+        // With syntax errors the type errors are still worth reporting, but nothing of the
+        // program may stay declared: it will not run.
+        let before = (!diags.is_empty()).then(|| self.session.clone());
         let checked = Checker::new(&mut self.session).check_program(&program);
+        if let Some(before) = before {
+            let sources = std::mem::take(&mut self.session.sources);
+            self.session = before;
+            self.session.sources = sources;
+        }
         match checked {
             Ok(c) if diags.is_empty() => Ok(c),
             Ok(_) => Err(diags.into()),
@@ -180,17 +194,7 @@ impl Interpreter {
 
     /// Checks a file from disk (its imports resolve relative to it).
     pub fn check_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
-        let source = std::fs::read_to_string(path).map_err(|e| {
-            Diagnostics::from(vec![Diagnostic::unplaced(
-                Phase::Io,
-                format!("cannot read {}: {e}", path.display()),
-            )])
-        })?;
-        let file = self
-            .session
-            .sources
-            .add(path.display().to_string(), source.as_str());
-        self.session.set_file_path(file, path.to_path_buf());
+        let (file, source) = self.read_file(path)?;
         self.check_only(file, &source)
     }
 

@@ -253,23 +253,8 @@ impl PartialEq for Value {
 /// without a decimal point when integral, in exponent form (`1e-20`, `1.5e+16`) outside
 /// 1e-5 ≤ |x| < 1e16.
 pub fn format_real(x: f64, out: &mut String) {
-    if x.is_nan() {
-        out.push_str("nan");
-    } else if x.is_infinite() {
-        out.push_str(if x > 0.0 { "inf" } else { "-inf" });
-    } else if x == 0.0 {
-        out.push('0');
-    } else if (1e-5..1e16).contains(&x.abs()) {
-        let _ = write!(out, "{x}");
-    } else {
-        let s = format!("{x:e}");
-        match s.split_once('e') {
-            Some((mantissa, exp)) if !exp.starts_with('-') => {
-                let _ = write!(out, "{mantissa}e+{exp}");
-            }
-            _ => out.push_str(&s),
-        }
-    }
+    // One formatter for the language and the algebra's messages.
+    out.push_str(&crate::algebra::fmt_real(x));
 }
 
 /// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.

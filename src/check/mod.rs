@@ -558,7 +558,12 @@ impl<'s> Checker<'s> {
         for c in candidates.chain(Type::NAMES.iter().map(|&n| Rc::from(n))) {
             let d = edit_distance(name, &c);
             let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-            if d <= limit && d > 0 && best.as_ref().is_none_or(|(bd, _)| d < *bd) {
+            if d <= limit
+                && d > 0
+                && best
+                    .as_ref()
+                    .is_none_or(|(bd, bc)| (d, c.len(), &*c) < (*bd, bc.len(), &**bc))
+            {
                 best = Some((d, c));
             }
         }
