@@ -72,3 +72,20 @@ fn unwritable_target_errors_naming_it_and_cleans_up() {
     assert_eq!(names, vec![std::ffi::OsString::from("taken")]);
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn a_non_png_name_is_refused_and_nothing_is_written() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("render_png_svg");
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    let mut pic = dq::render::Picture::new();
+    pic.dot2(
+        dq::algebra::Vec2::new(0.0, 0.0),
+        &dq::render::Pen::default(),
+    );
+    let target = dir.join("picture.svg");
+    let err = pic
+        .write_png(&target)
+        .expect_err("an .svg name must be refused");
+    assert!(err.message.contains("only PNG"), "{}", err.message);
+    assert!(!target.exists());
+}

@@ -295,6 +295,16 @@ impl Picture {
     /// Write the PNG to `path` whole or not at all: a temporary file in the same directory
     /// is written and synced, then renamed over `path`; on any failure it is removed.
     pub fn write_png(&self, path: &std::path::Path) -> Result<(), RenderError> {
+        // Only PNG exists: refuse another extension rather than write PNG bytes under it.
+        match path.extension().and_then(|e| e.to_str()) {
+            Some(ext) if !ext.eq_ignore_ascii_case("png") => {
+                return Err(RenderError::new(format!(
+                    "cannot write {}: only PNG output exists; give the file a .png name",
+                    path.display()
+                )));
+            }
+            _ => {}
+        }
         let bytes = self.to_png()?;
         write_atomic(path, &bytes)
     }
