@@ -274,7 +274,7 @@ pub fn format_real(x: f64, out: &mut String) {
 
 /// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.
 fn format_term(x: f64, out: &mut String) {
-    if !(x < 0.0) && !x.is_nan() {
+    if x >= 0.0 {
         out.push('+');
     }
     format_real(x, out);
