@@ -260,7 +260,7 @@ pub fn format_real(x: f64, out: &mut String) {
 /// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.
 fn format_term(x: f64, out: &mut String) {
     // -0 prints as +0: a sign on zero says nothing to the reader.
-    if x >= 0.0 || x == 0.0 {
+    if x >= 0.0 {
         out.push('+');
     }
     format_real(x, out);
