@@ -246,8 +246,6 @@ struct FnCtx {
     capture_map: HashMap<(usize, u32), u32>,
     /// Names that nested functions mention: variables of these names live in cells.
     boxed_names: HashSet<Rc<str>>,
-    /// The scope index where this function's own scopes begin.
-    scope_base: usize,
     loop_depth: usize,
 }
 
@@ -299,7 +297,6 @@ impl<'s> Checker<'s> {
                 captures: Vec::new(),
                 capture_map: HashMap::new(),
                 boxed_names: HashSet::new(),
-                scope_base: 1,
                 loop_depth: 0,
             }],
             import_stack: Vec::new(),
@@ -344,8 +341,7 @@ impl<'s> Checker<'s> {
     /// Checks a single expression at top level (REPL echo, `:type`, embedding `eval`).
     pub fn check_expression(mut self, e: &Expr) -> Result<(Ex, Type), Vec<Diagnostic>> {
         let saved = self.session.clone();
-        let (x, t) = self.expr(e, None);
-        let t = self.settle(x, t, e.span);
+        let t = self.expr(e, None);
         let globals = self.fns[0].frame_size as usize;
         if self.diags.is_empty() {
             self.grow_globals(globals);
@@ -662,8 +658,7 @@ impl<'s> Checker<'s> {
         match &s.kind {
             StmtKind::Empty => {}
             StmtKind::Expr(e) => {
-                let (x, t) = self.expr(e, None);
-                self.settle(x.clone(), t, e.span);
+                let (x, _) = self.expr(e, None);
                 out.push(st(StKind::Expr(x)));
             }
             StmtKind::VarDecl { ty, vars } => {
@@ -679,8 +674,7 @@ impl<'s> Checker<'s> {
                         }
                         (Some(t), None) => (self.default_value(t, v.name.span), t.clone()),
                         (None, Some(e)) => {
-                            let (x, t) = self.expr(e, None);
-                            let t = self.settle(x, t, e.span);
+                            let t = self.expr(e, None);
                             if t.1 == Type::Void {
                                 self.diags
                                     .push(err(e.span, "cannot declare a variable of type void"));
@@ -740,13 +734,7 @@ impl<'s> Checker<'s> {
                     self.stmt(i, &mut init_ir);
                 }
                 let c = cond.as_ref().map(|c| self.cond(c));
-                let step_ir = step
-                    .iter()
-                    .map(|e| {
-                        let (x, t) = self.expr(e, None);
-                        self.settle(x, t, e.span).0
-                    })
-                    .collect();
+                let step_ir = step.iter().map(|e| self.expr(e, None).0).collect();
                 let b = self.loop_body(body);
                 self.pop_scope();
                 out.push(st(StKind::For {
@@ -763,7 +751,6 @@ impl<'s> Checker<'s> {
                 body,
             } => {
                 let (arr, at) = self.expr(iterable, None);
-                let (arr, at) = self.settle(arr, at, iterable.span);
                 let elem = match &at {
                     Type::Array(e) => (**e).clone(),
                     Type::Error => Type::Error,
@@ -987,7 +974,6 @@ impl<'s> Checker<'s> {
 
     /// Checks a function's body in a new frame; returns the expression that makes its closure.
     fn function_body(&mut self, def: &ast::FunctionDef, sig: &Signature) -> Ex {
-        let scope_base = self.session.scopes.len();
         self.fns.push(FnCtx {
             next_slot: 0,
             frame_size: 0,
@@ -995,7 +981,6 @@ impl<'s> Checker<'s> {
             captures: Vec::new(),
             capture_map: HashMap::new(),
             boxed_names: scan::names_in_nested_functions(&def.params, &def.body),
-            scope_base,
             loop_depth: 0,
         });
         self.push_scope();
@@ -1028,7 +1013,6 @@ impl<'s> Checker<'s> {
             );
         }
         self.pop_scope();
-        let _ = self.fns.last().map(|f| f.scope_base);
         let f = self.fns.pop().expect("pushed above");
         let func = Rc::new(FunctionIr {
             name: sig.name.clone(),
@@ -1104,13 +1088,6 @@ impl<'s> Checker<'s> {
     }
 
     // ----- expressions -----
-
-    /// Resolves what an expression left open (an overloaded name) now that no more context
-    /// will come.
-    fn settle(&mut self, x: Ex, t: Type, span: Span) -> (Ex, Type) {
-        let _ = span;
-        (x, t)
-    }
 
     fn expr(&mut self, e: &Expr, expected: Option<&Type>) -> (Ex, Type) {
         self.depth += 1;
@@ -1225,11 +1202,10 @@ impl<'s> Checker<'s> {
             }
             ExprKind::NewArray {
                 elem,
-                dims,
+                dims: _,
                 sizes,
                 init,
             } => {
-                let _ = dims;
                 let full = Type::array(self.resolve_type(elem));
                 if let Some(items) = init {
                     let fake = Expr {
