@@ -446,6 +446,7 @@ impl Interpreter {
 
 /// A runtime error as a diagnostic, with the call sites as secondary labels.
 pub fn runtime_diagnostic(e: RtError) -> Diagnostic {
+    let e = e.into_data();
     let mut d = match e.span {
         Some(s) => Diagnostic::new(Phase::Runtime, s, e.message),
         None => Diagnostic::unplaced(Phase::Runtime, e.message),
