@@ -82,6 +82,50 @@ pub enum BinOp {
     MatVec,
 }
 
+impl BinOp {
+    pub fn is_comparison(self) -> bool {
+        matches!(
+            self,
+            BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge | BinOp::Eq | BinOp::Ne
+        )
+    }
+
+    /// The unboxed operand type on which the evaluator runs this operation without going
+    /// through values, if it does.
+    pub fn unboxed_on(self, operand: &Type) -> Option<Unboxed> {
+        use BinOp::*;
+        match operand {
+            Type::Int if matches!(self, Add | Sub | Mul | IntDiv | Mod | Pow) => Some(Unboxed::Int),
+            Type::Real if matches!(self, Add | Sub | Mul | Div | Mod | Pow) => Some(Unboxed::Real),
+            Type::DualQuat if matches!(self, Add | Sub | Mul) => Some(Unboxed::DualQuat),
+            Type::Int | Type::Real | Type::DualQuat if matches!(self, Eq | Ne) => {
+                Unboxed::of(operand)
+            }
+            Type::Int | Type::Real if self.is_comparison() => Unboxed::of(operand),
+            _ => None,
+        }
+    }
+}
+
+/// An operand type the evaluator computes on directly, without a [`Value`] around it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unboxed {
+    Int,
+    Real,
+    DualQuat,
+}
+
+impl Unboxed {
+    fn of(t: &Type) -> Option<Unboxed> {
+        match t {
+            Type::Int => Some(Unboxed::Int),
+            Type::Real => Some(Unboxed::Real),
+            Type::DualQuat => Some(Unboxed::DualQuat),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ElemOp {
     Add,
@@ -159,6 +203,10 @@ pub enum ExKind {
     },
     Unary(UnOp, Box<Ex>),
     Binary(BinOp, Box<Ex>, Box<Ex>),
+    /// A binary operation on two operands of one unboxed type, which the checker knew: the
+    /// evaluator runs it (and such operands beneath it) on plain numbers, the hot path of
+    /// loops and recursion.
+    Unboxed(Unboxed, BinOp, Box<Ex>, Box<Ex>),
     And(Box<Ex>, Box<Ex>),
     Or(Box<Ex>, Box<Ex>),
     Ternary(Box<Ex>, Box<Ex>, Box<Ex>),

@@ -284,6 +284,17 @@ fn ex(kind: ExKind, span: Span) -> Ex {
     Ex { kind, span }
 }
 
+/// Marks an operation on operands of type `operand` for the evaluator's unboxed path.
+fn unbox(e: Ex, operand: &Type) -> Ex {
+    match e.kind {
+        ExKind::Binary(op, a, b) => match op.unboxed_on(operand) {
+            Some(k) => ex(ExKind::Unboxed(k, op, a, b), e.span),
+            None => ex(ExKind::Binary(op, a, b), e.span),
+        },
+        kind => ex(kind, e.span),
+    }
+}
+
 impl<'s> Checker<'s> {
     pub fn new(session: &'s mut Session) -> Self {
         let next = session.global_types.len() as u32;
@@ -2084,6 +2095,11 @@ impl<'s> Checker<'s> {
             let e = ex(ExKind::Binary(bop, Box::new(x), Box::new(y)), span);
             (this.fold(e), t)
         };
+        // An operation on operands of one type, unboxed where the evaluator can.
+        let mk_on = |this: &mut Self, bop: BinOp, x: Ex, y: Ex, operand: &Type, t: Type| {
+            let (e, t) = mk(this, bop, x, y, t);
+            (unbox(e, operand), t)
+        };
         let fail = |this: &mut Self| {
             let d = err(
                 span,
@@ -2180,21 +2196,22 @@ impl<'s> Checker<'s> {
                 }
                 let x = self.coerce(x, &lt, &t, lspan, "here");
                 let y = self.coerce(y, &rt, &t, rspan, "here");
-                mk(self, bop, x, y, t)
+                let operand = t.clone();
+                mk_on(self, bop, x, y, &operand, t)
             }
             BinaryOp::IntDiv => {
                 if lt == Int && rt == Int {
-                    mk(self, BinOp::IntDiv, x, y, Int)
+                    mk_on(self, BinOp::IntDiv, x, y, &Int, Int)
                 } else {
                     fail(self)
                 }
             }
             BinaryOp::Mod => match (&lt, &rt) {
-                (Int, Int) => mk(self, BinOp::Mod, x, y, Int),
+                (Int, Int) => mk_on(self, BinOp::Mod, x, y, &Int, Int),
                 (Int | Real, Int | Real) => {
                     let x = self.coerce(x, &lt, &Real, lspan, "here");
                     let y = self.coerce(y, &rt, &Real, rspan, "here");
-                    mk(self, BinOp::Mod, x, y, Real)
+                    mk_on(self, BinOp::Mod, x, y, &Real, Real)
                 }
                 _ => fail(self),
             },
@@ -2204,10 +2221,10 @@ impl<'s> Checker<'s> {
                         if n < 0 {
                             let x = self.coerce(x, &lt, &Real, lspan, "here");
                             let y = self.coerce(y, &rt, &Real, rspan, "here");
-                            return mk(self, BinOp::Pow, x, y, Real);
+                            return mk_on(self, BinOp::Pow, x, y, &Real, Real);
                         }
                     }
-                    mk(self, BinOp::Pow, x, y, Int)
+                    mk_on(self, BinOp::Pow, x, y, &Int, Int)
                 }
                 (Int | Real, Int | Real) => {
                     if rt == Int && lt == Real {
@@ -2215,7 +2232,7 @@ impl<'s> Checker<'s> {
                     }
                     let x = self.coerce(x, &lt, &Real, lspan, "here");
                     let y = self.coerce(y, &rt, &Real, rspan, "here");
-                    mk(self, BinOp::Pow, x, y, Real)
+                    mk_on(self, BinOp::Pow, x, y, &Real, Real)
                 }
                 (Dual | Quat | DualQuat, Int) => mk(self, BinOp::PowInt, x, y, lt.clone()),
                 (Dual, Real) => mk(self, BinOp::PowReal, x, y, Dual),
@@ -2235,11 +2252,12 @@ impl<'s> Checker<'s> {
                     _ => BinOp::Ge,
                 };
                 match (&lt, &rt) {
-                    (Int, Int) | (String, String) => mk(self, bop, x, y, Bool),
+                    (Int, Int) => mk_on(self, bop, x, y, &Int, Bool),
+                    (String, String) => mk(self, bop, x, y, Bool),
                     (Int | Real, Int | Real) => {
                         let x = self.coerce(x, &lt, &Real, lspan, "in this comparison");
                         let y = self.coerce(y, &rt, &Real, rspan, "in this comparison");
-                        mk(self, bop, x, y, Bool)
+                        mk_on(self, bop, x, y, &Real, Bool)
                     }
                     _ => fail(self),
                 }
@@ -2265,13 +2283,13 @@ impl<'s> Checker<'s> {
                     }
                 }
                 if lt == rt {
-                    return mk(self, bop, x, y, Bool);
+                    return mk_on(self, bop, x, y, &lt, Bool);
                 }
                 if arith {
                     if let Some(t) = Type::arithmetic_join(&lt, &rt) {
                         let x = self.coerce(x, &lt, &t, lspan, "in this comparison");
                         let y = self.coerce(y, &rt, &t, rspan, "in this comparison");
-                        return mk(self, bop, x, y, Bool);
+                        return mk_on(self, bop, x, y, &t, Bool);
                     }
                 }
                 fail(self)
@@ -2588,7 +2606,11 @@ impl<'s> Checker<'s> {
             ));
         }
         match e.kind {
-            ExKind::Binary(bop, l, r) if matches!(l.kind, ExKind::Const(Value::Void)) => (bop, *r),
+            ExKind::Binary(bop, l, r) | ExKind::Unboxed(_, bop, l, r)
+                if matches!(l.kind, ExKind::Const(Value::Void)) =>
+            {
+                (bop, *r)
+            }
             _ => {
                 if t != Type::Error && *target_ty != Type::Error {
                     self.diags.push(err(

@@ -4,7 +4,8 @@
 
 mod ops;
 
-use crate::check::ir::{Ex, ExKind, FunctionIr, Place, St, StKind};
+use crate::algebra::DualQuat;
+use crate::check::ir::{BinOp, Conversion, Ex, ExKind, FunctionIr, Place, St, StKind, Unboxed};
 use crate::render::Picture;
 use crate::syntax::ast::Span;
 use crate::value::Value;
@@ -12,7 +13,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-pub use ops::{binary, convert, field, unary};
+pub use ops::{binary, compare, convert, dualquat_arith, field, int_arith, real_arith, unary};
 
 /// A shared variable captured by a closure.
 pub type Cell = Rc<RefCell<Value>>;
@@ -172,6 +173,10 @@ pub struct Machine {
     /// Host functions, numbered after the static built-ins.
     pub natives: Vec<NativeFn>,
     arg_pool: Vec<Vec<Value>>,
+    /// The stack address below which evaluation moves to a fresh stack segment. Comparing
+    /// against it costs a few instructions, where asking `stacker` on every node would cost
+    /// a call; it is recomputed at each entry point and on each new segment.
+    stack_floor: usize,
 }
 
 impl Default for Machine {
@@ -199,6 +204,7 @@ impl Machine {
             default_output: std::path::PathBuf::from("out.png"),
             natives: Vec::new(),
             arg_pool: Vec::new(),
+            stack_floor: usize::MAX,
         }
     }
 
@@ -211,6 +217,7 @@ impl Machine {
         self.stack.clear();
         self.base = 0;
         self.depth = 0;
+        self.stack_floor = stack_floor();
         for st in program {
             match self.exec(st)? {
                 Flow::Normal => {}
@@ -229,7 +236,30 @@ impl Machine {
         self.stack.clear();
         self.base = 0;
         self.depth = 0;
+        self.stack_floor = stack_floor();
         self.eval(e)
+    }
+
+    /// Runs `f` here if the stack has room, else on a fresh segment: deep recursion and
+    /// long operator chains grow the stack instead of overflowing it.
+    #[inline(always)]
+    fn guarded<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
+        if stack_address() > self.stack_floor {
+            f(self)
+        } else {
+            self.grow(f)
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn grow<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
+        stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || {
+            let saved = std::mem::replace(&mut self.stack_floor, stack_floor());
+            let result = f(self);
+            self.stack_floor = saved;
+            result
+        })
     }
 
     /// Brings the picture up to date with the globals it depends on (`currentprojection`).
@@ -474,17 +504,102 @@ impl Machine {
         Ok(Flow::Normal)
     }
 
+    /// The value in a plain slot, without cloning it (captured variables live in cells and
+    /// are read through [`Machine::load`]).
+    #[inline(always)]
+    fn peek(&self, place: Place) -> Option<&Value> {
+        match place {
+            Place::Local(s) => self.stack.get(self.base + s as usize),
+            Place::Global(s) => self.globals.get(s as usize),
+            Place::LocalCell(_) | Place::Capture(_) => None,
+        }
+    }
+
+    // The unboxed paths: an expression of a known type evaluated to a plain number, so that
+    // `n < 2`, `fib(n - 1) + fib(n - 2)` or `M * P * Md` move no `Value`s between their
+    // operators. Anything else falls back to `eval`.
+
     fn eval_bool(&mut self, e: &Ex) -> Result<bool, RtError> {
-        match self.eval(e)? {
-            Value::Bool(b) => Ok(b),
-            _ => Err(RtError::new("internal error: condition is not a bool").at(e.span)),
+        match &e.kind {
+            ExKind::Unboxed(k, op, a, b) if op.is_comparison() => self.guarded(|m| {
+                Ok(match k {
+                    Unboxed::Int => compare(*op, &m.eval_int(a)?, &m.eval_int(b)?),
+                    Unboxed::Real => compare(*op, &m.eval_real(a)?, &m.eval_real(b)?),
+                    Unboxed::DualQuat => {
+                        let (x, y) = (m.eval_dualquat(a)?, m.eval_dualquat(b)?);
+                        (x == y) == (*op == BinOp::Eq)
+                    }
+                })
+            }),
+            ExKind::And(a, b) => Ok(self.eval_bool(a)? && self.eval_bool(b)?),
+            ExKind::Or(a, b) => Ok(self.eval_bool(a)? || self.eval_bool(b)?),
+            _ => match self.eval(e)? {
+                Value::Bool(b) => Ok(b),
+                _ => Err(RtError::new("internal error: condition is not a bool").at(e.span)),
+            },
         }
     }
 
     fn eval_int(&mut self, e: &Ex) -> Result<i64, RtError> {
+        match &e.kind {
+            ExKind::Const(Value::Int(n)) => return Ok(*n),
+            ExKind::Load(p) => {
+                if let Some(Value::Int(n)) = self.peek(*p) {
+                    return Ok(*n);
+                }
+            }
+            ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
+                let (x, y) =
+                    self.guarded(|m| Ok::<_, RtError>((m.eval_int(a)?, m.eval_int(b)?)))?;
+                return int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
+            }
+            _ => {}
+        }
         match self.eval(e)? {
             Value::Int(n) => Ok(n),
             _ => Err(RtError::new("internal error: expected an int").at(e.span)),
+        }
+    }
+
+    fn eval_real(&mut self, e: &Ex) -> Result<f64, RtError> {
+        match &e.kind {
+            ExKind::Const(Value::Real(x)) => return Ok(*x),
+            ExKind::Load(p) => {
+                if let Some(Value::Real(x)) = self.peek(*p) {
+                    return Ok(*x);
+                }
+            }
+            ExKind::Convert(Conversion::IntToReal, x) => return Ok(self.eval_int(x)? as f64),
+            ExKind::Unboxed(Unboxed::Real, op, a, b) if !op.is_comparison() => {
+                let (x, y) =
+                    self.guarded(|m| Ok::<_, RtError>((m.eval_real(a)?, m.eval_real(b)?)))?;
+                return real_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
+            }
+            _ => {}
+        }
+        match self.eval(e)? {
+            Value::Real(x) => Ok(x),
+            _ => Err(RtError::new("internal error: expected a real").at(e.span)),
+        }
+    }
+
+    fn eval_dualquat(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
+        match &e.kind {
+            ExKind::Load(p) => {
+                if let Some(Value::DualQuat(q)) = self.peek(*p) {
+                    return Ok(*q);
+                }
+            }
+            ExKind::Unboxed(Unboxed::DualQuat, op, a, b) if !op.is_comparison() => {
+                let (x, y) =
+                    self.guarded(|m| Ok::<_, RtError>((m.eval_dualquat(a)?, m.eval_dualquat(b)?)))?;
+                return dualquat_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
+            }
+            _ => {}
+        }
+        match self.eval(e)? {
+            Value::DualQuat(q) => Ok(q),
+            _ => Err(RtError::new("internal error: expected a dualquat").at(e.span)),
         }
     }
 
@@ -568,15 +683,18 @@ impl Machine {
                 ops::unary(*op, v).map_err(|m| RtError::new(m).at(e.span))
             }
             ExKind::Binary(op, a, b) => {
-                // Long operator chains nest deeply; grow the stack instead of overflowing it.
+                // Long operator chains nest deeply.
                 let (x, y) =
-                    stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || -> Result<_, RtError> {
-                        Ok((self.eval(a)?, self.eval(b)?))
-                    })?;
+                    self.guarded(|m| -> Result<_, RtError> { Ok((m.eval(a)?, m.eval(b)?)) })?;
                 binary(*op, x, y).map_err(|m| RtError::new(m).at(e.span))
             }
-            ExKind::And(a, b) => Ok(Value::Bool(self.eval_bool(a)? && self.eval_bool(b)?)),
-            ExKind::Or(a, b) => Ok(Value::Bool(self.eval_bool(a)? || self.eval_bool(b)?)),
+            ExKind::Unboxed(k, op, ..) => Ok(match k {
+                _ if op.is_comparison() => Value::Bool(self.eval_bool(e)?),
+                Unboxed::Int => Value::Int(self.eval_int(e)?),
+                Unboxed::Real => Value::Real(self.eval_real(e)?),
+                Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat(e)?),
+            }),
+            ExKind::And(..) | ExKind::Or(..) => Ok(Value::Bool(self.eval_bool(e)?)),
             ExKind::Ternary(c, a, b) => {
                 if self.eval_bool(c)? {
                     self.eval(a)
@@ -774,7 +892,12 @@ impl Machine {
 
     /// Calls a function value with argument values (for built-ins such as `diff` and
     /// `surface` that call back into the script).
-    pub fn call_value(&mut self, f: &Value, args: &[Value], span: Span) -> Result<Value, RtError> {
+    pub(crate) fn call_value(
+        &mut self,
+        f: &Value,
+        args: &[Value],
+        span: Span,
+    ) -> Result<Value, RtError> {
         let Value::Function(closure) = f else {
             return Err(RtError::new("this function variable holds no function yet").at(span));
         };
@@ -808,7 +931,7 @@ impl Machine {
             .resize(new_base + func.frame_size.max(func.arity), Value::Void);
         let saved_base = std::mem::replace(&mut self.base, new_base);
         let saved_captures = std::mem::replace(&mut self.captures, captures);
-        let result = stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || self.run_body(func));
+        let result = self.guarded(|m| m.run_body(func));
         self.base = saved_base;
         self.captures = saved_captures;
         self.stack.truncate(new_base);
@@ -837,6 +960,25 @@ impl Machine {
             Flow::Return(v) => Ok(v),
             _ => Ok(Value::Void),
         }
+    }
+}
+
+/// An address in the current stack frame.
+#[inline(always)]
+fn stack_address() -> usize {
+    let marker = 0u8;
+    std::hint::black_box(&marker) as *const u8 as usize
+}
+
+/// The lowest address evaluation may reach on this segment before growing: the segment's
+/// limit plus the red zone. Where the limit is unknown, the maximum, so that every guard asks
+/// `stacker`.
+fn stack_floor() -> usize {
+    match stacker::remaining_stack() {
+        Some(left) => stack_address()
+            .saturating_sub(left)
+            .saturating_add(STACK_RED_ZONE),
+        None => usize::MAX,
     }
 }
 

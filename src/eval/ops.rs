@@ -42,11 +42,102 @@ fn int_overflow(a: i64, op: &str, b: i64) -> String {
     format!("int overflow in {a} {op} {b}")
 }
 
-fn real_result(x: f64, what: impl FnOnce() -> String) -> R {
-    if x.is_nan() {
-        Err(what())
-    } else {
-        Ok(Value::Real(x))
+/// An arithmetic operator on two ints: the one definition that both the value path
+/// ([`binary`]) and the evaluator's unboxed path use.
+pub fn int_arith(op: BinOp, x: i64, y: i64) -> Result<i64, String> {
+    match op {
+        BinOp::Add => x.checked_add(y).ok_or_else(|| int_overflow(x, "+", y)),
+        BinOp::Sub => x.checked_sub(y).ok_or_else(|| int_overflow(x, "-", y)),
+        BinOp::Mul => x.checked_mul(y).ok_or_else(|| int_overflow(x, "*", y)),
+        BinOp::IntDiv => {
+            if y == 0 {
+                Err(format!("integer division by zero ({x} # 0)"))
+            } else if x == i64::MIN && y == -1 {
+                Err(int_overflow(x, "#", y))
+            } else {
+                Ok(floor_div(x, y))
+            }
+        }
+        BinOp::Mod => {
+            if y == 0 {
+                Err(format!("integer remainder by zero ({x} % 0)"))
+            } else if x == i64::MIN && y == -1 {
+                Ok(0)
+            } else {
+                Ok(x - floor_div(x, y) * y)
+            }
+        }
+        BinOp::Pow => {
+            if y < 0 {
+                return Err(format!(
+                    "negative exponent in the int power {x}^{y}: write {x}.0^{y} for a real result"
+                ));
+            }
+            u32::try_from(y)
+                .ok()
+                .and_then(|n| x.checked_pow(n))
+                .ok_or_else(|| int_overflow(x, "^", y))
+        }
+        _ => Err(format!("internal error: {op:?} on int and int")),
+    }
+}
+
+/// An arithmetic operator on two reals (see [`int_arith`]).
+pub fn real_arith(op: BinOp, x: f64, y: f64) -> Result<f64, String> {
+    match op {
+        BinOp::Add => Ok(x + y),
+        BinOp::Sub => Ok(x - y),
+        BinOp::Mul => Ok(x * y),
+        BinOp::Div => {
+            if y == 0.0 {
+                Err(format!("division by zero ({} / 0)", Value::Real(x)))
+            } else {
+                Ok(x / y)
+            }
+        }
+        BinOp::Mod => {
+            if y == 0.0 {
+                Err(format!("remainder by zero ({} % 0)", Value::Real(x)))
+            } else {
+                Ok(x - (x / y).floor() * y)
+            }
+        }
+        BinOp::Pow => {
+            let p = x.powf(y);
+            if p.is_nan() {
+                Err(format!(
+                    "{} ^ {} is not a real number",
+                    Value::Real(x),
+                    Value::Real(y)
+                ))
+            } else {
+                Ok(p)
+            }
+        }
+        _ => Err(format!("internal error: {op:?} on real and real")),
+    }
+}
+
+/// An arithmetic operator on two dual quaternions (see [`int_arith`]).
+pub fn dualquat_arith(op: BinOp, x: DualQuat, y: DualQuat) -> Result<DualQuat, String> {
+    match op {
+        BinOp::Add => Ok(x + y),
+        BinOp::Sub => Ok(x - y),
+        BinOp::Mul => Ok(x * y),
+        _ => Err(format!("internal error: {op:?} on dualquat and dualquat")),
+    }
+}
+
+/// A comparison operator. An unordered pair (a NaN) is neither less, greater nor equal.
+#[inline]
+pub fn compare<T: PartialOrd + ?Sized>(op: BinOp, x: &T, y: &T) -> bool {
+    match op {
+        BinOp::Lt => x < y,
+        BinOp::Le => x <= y,
+        BinOp::Gt => x > y,
+        BinOp::Ge => x >= y,
+        BinOp::Eq => x == y,
+        _ => x != y,
     }
 }
 
@@ -79,10 +170,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
     use Value::*;
     match op {
         BinOp::Add => match (a, b) {
-            (Int(x), Int(y)) => x
-                .checked_add(y)
-                .map(Int)
-                .ok_or_else(|| int_overflow(x, "+", y)),
+            (Int(x), Int(y)) => int_arith(op, x, y).map(Int),
             (Real(x), Real(y)) => Ok(Real(x + y)),
             (Dual(x), Dual(y)) => Ok(Dual(x + y)),
             (Quat(x), Quat(y)) => Ok(Quat(x + y)),
@@ -92,10 +180,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             (a, b) => Err(mismatch("+", &a, &b)),
         },
         BinOp::Sub => match (a, b) {
-            (Int(x), Int(y)) => x
-                .checked_sub(y)
-                .map(Int)
-                .ok_or_else(|| int_overflow(x, "-", y)),
+            (Int(x), Int(y)) => int_arith(op, x, y).map(Int),
             (Real(x), Real(y)) => Ok(Real(x - y)),
             (Dual(x), Dual(y)) => Ok(Dual(x - y)),
             (Quat(x), Quat(y)) => Ok(Quat(x - y)),
@@ -105,10 +190,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             (a, b) => Err(mismatch("-", &a, &b)),
         },
         BinOp::Mul => match (a, b) {
-            (Int(x), Int(y)) => x
-                .checked_mul(y)
-                .map(Int)
-                .ok_or_else(|| int_overflow(x, "*", y)),
+            (Int(x), Int(y)) => int_arith(op, x, y).map(Int),
             (Real(x), Real(y)) => Ok(Real(x * y)),
             (Dual(x), Dual(y)) => Ok(Dual(x * y)),
             (Quat(x), Quat(y)) => Ok(Quat(x * y)),
@@ -116,65 +198,24 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             (a, b) => Err(mismatch("*", &a, &b)),
         },
         BinOp::Div => match (a, b) {
-            (Real(x), Real(y)) => {
-                if y == 0.0 {
-                    Err(format!("division by zero ({} / 0)", Real(x)))
-                } else {
-                    Ok(Real(x / y))
-                }
-            }
+            (Real(x), Real(y)) => real_arith(op, x, y).map(Real),
             (Dual(x), Dual(y)) => x.checked_div(y).map(Dual).map_err(|e| e.to_string()),
             (Quat(x), Quat(y)) => Ok(Quat(x * y.inverse().map_err(|e| e.to_string())?)),
             (DualQuat(x), DualQuat(y)) => Ok(DualQuat(x * y.inverse().map_err(|e| e.to_string())?)),
             (a, b) => Err(mismatch("/", &a, &b)),
         },
         BinOp::IntDiv => match (a, b) {
-            (Int(x), Int(y)) => {
-                if y == 0 {
-                    Err(format!("integer division by zero ({x} # 0)"))
-                } else if x == i64::MIN && y == -1 {
-                    Err(int_overflow(x, "#", y))
-                } else {
-                    Ok(Int(floor_div(x, y)))
-                }
-            }
+            (Int(x), Int(y)) => int_arith(op, x, y).map(Int),
             (a, b) => Err(mismatch("#", &a, &b)),
         },
         BinOp::Mod => match (a, b) {
-            (Int(x), Int(y)) => {
-                if y == 0 {
-                    Err(format!("integer remainder by zero ({x} % 0)"))
-                } else if x == i64::MIN && y == -1 {
-                    Ok(Int(0))
-                } else {
-                    Ok(Int(x - floor_div(x, y) * y))
-                }
-            }
-            (Real(x), Real(y)) => {
-                if y == 0.0 {
-                    Err(format!("remainder by zero ({} % 0)", Real(x)))
-                } else {
-                    Ok(Real(x - (x / y).floor() * y))
-                }
-            }
+            (Int(x), Int(y)) => int_arith(op, x, y).map(Int),
+            (Real(x), Real(y)) => real_arith(op, x, y).map(Real),
             (a, b) => Err(mismatch("%", &a, &b)),
         },
         BinOp::Pow => match (a, b) {
-            (Int(x), Int(n)) => {
-                if n < 0 {
-                    return Err(format!(
-                        "negative exponent in the int power {x}^{n}: write {x}.0^{n} for a real result"
-                    ));
-                }
-                u32::try_from(n)
-                    .ok()
-                    .and_then(|n| x.checked_pow(n))
-                    .map(Int)
-                    .ok_or_else(|| int_overflow(x, "^", n))
-            }
-            (Real(x), Real(y)) => real_result(x.powf(y), || {
-                format!("{} ^ {} is not a real number", Real(x), Real(y))
-            }),
+            (Int(x), Int(n)) => int_arith(op, x, n).map(Int),
+            (Real(x), Real(y)) => real_arith(op, x, y).map(Real),
             (a, b) => Err(mismatch("^", &a, &b)),
         },
         BinOp::PowInt => {
@@ -199,22 +240,12 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             (Dual(z), Real(x)) => z.powf(x).map(Dual).map_err(|e| e.to_string()),
             (a, b) => Err(mismatch("^", &a, &b)),
         },
-        BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
-            let ord = match (&a, &b) {
-                (Int(x), Int(y)) => x.partial_cmp(y),
-                (Real(x), Real(y)) => x.partial_cmp(y),
-                (Str(x), Str(y)) => x.partial_cmp(y),
-                _ => return Err(mismatch("comparison", &a, &b)),
-            };
-            use std::cmp::Ordering::*;
-            Ok(Bool(match (op, ord) {
-                (_, None) => false,
-                (BinOp::Lt, Some(o)) => o == Less,
-                (BinOp::Le, Some(o)) => o != Greater,
-                (BinOp::Gt, Some(o)) => o == Greater,
-                (_, Some(o)) => o != Less,
-            }))
-        }
+        BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => Ok(Bool(match (&a, &b) {
+            (Int(x), Int(y)) => compare(op, x, y),
+            (Real(x), Real(y)) => compare(op, x, y),
+            (Str(x), Str(y)) => compare(op, x, y),
+            _ => return Err(mismatch("comparison", &a, &b)),
+        })),
         BinOp::Eq => Ok(Bool(a == b)),
         BinOp::Ne => Ok(Bool(a != b)),
         BinOp::Scale { scalar_first } => {
