@@ -8,12 +8,13 @@ use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Conversion, Ex, ExKind, FunctionIr, Place, St, StKind, Unboxed};
 use crate::render::Picture;
 use crate::syntax::ast::Span;
+use crate::types::Type;
 use crate::value::Value;
 use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-pub use ops::{binary, compare, convert, dualquat_arith, field, int_arith, real_arith, unary};
+pub use ops::{binary, compare, convert, field, int_arith, real_arith, unary};
 
 /// A shared variable captured by a closure.
 pub type Cell = Rc<RefCell<Value>>;
@@ -151,6 +152,21 @@ enum Flow {
     Return(Value),
 }
 
+/// An operand of an unboxed operation: a constant or a plain variable is read in place,
+/// anything else is evaluated by `$node` (out of line, so that the leaves inline).
+macro_rules! unboxed_leaf {
+    ($m:ident, $e:ident, $variant:ident, $node:ident) => {
+        match &$e.kind {
+            ExKind::Const(Value::$variant(x)) => Ok(*x),
+            ExKind::Load(p) => match $m.peek(*p) {
+                Some(Value::$variant(x)) => Ok(*x),
+                _ => $m.$node($e),
+            },
+            _ => $m.$node($e),
+        }
+    };
+}
+
 /// The running state of an interpreter.
 pub struct Machine {
     pub globals: Vec<Value>,
@@ -240,17 +256,15 @@ impl Machine {
         self.eval(e)
     }
 
-    /// Runs `f` here if the stack has room, else on a fresh segment: deep recursion and
-    /// long operator chains grow the stack instead of overflowing it.
+    /// Whether the stack is nearly used up here. Each recursive evaluation function asks
+    /// first and, if so, runs again through [`Machine::grow`]: deep recursion and long
+    /// operator chains grow the stack instead of overflowing it.
     #[inline(always)]
-    fn guarded<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
-        if stack_address() > self.stack_floor {
-            f(self)
-        } else {
-            self.grow(f)
-        }
+    fn low_on_stack(&self) -> bool {
+        stack_address() < self.stack_floor
     }
 
+    /// Runs `f` on a fresh stack segment (if the current one is nearly used up).
     #[cold]
     #[inline(never)]
     fn grow<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
@@ -407,9 +421,7 @@ impl Machine {
 
     fn exec(&mut self, st: &St) -> Result<Flow, RtError> {
         match &st.kind {
-            StKind::Expr(e) => {
-                self.eval(e)?;
-            }
+            StKind::Expr(e) => self.eval_discard(e)?,
             StKind::Declare(place, init) => {
                 let v = self.eval(init)?;
                 self.declare(*place, v)?;
@@ -465,7 +477,7 @@ impl Machine {
                         Flow::Normal | Flow::Continue => {}
                     }
                     for e in step {
-                        self.eval(e)?;
+                        self.eval_discard(e)?;
                     }
                 }
             }
@@ -504,6 +516,25 @@ impl Machine {
         Ok(Flow::Normal)
     }
 
+    /// Evaluates an expression for its effect: an assignment keeps no copy of what it stored.
+    #[inline]
+    fn eval_discard(&mut self, e: &Ex) -> Result<(), RtError> {
+        match &e.kind {
+            ExKind::Store(place, value) => {
+                let v = match &value.kind {
+                    ExKind::Unboxed(k, op, ..) if !op.is_comparison() => match k {
+                        Unboxed::Int => Value::Int(self.eval_int(value)?),
+                        Unboxed::Real => Value::Real(self.eval_real(value)?),
+                        Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat(value)?),
+                    },
+                    _ => self.eval(value)?,
+                };
+                self.store(*place, v)
+            }
+            _ => self.eval(e).map(drop),
+        }
+    }
+
     /// The value in a plain slot, without cloning it (captured variables live in cells and
     /// are read through [`Machine::load`]).
     #[inline(always)]
@@ -521,16 +552,19 @@ impl Machine {
 
     fn eval_bool(&mut self, e: &Ex) -> Result<bool, RtError> {
         match &e.kind {
-            ExKind::Unboxed(k, op, a, b) if op.is_comparison() => self.guarded(|m| {
+            ExKind::Unboxed(k, op, a, b) if op.is_comparison() => {
+                if self.low_on_stack() {
+                    return self.grow(|m| m.eval_bool(e));
+                }
                 Ok(match k {
-                    Unboxed::Int => compare(*op, &m.eval_int(a)?, &m.eval_int(b)?),
-                    Unboxed::Real => compare(*op, &m.eval_real(a)?, &m.eval_real(b)?),
+                    Unboxed::Int => compare(*op, &self.eval_int(a)?, &self.eval_int(b)?),
+                    Unboxed::Real => compare(*op, &self.eval_real(a)?, &self.eval_real(b)?),
                     Unboxed::DualQuat => {
-                        let (x, y) = (m.eval_dualquat(a)?, m.eval_dualquat(b)?);
+                        let (x, y) = (self.eval_dualquat(a)?, self.eval_dualquat(b)?);
                         (x == y) == (*op == BinOp::Eq)
                     }
                 })
-            }),
+            }
             ExKind::And(a, b) => Ok(self.eval_bool(a)? && self.eval_bool(b)?),
             ExKind::Or(a, b) => Ok(self.eval_bool(a)? || self.eval_bool(b)?),
             _ => match self.eval(e)? {
@@ -540,20 +574,22 @@ impl Machine {
         }
     }
 
+    #[inline(always)]
     fn eval_int(&mut self, e: &Ex) -> Result<i64, RtError> {
-        match &e.kind {
-            ExKind::Const(Value::Int(n)) => return Ok(*n),
-            ExKind::Load(p) => {
-                if let Some(Value::Int(n)) = self.peek(*p) {
-                    return Ok(*n);
-                }
-            }
-            ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
-                let (x, y) =
-                    self.guarded(|m| Ok::<_, RtError>((m.eval_int(a)?, m.eval_int(b)?)))?;
+        unboxed_leaf!(self, e, Int, eval_int_node)
+    }
+
+    #[inline(never)]
+    fn eval_int_node(&mut self, e: &Ex) -> Result<i64, RtError> {
+        if self.low_on_stack() {
+            return self.grow(|m| m.eval_int_node(e));
+        }
+        if let ExKind::Unboxed(Unboxed::Int, op, a, b) = &e.kind {
+            if !op.is_comparison() {
+                let x = self.eval_int(a)?;
+                let y = self.eval_int(b)?;
                 return int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
             }
-            _ => {}
         }
         match self.eval(e)? {
             Value::Int(n) => Ok(n),
@@ -561,18 +597,21 @@ impl Machine {
         }
     }
 
+    #[inline(always)]
     fn eval_real(&mut self, e: &Ex) -> Result<f64, RtError> {
+        unboxed_leaf!(self, e, Real, eval_real_node)
+    }
+
+    #[inline(never)]
+    fn eval_real_node(&mut self, e: &Ex) -> Result<f64, RtError> {
+        if self.low_on_stack() {
+            return self.grow(|m| m.eval_real_node(e));
+        }
         match &e.kind {
-            ExKind::Const(Value::Real(x)) => return Ok(*x),
-            ExKind::Load(p) => {
-                if let Some(Value::Real(x)) = self.peek(*p) {
-                    return Ok(*x);
-                }
-            }
             ExKind::Convert(Conversion::IntToReal, x) => return Ok(self.eval_int(x)? as f64),
             ExKind::Unboxed(Unboxed::Real, op, a, b) if !op.is_comparison() => {
-                let (x, y) =
-                    self.guarded(|m| Ok::<_, RtError>((m.eval_real(a)?, m.eval_real(b)?)))?;
+                let x = self.eval_real(a)?;
+                let y = self.eval_real(b)?;
                 return real_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
             }
             _ => {}
@@ -583,19 +622,30 @@ impl Machine {
         }
     }
 
+    #[inline(always)]
     fn eval_dualquat(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
-        match &e.kind {
-            ExKind::Load(p) => {
-                if let Some(Value::DualQuat(q)) = self.peek(*p) {
-                    return Ok(*q);
+        unboxed_leaf!(self, e, DualQuat, eval_dualquat_node)
+    }
+
+    #[inline(never)]
+    fn eval_dualquat_node(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
+        if self.low_on_stack() {
+            return self.grow(|m| m.eval_dualquat_node(e));
+        }
+        if let ExKind::Unboxed(Unboxed::DualQuat, op, a, b) = &e.kind {
+            let x = self.eval_dualquat(a)?;
+            let y = self.eval_dualquat(b)?;
+            match op {
+                BinOp::Add => return Ok(x + y),
+                BinOp::Sub => return Ok(x - y),
+                BinOp::Mul => return Ok(x * y),
+                _ => {
+                    return Err(RtError::new(format!(
+                        "internal error: {op:?} on dualquat and dualquat"
+                    ))
+                    .at(e.span))
                 }
             }
-            ExKind::Unboxed(Unboxed::DualQuat, op, a, b) if !op.is_comparison() => {
-                let (x, y) =
-                    self.guarded(|m| Ok::<_, RtError>((m.eval_dualquat(a)?, m.eval_dualquat(b)?)))?;
-                return dualquat_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
-            }
-            _ => {}
         }
         match self.eval(e)? {
             Value::DualQuat(q) => Ok(q),
@@ -611,6 +661,9 @@ impl Machine {
     }
 
     pub fn eval(&mut self, e: &Ex) -> Result<Value, RtError> {
+        if self.low_on_stack() {
+            return self.grow(|m| m.eval(e));
+        }
         match &e.kind {
             ExKind::Const(v) => Ok(v.clone()),
             ExKind::Load(p) => self.load(*p),
@@ -619,63 +672,32 @@ impl Machine {
                 self.store(*p, v.clone())?;
                 Ok(v)
             }
-            ExKind::StoreIndex {
-                array,
-                index,
-                value,
-            } => {
-                let a = self.eval_array(array)?;
-                let i = self.eval_int(index)?;
-                let v = self.eval(value)?;
-                let mut items = a.borrow_mut();
-                let len = items.len();
-                match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
-                    Some(slot) => *slot = v.clone(),
-                    None => return Err(index_error(i, len).at(index.span)),
-                }
-                Ok(v)
-            }
-            ExKind::StoreField {
-                place,
-                field,
-                value,
-            } => {
-                let v = self.eval(value)?;
-                let target = self.load(*place)?;
-                let updated = ops::set_field(target, *field, v.clone())
-                    .map_err(|m| RtError::new(m).at(e.span))?;
-                self.store(*place, updated)?;
-                Ok(v)
-            }
             ExKind::Update {
                 place,
                 op,
                 value,
                 yield_old,
             } => {
+                // `++n`, `x += h` on a number: updated in place.
+                match self.peek(*place) {
+                    Some(&Value::Int(x)) if op.unboxed_on(&Type::Int).is_some() => {
+                        let y = self.eval_int(value)?;
+                        let n = int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span))?;
+                        self.store(*place, Value::Int(n))?;
+                        return Ok(Value::Int(if *yield_old { x } else { n }));
+                    }
+                    Some(&Value::Real(x)) if op.unboxed_on(&Type::Real).is_some() => {
+                        let y = self.eval_real(value)?;
+                        let n = real_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span))?;
+                        self.store(*place, Value::Real(n))?;
+                        return Ok(Value::Real(if *yield_old { x } else { n }));
+                    }
+                    _ => {}
+                }
                 let old = self.load(*place)?;
                 let rhs = self.eval(value)?;
                 let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
                 self.store(*place, new.clone())?;
-                Ok(if *yield_old { old } else { new })
-            }
-            ExKind::UpdateIndex {
-                array,
-                index,
-                op,
-                value,
-                yield_old,
-            } => {
-                let a = self.eval_array(array)?;
-                let i = self.eval_int(index)?;
-                let rhs = self.eval(value)?;
-                let len = a.borrow().len();
-                let Some(iu) = usize::try_from(i).ok().filter(|&i| i < len) else {
-                    return Err(index_error(i, len).at(index.span));
-                };
-                let old = a.borrow()[iu].clone();
-                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
-                a.borrow_mut()[iu] = new.clone();
                 Ok(if *yield_old { old } else { new })
             }
             ExKind::Unary(op, x) => {
@@ -684,8 +706,8 @@ impl Machine {
             }
             ExKind::Binary(op, a, b) => {
                 // Long operator chains nest deeply.
-                let (x, y) =
-                    self.guarded(|m| -> Result<_, RtError> { Ok((m.eval(a)?, m.eval(b)?)) })?;
+                let x = self.eval(a)?;
+                let y = self.eval(b)?;
                 binary(*op, x, y).map_err(|m| RtError::new(m).at(e.span))
             }
             ExKind::Unboxed(k, op, ..) => Ok(match k {
@@ -730,6 +752,74 @@ impl Machine {
                         .at(callee.span));
                 };
                 self.call_with_exprs(&closure, args, e.span)
+            }
+            ExKind::Index { array, index } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let items = a.borrow();
+                match usize::try_from(i).ok().and_then(|i| items.get(i)) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err(index_error(i, items.len()).at(index.span)),
+                }
+            }
+            ExKind::Field(x, f) => {
+                let v = self.eval(x)?;
+                field(v, *f).map_err(|m| RtError::new(m).at(e.span))
+            }
+            _ => self.eval_other(e),
+        }
+    }
+
+    /// The rarer expression forms, kept out of `eval` so that its frame stays small.
+    #[inline(never)]
+    fn eval_other(&mut self, e: &Ex) -> Result<Value, RtError> {
+        match &e.kind {
+            ExKind::StoreIndex {
+                array,
+                index,
+                value,
+            } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let v = self.eval(value)?;
+                let mut items = a.borrow_mut();
+                let len = items.len();
+                match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
+                    Some(slot) => *slot = v.clone(),
+                    None => return Err(index_error(i, len).at(index.span)),
+                }
+                Ok(v)
+            }
+            ExKind::StoreField {
+                place,
+                field,
+                value,
+            } => {
+                let v = self.eval(value)?;
+                let target = self.load(*place)?;
+                let updated = ops::set_field(target, *field, v.clone())
+                    .map_err(|m| RtError::new(m).at(e.span))?;
+                self.store(*place, updated)?;
+                Ok(v)
+            }
+            ExKind::UpdateIndex {
+                array,
+                index,
+                op,
+                value,
+                yield_old,
+            } => {
+                let a = self.eval_array(array)?;
+                let i = self.eval_int(index)?;
+                let rhs = self.eval(value)?;
+                let len = a.borrow().len();
+                let Some(iu) = usize::try_from(i).ok().filter(|&i| i < len) else {
+                    return Err(index_error(i, len).at(index.span));
+                };
+                let old = a.borrow()[iu].clone();
+                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
+                a.borrow_mut()[iu] = new.clone();
+                Ok(if *yield_old { old } else { new })
             }
             ExKind::BuiltinValue(id) => Ok(Value::Function(Rc::new(Closure::Builtin {
                 id: *id,
@@ -778,19 +868,6 @@ impl Machine {
                 let (x, y, z) = (self.eval(x)?, self.eval(y)?, self.eval(z)?);
                 ops::make_triple(x, y, z).map_err(|m| RtError::new(m).at(e.span))
             }
-            ExKind::Index { array, index } => {
-                let a = self.eval_array(array)?;
-                let i = self.eval_int(index)?;
-                let items = a.borrow();
-                match usize::try_from(i).ok().and_then(|i| items.get(i)) {
-                    Some(v) => Ok(v.clone()),
-                    None => Err(index_error(i, items.len()).at(index.span)),
-                }
-            }
-            ExKind::Field(x, f) => {
-                let v = self.eval(x)?;
-                field(v, *f).map_err(|m| RtError::new(m).at(e.span))
-            }
             ExKind::ArrayLength(x) => {
                 let a = self.eval_array(x)?;
                 let n = a.borrow().len();
@@ -819,6 +896,7 @@ impl Machine {
                 a.borrow_mut().extend(extra);
                 Ok(Value::Void)
             }
+            _ => Err(RtError::new("internal error: expression form not dispatched").at(e.span)),
         }
     }
 
@@ -931,7 +1009,11 @@ impl Machine {
             .resize(new_base + func.frame_size.max(func.arity), Value::Void);
         let saved_base = std::mem::replace(&mut self.base, new_base);
         let saved_captures = std::mem::replace(&mut self.captures, captures);
-        let result = self.guarded(|m| m.run_body(func));
+        let result = if self.low_on_stack() {
+            self.grow(|m| m.run_body(func))
+        } else {
+            self.run_body(func)
+        };
         self.base = saved_base;
         self.captures = saved_captures;
         self.stack.truncate(new_base);

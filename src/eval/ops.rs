@@ -118,16 +118,6 @@ pub fn real_arith(op: BinOp, x: f64, y: f64) -> Result<f64, String> {
     }
 }
 
-/// An arithmetic operator on two dual quaternions (see [`int_arith`]).
-pub fn dualquat_arith(op: BinOp, x: DualQuat, y: DualQuat) -> Result<DualQuat, String> {
-    match op {
-        BinOp::Add => Ok(x + y),
-        BinOp::Sub => Ok(x - y),
-        BinOp::Mul => Ok(x * y),
-        _ => Err(format!("internal error: {op:?} on dualquat and dualquat")),
-    }
-}
-
 /// A comparison operator. An unordered pair (a NaN) is neither less, greater nor equal.
 #[inline]
 pub fn compare<T: PartialOrd + ?Sized>(op: BinOp, x: &T, y: &T) -> bool {
