@@ -746,10 +746,26 @@ impl Machine {
                 result.map_err(|err| err.at(e.span))
             }
             ExKind::CallValue { callee, args } => {
-                let f = self.eval(callee)?;
-                let Value::Function(closure) = f else {
-                    return Err(RtError::new("this function variable holds no function yet")
-                        .at(callee.span));
+                // A named function is a variable: read it in place (the call keeps its own
+                // reference, in case the body reassigns the variable).
+                let in_place = match &callee.kind {
+                    ExKind::Load(p) => match self.peek(*p) {
+                        Some(Value::Function(c)) => Some(c.clone()),
+                        _ => None,
+                    },
+                    _ => None,
+                };
+                let closure = match in_place {
+                    Some(c) => c,
+                    None => match self.eval(callee)? {
+                        Value::Function(c) => c,
+                        _ => {
+                            return Err(RtError::new(
+                                "this function variable holds no function yet",
+                            )
+                            .at(callee.span))
+                        }
+                    },
                 };
                 self.call_with_exprs(&closure, args, e.span)
             }
@@ -949,7 +965,7 @@ impl Machine {
                     };
                     self.stack.push(v);
                 }
-                self.invoke(func, captures.clone(), new_base, span)
+                self.invoke(func, captures, new_base, span)
             }
             Closure::Builtin { id, .. } => {
                 let mut vals = Vec::with_capacity(args.len());
@@ -983,7 +999,7 @@ impl Machine {
             Closure::User { func, captures } => {
                 let new_base = self.stack.len();
                 self.stack.extend(args.iter().cloned());
-                self.invoke(func, captures.clone(), new_base, span)
+                self.invoke(func, captures, new_base, span)
             }
             Closure::Builtin { id, .. } => self.call_builtin(*id, args).map_err(|e| e.at(span)),
             Closure::Partial { id, bound, .. } => {
@@ -997,7 +1013,7 @@ impl Machine {
     fn invoke(
         &mut self,
         func: &Rc<FunctionIr>,
-        captures: Rc<[Cell]>,
+        captures: &Rc<[Cell]>,
         new_base: usize,
         span: Span,
     ) -> Result<Value, RtError> {
@@ -1005,17 +1021,23 @@ impl Machine {
             self.stack.truncate(new_base);
             return Err(err);
         }
-        self.stack
-            .resize(new_base + func.frame_size.max(func.arity), Value::Void);
+        let frame_end = new_base + func.frame_size.max(func.arity);
+        while self.stack.len() < frame_end {
+            self.stack.push(Value::Void);
+        }
         let saved_base = std::mem::replace(&mut self.base, new_base);
-        let saved_captures = std::mem::replace(&mut self.captures, captures);
+        // A function that captures nothing reads no captures: it runs with the caller's.
+        let saved_captures =
+            (!captures.is_empty()).then(|| std::mem::replace(&mut self.captures, captures.clone()));
         let result = if self.low_on_stack() {
             self.grow(|m| m.run_body(func))
         } else {
             self.run_body(func)
         };
         self.base = saved_base;
-        self.captures = saved_captures;
+        if let Some(c) = saved_captures {
+            self.captures = c;
+        }
         self.stack.truncate(new_base);
         self.depth -= 1;
         result.map_err(|mut err| {
@@ -1037,6 +1059,14 @@ impl Machine {
             let slot = self.base + p as usize;
             let v = std::mem::take(&mut self.stack[slot]);
             self.stack[slot] = Value::Cell(Rc::new(RefCell::new(v)));
+        }
+        // `T f(…) { return e; }`: no statement machinery.
+        if let [St {
+            kind: StKind::Return(Some(e)),
+            ..
+        }] = &func.body[..]
+        {
+            return self.eval(e);
         }
         match self.exec_block(&func.body)? {
             Flow::Return(v) => Ok(v),
