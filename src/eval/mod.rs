@@ -521,17 +521,23 @@ impl Machine {
     fn eval_discard(&mut self, e: &Ex) -> Result<(), RtError> {
         match &e.kind {
             ExKind::Store(place, value) => {
-                let v = match &value.kind {
-                    ExKind::Unboxed(k, op, ..) if !op.is_comparison() => match k {
-                        Unboxed::Int => Value::Int(self.eval_int(value)?),
-                        Unboxed::Real => Value::Real(self.eval_real(value)?),
-                        Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat(value)?),
-                    },
-                    _ => self.eval(value)?,
-                };
+                let v = self.eval_value(value)?;
                 self.store(*place, v)
             }
             _ => self.eval(e).map(drop),
+        }
+    }
+
+    /// [`Machine::eval`], with the unboxed forms sent straight to their evaluators.
+    #[inline(always)]
+    fn eval_value(&mut self, e: &Ex) -> Result<Value, RtError> {
+        match &e.kind {
+            ExKind::Unboxed(k, op, ..) if !op.is_comparison() => Ok(match k {
+                Unboxed::Int => Value::Int(self.eval_int_node(e)?),
+                Unboxed::Real => Value::Real(self.eval_real_node(e)?),
+                Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat_node(e)?),
+            }),
+            _ => self.eval(e),
         }
     }
 
@@ -584,14 +590,23 @@ impl Machine {
         if self.low_on_stack() {
             return self.grow(|m| m.eval_int_node(e));
         }
-        if let ExKind::Unboxed(Unboxed::Int, op, a, b) = &e.kind {
-            if !op.is_comparison() {
+        let v = match &e.kind {
+            ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
                 let x = self.eval_int(a)?;
                 let y = self.eval_int(b)?;
                 return int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
             }
-        }
-        match self.eval(e)? {
+            ExKind::Ternary(c, a, b) => {
+                return if self.eval_bool(c)? {
+                    self.eval_int(a)
+                } else {
+                    self.eval_int(b)
+                };
+            }
+            ExKind::CallValue { callee, args } => self.call_expr(callee, args, e.span)?,
+            _ => self.eval(e)?,
+        };
+        match v {
             Value::Int(n) => Ok(n),
             _ => Err(RtError::new("internal error: expected an int").at(e.span)),
         }
@@ -745,30 +760,7 @@ impl Machine {
                 self.arg_pool.push(buf);
                 result.map_err(|err| err.at(e.span))
             }
-            ExKind::CallValue { callee, args } => {
-                // A named function is a variable: read it in place (the call keeps its own
-                // reference, in case the body reassigns the variable).
-                let in_place = match &callee.kind {
-                    ExKind::Load(p) => match self.peek(*p) {
-                        Some(Value::Function(c)) => Some(c.clone()),
-                        _ => None,
-                    },
-                    _ => None,
-                };
-                let closure = match in_place {
-                    Some(c) => c,
-                    None => match self.eval(callee)? {
-                        Value::Function(c) => c,
-                        _ => {
-                            return Err(RtError::new(
-                                "this function variable holds no function yet",
-                            )
-                            .at(callee.span))
-                        }
-                    },
-                };
-                self.call_with_exprs(&closure, args, e.span)
-            }
+            ExKind::CallValue { callee, args } => self.call_expr(callee, args, e.span),
             ExKind::Index { array, index } => {
                 let a = self.eval_array(array)?;
                 let i = self.eval_int(index)?;
@@ -943,6 +935,35 @@ impl Machine {
     }
 
     /// Calls a closure with argument expressions evaluated in the caller's frame.
+    /// A call of a function value (a named function is a variable holding one).
+    fn call_expr(
+        &mut self,
+        callee: &Ex,
+        args: &[Option<Ex>],
+        span: Span,
+    ) -> Result<Value, RtError> {
+        // A named function is a variable: read it in place (the call keeps its own
+        // reference, in case the body reassigns the variable).
+        let in_place = match &callee.kind {
+            ExKind::Load(p) => match self.peek(*p) {
+                Some(Value::Function(c)) => Some(c.clone()),
+                _ => None,
+            },
+            _ => None,
+        };
+        let closure = match in_place {
+            Some(c) => c,
+            None => match self.eval(callee)? {
+                Value::Function(c) => c,
+                _ => {
+                    return Err(RtError::new("this function variable holds no function yet")
+                        .at(callee.span))
+                }
+            },
+        };
+        self.call_with_exprs(&closure, args, span)
+    }
+
     fn call_with_exprs(
         &mut self,
         closure: &Closure,
@@ -954,7 +975,7 @@ impl Machine {
                 let new_base = self.stack.len();
                 for a in args {
                     let v = match a {
-                        Some(a) => match self.eval(a) {
+                        Some(a) => match self.eval_value(a) {
                             Ok(v) => v,
                             Err(err) => {
                                 self.stack.truncate(new_base);
@@ -1066,7 +1087,12 @@ impl Machine {
             ..
         }] = &func.body[..]
         {
-            return self.eval(e);
+            // An int function's result evaluated unboxed (the checker made it an int).
+            return if func.ret == Type::Int {
+                self.eval_int(e).map(Value::Int)
+            } else {
+                self.eval_value(e)
+            };
         }
         match self.exec_block(&func.body)? {
             Flow::Return(v) => Ok(v),

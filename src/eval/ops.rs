@@ -38,12 +38,14 @@ fn kind(v: &Value) -> &'static str {
     }
 }
 
+#[cold]
 fn int_overflow(a: i64, op: &str, b: i64) -> String {
     format!("int overflow in {a} {op} {b}")
 }
 
 /// An arithmetic operator on two ints: the one definition that both the value path
 /// ([`binary`]) and the evaluator's unboxed path use.
+#[inline]
 pub fn int_arith(op: BinOp, x: i64, y: i64) -> Result<i64, String> {
     match op {
         BinOp::Add => x.checked_add(y).ok_or_else(|| int_overflow(x, "+", y)),
@@ -83,6 +85,7 @@ pub fn int_arith(op: BinOp, x: i64, y: i64) -> Result<i64, String> {
 }
 
 /// An arithmetic operator on two reals (see [`int_arith`]).
+#[inline]
 pub fn real_arith(op: BinOp, x: f64, y: f64) -> Result<f64, String> {
     match op {
         BinOp::Add => Ok(x + y),
