@@ -8,6 +8,7 @@
 
 pub mod algebra;
 pub mod check;
+mod deep_drop;
 pub mod diagnostic;
 pub mod eval;
 pub mod interpreter;

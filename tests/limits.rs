@@ -218,3 +218,44 @@ fn deeply_nested_source_ends_in_a_clear_error() {
         );
     }
 }
+
+/// The evaluator grows its stack instead of overflowing it on every recursive path (values,
+/// unboxed ints, reals and dual quaternions, conditions, calls), even on a host thread with a
+/// small stack.
+#[test]
+fn deep_evaluation_grows_the_stack_on_a_small_host_thread() {
+    let sum = |term: &str, n: usize| vec![term; n].join(" + ");
+    let program = format!(
+        "int down(int n) {{ return n == 0 ? 0 : 1 + down(n - 1); }}\n\
+         real half(int n) {{ return n == 0 ? 0.0 : 0.5 + half(n - 1); }}\n\
+         bool even(int n) {{ return n == 0 || !even(n - 1) && n > 0; }}\n\
+         dualquat u = 1.0;\n         dualquat twist(int n) {{ return n == 0 ? point((1, 0, 0)) : twist(n - 1) * u; }}\n\
+         int one = 1; real h = 0.5;\n\
+         write(down(20000), half(20000), even(20000), topoint(twist(20000)));\n\
+         write({}, {});\n\
+         write(topoint(point((1, 0, 0)) * {}));\n",
+        sum("one", 4000),
+        sum("h", 4000),
+        vec!["u"; 4000].join(" * "),
+    );
+    let out = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || {
+            let mut dq = dq::Interpreter::new();
+            dq.capture_output();
+            dq.set_limits(dq::Limits {
+                max_call_depth: 100_000,
+                ..dq::Limits::default()
+            });
+            dq.run("deep.dq", &program)
+                .map_err(|d| dq.render(&d, false))?;
+            Ok::<_, String>(dq.take_output())
+        })
+        .unwrap()
+        .join()
+        .expect("the evaluator overflowed a 256 KiB stack");
+    assert_eq!(
+        out.unwrap(),
+        "20000 10000 true (1,0,0)\n4000 2000\n(1,0,0)\n"
+    );
+}

@@ -293,3 +293,62 @@ pub struct FunctionIr {
     pub frame_size: usize,
     pub body: Vec<St>,
 }
+
+impl Ex {
+    /// The node's kind, taken out (an `Ex` has a `Drop`, so its fields cannot be moved out).
+    pub fn into_kind(mut self) -> ExKind {
+        std::mem::replace(&mut self.kind, ExKind::Const(Value::Void))
+    }
+}
+
+impl Drop for Ex {
+    /// A checked operator chain nests as deep as its source; see [`crate::deep_drop`].
+    fn drop(&mut self) {
+        crate::deep_drop::drop_operands(self);
+    }
+}
+
+impl crate::deep_drop::Operands for Ex {
+    fn operands(&mut self) -> [Option<&mut Self>; 3] {
+        let boxed: [Option<&mut Box<Ex>>; 3] = match &mut self.kind {
+            ExKind::Store(_, v)
+            | ExKind::StoreField { value: v, .. }
+            | ExKind::Update { value: v, .. }
+            | ExKind::Unary(_, v)
+            | ExKind::Convert(_, v)
+            | ExKind::CallValue { callee: v, .. }
+            | ExKind::Field(v, _)
+            | ExKind::ArrayLength(v)
+            | ExKind::ArrayPop(v) => [Some(v), None, None],
+            ExKind::Binary(_, a, b)
+            | ExKind::Unboxed(_, _, a, b)
+            | ExKind::And(a, b)
+            | ExKind::Or(a, b)
+            | ExKind::MakePair(a, b)
+            | ExKind::Index { array: a, index: b }
+            | ExKind::ArrayPush(a, b)
+            | ExKind::ArrayAppend(a, b) => [Some(a), Some(b), None],
+            ExKind::StoreIndex {
+                array,
+                index,
+                value,
+            }
+            | ExKind::UpdateIndex {
+                array,
+                index,
+                value,
+                ..
+            } => [Some(array), Some(index), Some(value)],
+            ExKind::Ternary(a, b, c) | ExKind::MakeTriple(a, b, c) => [Some(a), Some(b), Some(c)],
+            _ => [None, None, None],
+        };
+        boxed.map(|b| b.map(|b| &mut **b))
+    }
+
+    fn leaf(span_of: &Self) -> Self {
+        Ex {
+            kind: ExKind::Const(Value::Void),
+            span: span_of.span,
+        }
+    }
+}

@@ -286,12 +286,13 @@ fn ex(kind: ExKind, span: Span) -> Ex {
 
 /// Marks an operation on operands of type `operand` for the evaluator's unboxed path.
 fn unbox(e: Ex, operand: &Type) -> Ex {
-    match e.kind {
+    let span = e.span;
+    match e.into_kind() {
         ExKind::Binary(op, a, b) => match op.unboxed_on(operand) {
-            Some(k) => ex(ExKind::Unboxed(k, op, a, b), e.span),
-            None => ex(ExKind::Binary(op, a, b), e.span),
+            Some(k) => ex(ExKind::Unboxed(k, op, a, b), span),
+            None => ex(ExKind::Binary(op, a, b), span),
         },
-        kind => ex(kind, e.span),
+        kind => ex(kind, span),
     }
 }
 
@@ -1239,7 +1240,7 @@ impl<'s> Checker<'s> {
                     for _ in 0..sz.len() {
                         inner = inner.element().cloned().unwrap_or(Type::Error);
                     }
-                    let fill = match self.default_value(&inner, span).kind {
+                    let fill = match self.default_value(&inner, span).into_kind() {
                         ExKind::Const(v) => v,
                         _ => Value::array(vec![]),
                     };
@@ -1279,7 +1280,7 @@ impl<'s> Checker<'s> {
                         format!("`++`/`--` apply to int and real variables, not {t}"),
                     ));
                 }
-                let x = match x.kind {
+                let x = match x.into_kind() {
                     ExKind::Update {
                         place, op, value, ..
                     } => k(ExKind::Update {
@@ -1465,40 +1466,40 @@ impl<'s> Checker<'s> {
         if from == to || *from == Type::Error || *to == Type::Error || *to == Type::Any {
             return x;
         }
-        if let (ExKind::MakeArray(_), Type::Array(target)) = (&x.kind, to) {
-            if let ExKind::MakeArray(items) = x.kind {
-                let from_elem = from.element().cloned().unwrap_or(Type::Error);
-                let items = items
-                    .into_iter()
-                    .map(|it| {
-                        let s = it.span;
-                        let t = if let ExKind::MakeArray(_) = it.kind {
-                            from_elem.clone()
-                        } else {
-                            from_elem.clone()
-                        };
-                        self.coerce(it, &t, target, s, verb)
-                    })
-                    .collect();
-                return ex(ExKind::MakeArray(items), x.span);
+        // An array literal converts element by element.
+        let x = match (&x.kind, to) {
+            (ExKind::MakeArray(_), Type::Array(target)) => {
+                let array_span = x.span;
+                match x.into_kind() {
+                    ExKind::MakeArray(items) => {
+                        let from_elem = from.element().cloned().unwrap_or(Type::Error);
+                        let items = items
+                            .into_iter()
+                            .map(|it| {
+                                let s = it.span;
+                                self.coerce(it, &from_elem, target, s, verb)
+                            })
+                            .collect();
+                        return ex(ExKind::MakeArray(items), array_span);
+                    }
+                    kind => ex(kind, array_span),
+                }
             }
-        }
+            _ => x,
+        };
         match conversions(from, to) {
             Some(steps) => {
                 let mut x = x;
                 for c in steps {
-                    x = match x.kind {
-                        ExKind::Const(v) => match crate::eval::convert(c, v.clone()) {
-                            Ok(v) => ex(ExKind::Const(v), x.span),
-                            Err(_) => ex(
-                                ExKind::Convert(c, Box::new(ex(ExKind::Const(v), x.span))),
-                                x.span,
-                            ),
-                        },
-                        _ => {
-                            let s = x.span;
-                            ex(ExKind::Convert(c, Box::new(x)), s)
-                        }
+                    // A constant converts now, unless converting it fails (reported at run time).
+                    let folded = match &x.kind {
+                        ExKind::Const(v) => crate::eval::convert(c, v.clone()).ok(),
+                        _ => None,
+                    };
+                    let s = x.span;
+                    x = match folded {
+                        Some(v) => ex(ExKind::Const(v), s),
+                        None => ex(ExKind::Convert(c, Box::new(x)), s),
                     };
                 }
                 x
@@ -2605,7 +2606,7 @@ impl<'s> Checker<'s> {
                 ),
             ));
         }
-        match e.kind {
+        match e.into_kind() {
             ExKind::Binary(bop, l, r) | ExKind::Unboxed(_, bop, l, r)
                 if matches!(l.kind, ExKind::Const(Value::Void)) =>
             {

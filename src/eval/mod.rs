@@ -594,7 +594,17 @@ impl Machine {
             ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
                 let x = self.eval_int(a)?;
                 let y = self.eval_int(b)?;
-                return int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span));
+                // The common three inline; the rest (and every overflow) through `int_arith`.
+                let quick = match op {
+                    BinOp::Add => x.checked_add(y),
+                    BinOp::Sub => x.checked_sub(y),
+                    BinOp::Mul => x.checked_mul(y),
+                    _ => None,
+                };
+                return match quick {
+                    Some(n) => Ok(n),
+                    None => int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span)),
+                };
             }
             ExKind::Ternary(c, a, b) => {
                 return if self.eval_bool(c)? {

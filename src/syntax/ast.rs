@@ -305,3 +305,39 @@ impl UnaryOp {
         }
     }
 }
+
+impl Drop for Expr {
+    /// Operator chains (`a + b + …` with thousands of terms) nest as deep as they are long;
+    /// see [`crate::deep_drop`].
+    fn drop(&mut self) {
+        crate::deep_drop::drop_operands(self);
+    }
+}
+
+impl crate::deep_drop::Operands for Expr {
+    fn operands(&mut self) -> [Option<&mut Self>; 3] {
+        let boxed: [Option<&mut Box<Expr>>; 3] = match &mut self.kind {
+            ExprKind::Unary(_, a) => [Some(a), None, None],
+            ExprKind::Binary(_, a, b) => [Some(a), Some(b), None],
+            ExprKind::Assign { target, value, .. } => [Some(target), Some(value), None],
+            ExprKind::IncDec { target, .. } => [Some(target), None, None],
+            ExprKind::Ternary {
+                cond,
+                then,
+                otherwise,
+            } => [Some(cond), Some(then), Some(otherwise)],
+            ExprKind::Call { callee, .. } => [Some(callee), None, None],
+            ExprKind::Index { target, index } => [Some(target), Some(index), None],
+            ExprKind::Field { target, .. } => [Some(target), None, None],
+            _ => [None, None, None],
+        };
+        boxed.map(|b| b.map(|b| &mut **b))
+    }
+
+    fn leaf(span_of: &Self) -> Self {
+        Expr {
+            kind: ExprKind::Error,
+            span: span_of.span,
+        }
+    }
+}
