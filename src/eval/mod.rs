@@ -556,11 +556,23 @@ impl Machine {
     // `n < 2`, `fib(n - 1) + fib(n - 2)` or `M * P * Md` move no `Value`s between their
     // operators. Anything else falls back to `eval`.
 
+    /// A condition; an int comparison (`n < 2`, `i <= n`) inline, the rest out of line.
+    #[inline(always)]
     fn eval_bool(&mut self, e: &Ex) -> Result<bool, RtError> {
+        match &e.kind {
+            ExKind::Unboxed(Unboxed::Int, op, a, b) if op.is_comparison() => {
+                Ok(compare(*op, &self.eval_int(a)?, &self.eval_int(b)?))
+            }
+            _ => self.eval_bool_node(e),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_bool_node(&mut self, e: &Ex) -> Result<bool, RtError> {
         match &e.kind {
             ExKind::Unboxed(k, op, a, b) if op.is_comparison() => {
                 if self.low_on_stack() {
-                    return self.grow(|m| m.eval_bool(e));
+                    return self.grow(|m| m.eval_bool_node(e));
                 }
                 Ok(match k {
                     Unboxed::Int => compare(*op, &self.eval_int(a)?, &self.eval_int(b)?),
@@ -1098,7 +1110,7 @@ impl Machine {
         }] = &func.body[..]
         {
             // An int function's result evaluated unboxed (the checker made it an int).
-            return if func.ret == Type::Int {
+            return if matches!(func.ret, Type::Int) {
                 self.eval_int(e).map(Value::Int)
             } else {
                 self.eval_value(e)
