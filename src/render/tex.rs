@@ -1,7 +1,8 @@
 //! A tiny TeX subset for labels: text outside `$…$` is upright; inside, letters are math
 //! italic, digits upright, with `_` / `^` scripts (single tokens or `{…}` groups), primes,
-//! Greek letters, a few symbols, `\mathbf{…}`, `\mathrm{…}` and spacing commands. Unknown
-//! commands are set literally (backslash and name, upright) instead of failing.
+//! Greek letters, a few symbols, operator names (`\sin`), `\mathbf{…}`, `\mathrm{…}` and
+//! spacing commands. Unknown commands are set literally (backslash and name, upright) instead
+//! of failing.
 //!
 //! [`layout`] turns a label into positioned glyphs: a minimal box model in which each
 //! script is a run at a scaled size with a baseline shift. Coordinates are in bp with the
@@ -147,6 +148,13 @@ fn greek(name: &str) -> Option<(char, bool)> {
                 .map(|&(_, c)| (c, true))
         })
 }
+
+/// Operators set upright, as TeX's `\sin`.
+const OPERATOR_NAMES: &[&str] = &[
+    "sin", "cos", "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh",
+    "coth", "exp", "log", "ln", "lg", "det", "dim", "ker", "deg", "arg", "max", "min", "sup",
+    "inf", "lim", "gcd", "tr", "sgn",
+];
 
 /// Symbol commands: (char, spacing class).
 fn symbol(name: &str) -> Option<(char, Class)> {
@@ -327,6 +335,19 @@ impl Parser<'_> {
         }
         if let Some((ch, class)) = symbol(&name) {
             return Node::Char(ch, Face::Upright, class);
+        }
+        if OPERATOR_NAMES.contains(&name.as_str()) {
+            let mut v: Vec<Node> = name
+                .chars()
+                .map(|c| Node::Char(c, Face::Upright, Class::Ord))
+                .collect();
+            // TeX's thin space between an operator and its operand, not before a script or
+            // a bracket: `\sin t`, `\sin^2 t`, `\sin(t)`.
+            let next = self.chars.clone().find(|c| !c.is_whitespace());
+            if next.is_some_and(|c| c.is_alphanumeric() || c == '\\') {
+                v.push(Node::Space(1.0 / 6.0));
+            }
+            return Node::Group(v);
         }
         // Unknown: set literally.
         let mut v = vec![Node::Char('\\', Face::Upright, Class::Ord)];
@@ -629,6 +650,14 @@ mod tests {
         let deg = layout(r"$90^\circ$", 10.0);
         assert_eq!(deg.glyphs[2].ch, '∘');
         assert!(deg.glyphs[2].y > 0.0);
+        let sin = layout(r"$\sin t + \cos(t)$", 10.0);
+        let chars: String = sin.glyphs.iter().map(|g| g.ch).collect();
+        assert_eq!(chars, "sint+cos(t)");
+        assert!(sin.glyphs[..3].iter().all(|g| g.face == Face::Upright));
+        assert_eq!(sin.glyphs[3].face, Face::Italic);
+        // A thin space after `sin` before its operand, none before the bracket after `cos`.
+        let gap = |i: usize| sin.glyphs[i + 1].x - sin.glyphs[i].x;
+        assert!(gap(2) > gap(1) + 1.0, "{} {}", gap(2), gap(1));
         let braces = layout(r"$\{a\}$", 10.0);
         let chars: String = braces.glyphs.iter().map(|g| g.ch).collect();
         assert_eq!(chars, "{a}");
