@@ -59,7 +59,7 @@
 
 use crate::check::{Checker, Session};
 use crate::diagnostic::{Diagnostic, Phase, SourceMap};
-use crate::eval::{Limits, Machine, Output, RtError};
+use crate::eval::{InterruptHandle, Limits, Machine, Output, RtError};
 use crate::syntax::{self, ast::FileId};
 use crate::types::Type;
 use crate::value::Value;
@@ -377,6 +377,11 @@ impl Interpreter {
     /// ```
     pub fn set_limits(&mut self, limits: Limits) {
         self.machine.limits = limits;
+    }
+
+    /// A handle that stops a run from another thread (see [`InterruptHandle`]).
+    pub fn interrupt_handle(&self) -> InterruptHandle {
+        self.machine.interrupt.clone()
     }
 
     /// The limits in force.

@@ -20,7 +20,7 @@ pub mod types;
 pub mod value;
 
 pub use diagnostic::{Diagnostic, Phase};
-pub use eval::Limits;
+pub use eval::{InterruptHandle, Limits};
 pub use interpreter::{Diagnostics, Interpreter};
 pub use types::Type;
 pub use value::Value;

@@ -165,13 +165,18 @@ fn run(cli: Cli) -> ExitCode {
                 Err(d) => report(&interp, &d),
             }
         }
-        (Some(Command::Repl), _, _) | (None, None, None) => dq::repl::run(interp),
+        (Some(Command::Repl), _, _) | (None, None, None) => {
+            stop_on_ctrl_c(&interp);
+            dq::repl::run(interp)
+        }
         (None, _, Some(code)) => {
+            stop_on_ctrl_c(&interp);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
             let result = interp.run("<command line>", code);
             finish(&mut interp, result, cli.output.as_deref(), Path::new("out"))
         }
         (None, Some(file), None) => {
+            stop_on_ctrl_c(&interp);
             let (result, stem) = if file.as_os_str() == "-" {
                 match read_stdin() {
                     Ok(src) => {
@@ -194,6 +199,19 @@ fn run(cli: Cli) -> ExitCode {
             finish(&mut interp, result, cli.output.as_deref(), &stem)
         }
     }
+}
+
+/// Ctrl-C stops the running script with the error `interrupted`: no picture is written and
+/// the REPL keeps its state. A second Ctrl-C before the interpreter has noticed the first (it
+/// is inside one long built-in call) ends the process with status 130.
+fn stop_on_ctrl_c(interp: &Interpreter) {
+    let handle = interp.interrupt_handle();
+    let _ = ctrlc::set_handler(move || {
+        if handle.is_pending() {
+            std::process::exit(130);
+        }
+        handle.interrupt();
+    });
 }
 
 fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {

@@ -259,3 +259,59 @@ fn deep_evaluation_grows_the_stack_on_a_small_host_thread() {
         "20000 10000 true (1,0,0)\n4000 2000\n(1,0,0)\n"
     );
 }
+
+/// Ctrl-C (SIGINT) stops a running script with the error `interrupted`, exit status 1, and the
+/// picture it had drawn is not written.
+#[test]
+fn ctrl_c_stops_a_script_and_writes_no_picture() {
+    use std::io::{BufRead, BufReader};
+    let dir = std::env::temp_dir().join(format!("dq-interrupt-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("spin.dq"),
+        "dot((0, 0));\nwrite(\"spinning\");\nint n = 0;\nwhile (true) ++n;\n",
+    )
+    .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dq"))
+        .args(["spin.dq", "-o", "pic.png"])
+        .current_dir(&dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("dq runs");
+    // Once it has written, its handler is in place and the loop is running.
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    assert_eq!(line, "spinning\n");
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(20) {
+            let _ = child.kill();
+            panic!("dq did not stop on SIGINT");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    assert_eq!(status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    assert!(!dir.join("pic.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -200,6 +200,22 @@ fn ctrl_c_drops_the_input_and_ctrl_d_leaves() {
 }
 
 #[test]
+fn ctrl_c_interrupts_a_computation_and_keeps_the_session() {
+    let s = Scratch::new("interrupt");
+    let mut p = start(&s.history(), &s.0);
+    quiet(&mut p, "int kept = 42;");
+    p.send_line("int n = 0; while (true) ++n;").unwrap();
+    p.flush().unwrap();
+    // Let the loop start (the typed line is echoed first), then press Ctrl-C.
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    p.send_control('c').unwrap();
+    expect(&mut p, "runtime error: interrupted").expect("the interruption reported");
+    expect(&mut p, "dq> ").expect("a fresh prompt");
+    ask(&mut p, "kept + 1", "43");
+    leave(p);
+}
+
+#[test]
 fn quit_leaves_too() {
     let s = Scratch::new("quit");
     let mut p = start(&s.history(), &s.0);

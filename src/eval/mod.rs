@@ -12,6 +12,8 @@ use crate::types::Type;
 use crate::value::Value;
 use std::cell::RefCell;
 use std::rc::Rc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 pub use ops::{binary, compare, convert, field, int_arith, real_arith, unary};
@@ -136,6 +138,39 @@ impl Default for Limits {
     }
 }
 
+/// Asks a running interpreter to stop, from any thread: a Ctrl-C handler, a host's "stop"
+/// button. The run ends with the runtime error `interrupted` at its next check, which comes
+/// every 1024 loop iterations or calls (a single long built-in call is not interrupted).
+///
+/// ```
+/// let mut dq = dq::Interpreter::new();
+/// let stop = dq.interrupt_handle();
+/// std::thread::spawn(move || {
+///     std::thread::sleep(std::time::Duration::from_millis(50));
+///     stop.interrupt();
+/// });
+/// let err = dq.run("spin.dq", "while (true) {}").unwrap_err();
+/// assert!(err.to_string().contains("interrupted"));
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct InterruptHandle(Arc<AtomicBool>);
+
+impl InterruptHandle {
+    pub fn interrupt(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether an interrupt is waiting for the interpreter to reach a check.
+    pub fn is_pending(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+
+    /// Takes a pending interrupt (true) or finds none (false).
+    fn take(&self) -> bool {
+        self.0.swap(false, Ordering::Relaxed)
+    }
+}
+
 /// Where `write` goes.
 pub enum Output {
     Stdout,
@@ -193,6 +228,7 @@ pub struct Machine {
     /// against it costs a few instructions, where asking `stacker` on every node would cost
     /// a call; it is recomputed at each entry point and on each new segment.
     stack_floor: usize,
+    pub interrupt: InterruptHandle,
 }
 
 impl Default for Machine {
@@ -221,6 +257,7 @@ impl Machine {
             natives: Vec::new(),
             arg_pool: Vec::new(),
             stack_floor: usize::MAX,
+            interrupt: InterruptHandle::default(),
         }
     }
 
@@ -229,6 +266,7 @@ impl Machine {
         // The limits apply to each run (and each `eval_top`) afresh.
         self.steps = 0;
         self.written = 0;
+        self.interrupt.take(); // one that came between runs is not this run's
         self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
@@ -248,6 +286,7 @@ impl Machine {
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
         self.steps = 0;
         self.written = 0;
+        self.interrupt.take(); // one that came between runs is not this run's
         self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
@@ -316,6 +355,9 @@ impl Machine {
             }
         }
         if self.steps & 0x3ff == 0 {
+            if self.interrupt.take() {
+                return Err(RtError::new("interrupted"));
+            }
             if let Some(deadline) = self.deadline {
                 if Instant::now() > deadline {
                     return Err(RtError::new("time limit reached"));
