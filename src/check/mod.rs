@@ -284,6 +284,25 @@ fn ex(kind: ExKind, span: Span) -> Ex {
     Ex { kind, span }
 }
 
+/// The signature of calling a function value: its parameters have no names or defaults.
+fn value_signature(name: Rc<str>, ft: &crate::types::FunctionType) -> Signature {
+    Signature {
+        name,
+        ret: ft.ret.clone(),
+        params: ft
+            .params
+            .iter()
+            .enumerate()
+            .map(|(i, t)| ParamSig {
+                name: format!("#{i}").into(),
+                ty: t.clone(),
+                default: DefaultArg::Required,
+            })
+            .collect(),
+        variadic: false,
+    }
+}
+
 /// Marks an operation on operands of type `operand` for the evaluator's unboxed path.
 fn unbox(e: Ex, operand: &Type) -> Ex {
     let span = e.span;
@@ -1612,21 +1631,7 @@ impl<'s> Checker<'s> {
                         }
                         Meaning::Var { .. } => {
                             if let Type::Function(ft) = &b.ty {
-                                let sig = Signature {
-                                    name: id.name.clone(),
-                                    ret: ft.ret.clone(),
-                                    params: ft
-                                        .params
-                                        .iter()
-                                        .enumerate()
-                                        .map(|(i, t)| ParamSig {
-                                            name: format!("#{i}").into(),
-                                            ty: t.clone(),
-                                            default: DefaultArg::Required,
-                                        })
-                                        .collect(),
-                                    variadic: false,
-                                };
+                                let sig = value_signature(id.name.clone(), ft);
                                 level_cands.push((b.clone(), Rc::new(sig)));
                             }
                             shadowing_var = true;
@@ -1654,21 +1659,7 @@ impl<'s> Checker<'s> {
             }
             return (f, Type::Error);
         };
-        let sig = Rc::new(Signature {
-            name: "function".into(),
-            ret: fty.ret.clone(),
-            params: fty
-                .params
-                .iter()
-                .enumerate()
-                .map(|(i, t)| ParamSig {
-                    name: format!("#{i}").into(),
-                    ty: t.clone(),
-                    default: DefaultArg::Required,
-                })
-                .collect(),
-            variadic: false,
-        });
+        let sig = Rc::new(value_signature("function".into(), fty));
         let binding = Binding {
             meaning: Meaning::Var {
                 level: 0,
