@@ -985,6 +985,7 @@ impl Machine {
         native(args).map_err(RtError::new)
     }
 
+    #[inline(always)]
     fn enter(&mut self, span: Span) -> Result<(), RtError> {
         self.depth += 1;
         if self.depth > self.limits.max_call_depth {
@@ -1131,6 +1132,7 @@ impl Machine {
         })
     }
 
+    #[inline(always)]
     fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
         for (i, default) in func.defaults.iter().enumerate() {
             if let Some(d) = default {
