@@ -286,8 +286,9 @@ pub struct FunctionIr {
     pub ret: Type,
     /// The number of parameters; they occupy the first slots of the frame.
     pub arity: usize,
-    /// The default of each parameter, evaluated in the callee's frame when the caller left it.
-    pub defaults: Vec<Option<Ex>>,
+    /// The defaulted parameters (by position) with their defaults, evaluated in the callee's
+    /// frame when the caller left them.
+    pub defaults: Vec<(usize, Ex)>,
     /// Parameters that nested functions capture, to be moved into cells on entry.
     pub boxed_params: Vec<u32>,
     pub frame_size: usize,

@@ -1017,11 +1017,14 @@ impl<'s> Checker<'s> {
         self.push_scope();
         // Defaults are checked in the callee's frame before the parameters exist.
         let mut defaults = Vec::new();
-        for (p, ps) in def.params.iter().zip(&sig.params) {
-            defaults.push(p.default.as_ref().map(|d| {
+        for (i, (p, ps)) in def.params.iter().zip(&sig.params).enumerate() {
+            if let Some(d) = &p.default {
                 let (x, t) = self.expr(d, Some(&ps.ty));
-                self.coerce(x, &t, &ps.ty, d.span, "as the default value")
-            }));
+                defaults.push((
+                    i,
+                    self.coerce(x, &t, &ps.ty, d.span, "as the default value"),
+                ));
+            }
         }
         let mut boxed_params = Vec::new();
         for (p, ps) in def.params.iter().zip(&sig.params) {

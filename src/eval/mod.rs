@@ -187,8 +187,9 @@ enum Flow {
     Return(Value),
 }
 
-/// An operand of an unboxed operation: a constant or a plain variable is read in place,
-/// anything else is evaluated by `$node` (out of line, so that the leaves inline).
+/// An operand of an unboxed operation: a constant or a plain variable is read in place, a
+/// call made directly; anything else is evaluated by `$node` (out of line, so that the leaves
+/// inline).
 macro_rules! unboxed_leaf {
     ($m:ident, $e:ident, $variant:ident, $node:ident) => {
         match &$e.kind {
@@ -196,6 +197,10 @@ macro_rules! unboxed_leaf {
             ExKind::Load(p) => match $m.peek(*p) {
                 Some(Value::$variant(x)) => Ok(*x),
                 _ => $m.$node($e),
+            },
+            ExKind::CallValue { callee, args } => match $m.call_expr(callee, args, $e.span)? {
+                Value::$variant(x) => Ok(x),
+                _ => Err(RtError::new("internal error: a call returned another type").at($e.span)),
             },
             _ => $m.$node($e),
         }
@@ -667,7 +672,6 @@ impl Machine {
                     self.eval_int(b)
                 };
             }
-            ExKind::CallValue { callee, args } => self.call_expr(callee, args, e.span)?,
             _ => self.eval(e)?,
         };
         match v {
@@ -1096,6 +1100,7 @@ impl Machine {
     }
 
     /// Runs a user function whose arguments are on the stack from `new_base`.
+    #[inline(always)]
     fn invoke(
         &mut self,
         func: &Rc<FunctionIr>,
@@ -1134,12 +1139,10 @@ impl Machine {
 
     #[inline(always)]
     fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
-        for (i, default) in func.defaults.iter().enumerate() {
-            if let Some(d) = default {
-                if matches!(self.stack.get(self.base + i), Some(Value::Void)) {
-                    let v = self.eval(d)?;
-                    self.stack[self.base + i] = v;
-                }
+        for (i, d) in &func.defaults {
+            if matches!(self.stack.get(self.base + i), Some(Value::Void)) {
+                let v = self.eval(d)?;
+                self.stack[self.base + i] = v;
             }
         }
         for &p in &func.boxed_params {
