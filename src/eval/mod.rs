@@ -580,7 +580,7 @@ impl Machine {
     fn eval_value(&mut self, e: &Ex) -> Result<Value, RtError> {
         match &e.kind {
             ExKind::Unboxed(k, op, ..) if !op.is_comparison() => Ok(match k {
-                Unboxed::Int => Value::Int(self.eval_int_node(e)?),
+                Unboxed::Int => Value::Int(self.eval_int_here(e)?),
                 Unboxed::Real => Value::Real(self.eval_real_node(e)?),
                 Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat_node(e)?),
             }),
@@ -653,17 +653,7 @@ impl Machine {
             ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
                 let x = self.eval_int(a)?;
                 let y = self.eval_int(b)?;
-                // The common three inline; the rest (and every overflow) through `int_arith`.
-                let quick = match op {
-                    BinOp::Add => x.checked_add(y),
-                    BinOp::Sub => x.checked_sub(y),
-                    BinOp::Mul => x.checked_mul(y),
-                    _ => None,
-                };
-                return match quick {
-                    Some(n) => Ok(n),
-                    None => int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span)),
-                };
+                return int_op(*op, x, y, e.span);
             }
             ExKind::Ternary(c, a, b) => {
                 return if self.eval_bool(c)? {
@@ -677,6 +667,27 @@ impl Machine {
         match v {
             Value::Int(n) => Ok(n),
             _ => Err(RtError::new("internal error: expected an int").at(e.span)),
+        }
+    }
+
+    /// [`Machine::eval_int`] with one level more inline: `n - 1` as an argument, `n < 2 ? …`
+    /// as a function's result.
+    #[inline(always)]
+    fn eval_int_here(&mut self, e: &Ex) -> Result<i64, RtError> {
+        match &e.kind {
+            ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
+                let x = self.eval_int(a)?;
+                let y = self.eval_int(b)?;
+                int_op(*op, x, y, e.span)
+            }
+            ExKind::Ternary(c, a, b) => {
+                if self.eval_bool(c)? {
+                    self.eval_int(a)
+                } else {
+                    self.eval_int(b)
+                }
+            }
+            _ => self.eval_int(e),
         }
     }
 
@@ -1120,7 +1131,7 @@ impl Machine {
         // A function that captures nothing reads no captures: it runs with the caller's.
         let saved_captures =
             (!captures.is_empty()).then(|| std::mem::replace(&mut self.captures, captures.clone()));
-        let result = if self.low_on_stack() {
+        let mut result = if self.low_on_stack() {
             self.grow(|m| m.run_body(func))
         } else {
             self.run_body(func)
@@ -1131,10 +1142,10 @@ impl Machine {
         }
         self.stack.truncate(new_base);
         self.depth -= 1;
-        result.map_err(|mut err| {
+        if let Err(err) = &mut result {
             err.trace.push(span);
-            err
-        })
+        }
+        result
     }
 
     #[inline(always)]
@@ -1158,7 +1169,7 @@ impl Machine {
         {
             // An int function's result evaluated unboxed (the checker made it an int).
             return if matches!(func.ret, Type::Int) {
-                self.eval_int(e).map(Value::Int)
+                self.eval_int_here(e).map(Value::Int)
             } else {
                 self.eval_value(e)
             };
@@ -1167,6 +1178,22 @@ impl Machine {
             Flow::Return(v) => Ok(v),
             _ => Ok(Value::Void),
         }
+    }
+}
+
+/// An int operator: the common three inline, the rest (and every overflow) through
+/// [`int_arith`].
+#[inline(always)]
+fn int_op(op: BinOp, x: i64, y: i64, span: Span) -> Result<i64, RtError> {
+    let quick = match op {
+        BinOp::Add => x.checked_add(y),
+        BinOp::Sub => x.checked_sub(y),
+        BinOp::Mul => x.checked_mul(y),
+        _ => None,
+    };
+    match quick {
+        Some(n) => Ok(n),
+        None => int_arith(op, x, y).map_err(|m| RtError::new(m).at(span)),
     }
 }
 
