@@ -126,6 +126,47 @@ impl SourceMap {
         (line, col)
     }
 
+    /// A place on a line too long to show whole (a generated 100,000-term sum): the message,
+    /// the place and an excerpt around it, instead of ariadne's full line. False if the line
+    /// is short enough for the ordinary report.
+    fn render_long_line(&self, d: &Diagnostic, span: Span, out: &mut Vec<u8>) -> bool {
+        const LONGEST_SHOWN: usize = 300;
+        const AROUND: usize = 40;
+        let Some(file) = self.get(span.file) else {
+            return false;
+        };
+        let start = (span.start as usize).min(file.text.len());
+        let line_start = file.text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = file.text[start..]
+            .find('\n')
+            .map_or(file.text.len(), |i| start + i);
+        let line = &file.text[line_start..line_end];
+        let chars = line.chars().count();
+        if chars <= LONGEST_SHOWN {
+            return false;
+        }
+        let (row, col) = self.line_col(span.file, span.start);
+        let before: Vec<char> = file.text[line_start..start].chars().collect();
+        let from = before.len().saturating_sub(AROUND);
+        let lead: String = before[from..].iter().collect();
+        let tail: String = file.text[start..line_end].chars().take(AROUND).collect();
+        let mut text = format!(
+            "Error: {}: {}\n  at {}:{row}:{col} (a line of {chars} characters; an excerpt)\n",
+            d.phase.heading(),
+            d.message,
+            self.name(span.file)
+        );
+        let dots = if from > 0 { "…" } else { "" };
+        text.push_str(&format!("  | {dots}{lead}{tail}…\n"));
+        let caret = dots.chars().count() + lead.chars().count();
+        text.push_str(&format!("  | {}^\n", " ".repeat(caret)));
+        for note in &d.notes {
+            text.push_str(&format!("  note: {note}\n"));
+        }
+        out.extend_from_slice(text.as_bytes());
+        true
+    }
+
     /// Renders diagnostics as ariadne reports; `color` adds ANSI colours.
     pub fn render(&self, diagnostics: &[Diagnostic], color: bool) -> String {
         let mut out = Vec::new();
@@ -145,6 +186,9 @@ impl SourceMap {
             }
             return;
         };
+        if self.render_long_line(d, span, out) {
+            return;
+        }
         let id = |s: Span| self.name(s.file).to_string();
         let clamp = |s: Span| {
             let len = self.get(s.file).map_or(0, |f| f.text.len());
@@ -179,5 +223,37 @@ impl SourceMap {
         );
         // Writing into a Vec cannot fail.
         let _ = report.finish().write(cache, &mut *out);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_place_on_a_very_long_line_gets_an_excerpt_with_a_caret() {
+        let mut map = SourceMap::default();
+        let text = format!("int x = {}oops{};\n", "a".repeat(500), "b".repeat(500));
+        let file = map.add("f.dq", text.as_str());
+        let start = 8 + 500;
+        let d = Diagnostic::new(
+            Phase::Type,
+            Span::new(file, start, start + 4),
+            "unknown name",
+        );
+        let out = map.render(&[d], false);
+        assert!(out.len() < 400, "{out}");
+        assert!(
+            out.contains("at f.dq:1:509 (a line of 1013 characters"),
+            "{out}"
+        );
+        let lines: Vec<&str> = out.lines().collect();
+        let excerpt = lines[2].chars().collect::<Vec<char>>();
+        let caret = lines[3].chars().position(|c| c == '^').unwrap();
+        assert_eq!(excerpt[caret..caret + 4].iter().collect::<String>(), "oops");
+        // A short line keeps the ordinary report, with the whole line.
+        let short = map.add("g.dq", "int x = oops;\n");
+        let d = Diagnostic::new(Phase::Type, Span::new(short, 8, 12), "unknown name");
+        assert!(map.render(&[d], false).contains("int x = oops;"));
     }
 }

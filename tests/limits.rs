@@ -211,6 +211,8 @@ fn deeply_nested_source_ends_in_a_clear_error() {
         let r = dq_file(name, &source);
         assert!(r.status == 0 || r.status == 1, "{name}: {}", r.stderr);
         assert!(!r.stderr.contains("panicked"), "{name}: {}", r.stderr);
+        // One message with an excerpt of the long line, not the whole line.
+        assert!(r.stderr.len() < 2_000, "{name}: {} bytes", r.stderr.len());
         assert!(
             r.took < Duration::from_secs(15),
             "{name}: took {:?}",

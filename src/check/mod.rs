@@ -263,6 +263,9 @@ pub struct Checker<'s> {
     import_stack: Vec<PathBuf>,
     /// Expression nesting, to end pathological input with an error instead of a stack overflow.
     depth: usize,
+    /// Whether an expression was too deep already: one error says it (its operands at the
+    /// same depth would each say it again).
+    too_deep: bool,
     /// Top-level declarations of the program, for "declared later" hints.
     declared: HashMap<Rc<str>, Span>,
 }
@@ -332,6 +335,7 @@ impl<'s> Checker<'s> {
             }],
             import_stack: Vec::new(),
             depth: 0,
+            too_deep: false,
             declared: HashMap::new(),
         }
     }
@@ -1126,10 +1130,15 @@ impl<'s> Checker<'s> {
     fn expr(&mut self, e: &Expr, expected: Option<&Type>) -> (Ex, Type) {
         self.depth += 1;
         let r = if self.depth > MAX_EXPR_DEPTH {
-            self.diags.push(err(
-                e.span,
-                format!("expression nested more than {MAX_EXPR_DEPTH} levels deep"),
-            ));
+            if !std::mem::replace(&mut self.too_deep, true) {
+                self.diags.push(
+                    err(
+                        e.span,
+                        format!("expression nested more than {MAX_EXPR_DEPTH} levels deep"),
+                    )
+                    .with_note("split it: compute parts into variables, or sum an array in a loop"),
+                );
+            }
             (ex(ExKind::Const(Value::Void), e.span), Type::Error)
         } else {
             stacker::maybe_grow(
