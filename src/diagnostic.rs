@@ -159,7 +159,8 @@ impl SourceMap {
         let dots = if from > 0 { "…" } else { "" };
         text.push_str(&format!("  | {dots}{lead}{tail}…\n"));
         let caret = dots.chars().count() + lead.chars().count();
-        text.push_str(&format!("  | {}^\n", " ".repeat(caret)));
+        let label = d.label.as_deref().unwrap_or("");
+        text.push_str(&format!("  | {}^ {label}\n", " ".repeat(caret)));
         for note in &d.notes {
             text.push_str(&format!("  note: {note}\n"));
         }
