@@ -204,10 +204,11 @@ fn ctrl_c_interrupts_a_computation_and_keeps_the_session() {
     let s = Scratch::new("interrupt");
     let mut p = start(&s.history(), &s.0);
     quiet(&mut p, "int kept = 42;");
-    p.send_line("int n = 0; while (true) ++n;").unwrap();
+    p.send_line("write(\"spin\" + \"ning\"); int n = 0; while (true) ++n;")
+        .unwrap();
     p.flush().unwrap();
-    // Let the loop start (the typed line is echoed first), then press Ctrl-C.
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    // Once it has written (the echoed line does not contain the word), the loop is running.
+    expect(&mut p, "spinning").expect("the loop started");
     p.send_control('c').unwrap();
     expect(&mut p, "runtime error: interrupted").expect("the interruption reported");
     expect(&mut p, "dq> ").expect("a fresh prompt");
