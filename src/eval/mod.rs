@@ -571,8 +571,44 @@ impl Machine {
                 let v = self.eval_value(value)?;
                 self.store(*place, v)
             }
+            ExKind::Update {
+                place, op, value, ..
+            } => self.update(*place, *op, value, false, e.span).map(drop),
             _ => self.eval(e).map(drop),
         }
+    }
+
+    /// `++n`, `x += h`, …: read the place, combine, write back; the new value (or the old one,
+    /// for a postfix operator). On a number, in place and unboxed.
+    #[inline(always)]
+    fn update(
+        &mut self,
+        place: Place,
+        op: BinOp,
+        value: &Ex,
+        yield_old: bool,
+        span: Span,
+    ) -> Result<Value, RtError> {
+        match self.peek(place) {
+            Some(&Value::Int(x)) if op.unboxed_on(&Type::Int).is_some() => {
+                let y = self.eval_int(value)?;
+                let n = int_op(op, x, y, span)?;
+                self.store(place, Value::Int(n))?;
+                return Ok(Value::Int(if yield_old { x } else { n }));
+            }
+            Some(&Value::Real(x)) if op.unboxed_on(&Type::Real).is_some() => {
+                let y = self.eval_real(value)?;
+                let n = real_arith(op, x, y).map_err(|m| RtError::new(m).at(span))?;
+                self.store(place, Value::Real(n))?;
+                return Ok(Value::Real(if yield_old { x } else { n }));
+            }
+            _ => {}
+        }
+        let old = self.load(place)?;
+        let rhs = self.eval(value)?;
+        let new = binary(op, old.clone(), rhs).map_err(|m| RtError::new(m).at(span))?;
+        self.store(place, new.clone())?;
+        Ok(if yield_old { old } else { new })
     }
 
     /// [`Machine::eval`], with the unboxed forms sent straight to their evaluators.
@@ -582,7 +618,7 @@ impl Machine {
             ExKind::Unboxed(k, op, ..) if !op.is_comparison() => Ok(match k {
                 Unboxed::Int => Value::Int(self.eval_int_here(e)?),
                 Unboxed::Real => Value::Real(self.eval_real_node(e)?),
-                Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat_node(e)?),
+                Unboxed::DualQuat => Value::DualQuat(self.eval_dualquat_here(e)?),
             }),
             _ => self.eval(e),
         }
@@ -691,6 +727,19 @@ impl Machine {
         }
     }
 
+    /// [`Machine::eval_dualquat`] with one level more inline: `M * P * Md` stored.
+    #[inline(always)]
+    fn eval_dualquat_here(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
+        match &e.kind {
+            ExKind::Unboxed(Unboxed::DualQuat, op, a, b) => {
+                let x = self.eval_dualquat(a)?;
+                let y = self.eval_dualquat(b)?;
+                dualquat_op(*op, x, y, e.span)
+            }
+            _ => self.eval_dualquat(e),
+        }
+    }
+
     #[inline(always)]
     fn eval_real(&mut self, e: &Ex) -> Result<f64, RtError> {
         unboxed_leaf!(self, e, Real, eval_real_node)
@@ -729,17 +778,7 @@ impl Machine {
         if let ExKind::Unboxed(Unboxed::DualQuat, op, a, b) = &e.kind {
             let x = self.eval_dualquat(a)?;
             let y = self.eval_dualquat(b)?;
-            match op {
-                BinOp::Add => return Ok(x + y),
-                BinOp::Sub => return Ok(x - y),
-                BinOp::Mul => return Ok(x * y),
-                _ => {
-                    return Err(RtError::new(format!(
-                        "internal error: {op:?} on dualquat and dualquat"
-                    ))
-                    .at(e.span))
-                }
-            }
+            return dualquat_op(*op, x, y, e.span);
         }
         match self.eval(e)? {
             Value::DualQuat(q) => Ok(q),
@@ -771,29 +810,7 @@ impl Machine {
                 op,
                 value,
                 yield_old,
-            } => {
-                // `++n`, `x += h` on a number: updated in place.
-                match self.peek(*place) {
-                    Some(&Value::Int(x)) if op.unboxed_on(&Type::Int).is_some() => {
-                        let y = self.eval_int(value)?;
-                        let n = int_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span))?;
-                        self.store(*place, Value::Int(n))?;
-                        return Ok(Value::Int(if *yield_old { x } else { n }));
-                    }
-                    Some(&Value::Real(x)) if op.unboxed_on(&Type::Real).is_some() => {
-                        let y = self.eval_real(value)?;
-                        let n = real_arith(*op, x, y).map_err(|m| RtError::new(m).at(e.span))?;
-                        self.store(*place, Value::Real(n))?;
-                        return Ok(Value::Real(if *yield_old { x } else { n }));
-                    }
-                    _ => {}
-                }
-                let old = self.load(*place)?;
-                let rhs = self.eval(value)?;
-                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
-                self.store(*place, new.clone())?;
-                Ok(if *yield_old { old } else { new })
-            }
+            } => self.update(*place, *op, value, *yield_old, e.span),
             ExKind::Unary(op, x) => {
                 let v = self.eval(x)?;
                 ops::unary(*op, v).map_err(|m| RtError::new(m).at(e.span))
@@ -1194,6 +1211,17 @@ fn int_op(op: BinOp, x: i64, y: i64, span: Span) -> Result<i64, RtError> {
     match quick {
         Some(n) => Ok(n),
         None => int_arith(op, x, y).map_err(|m| RtError::new(m).at(span)),
+    }
+}
+
+/// A dual quaternion operator (the checker unboxes only these three).
+#[inline(always)]
+fn dualquat_op(op: BinOp, x: DualQuat, y: DualQuat, span: Span) -> Result<DualQuat, RtError> {
+    match op {
+        BinOp::Add => Ok(x + y),
+        BinOp::Sub => Ok(x - y),
+        BinOp::Mul => Ok(x * y),
+        _ => Err(RtError::new(format!("internal error: {op:?} on dualquat and dualquat")).at(span)),
     }
 }
 
