@@ -11,31 +11,19 @@ native=target/release/examples/screw_native
 # more than the benchmark).
 python=$(python3 -c 'import sys; print(sys.executable)')
 
-# Best-of-N wall time of a command, in milliseconds.
-best() {
-  local best=""
-  for _ in $(seq "$runs"); do
-    local t0 t1 ms
-    t0=$(date +%s%N)
-    "$@" >/dev/null 2>&1
-    t1=$(date +%s%N)
-    ms=$(( (t1 - t0) / 1000000 ))
-    if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
-  done
-  echo "$best"
-}
+source bench/best.sh
 
 empty=$(mktemp --suffix=.dq)
 trap 'rm -f "$empty"' EXIT
 echo 'int x = 0;' > "$empty"
-dq0=$(best "$dq" "$empty")
-py0=$(best "$python" -c pass)
+dq0=$(best "$runs" "$dq" "$empty")
+py0=$(best "$runs" "$python" -c pass)
 
 echo "$("$python" --version), $(uptime | sed 's/.*load/load/')"
 printf '%-8s %12s %12s %8s   %12s %12s %8s\n' "" "DQ" "CPython" ratio "DQ net" "CPython net" ratio
 for b in fib screw; do
-  d=$(best "$dq" "bench/$b.dq")
-  p=$(best "$python" "bench/$b.py")
+  d=$(best "$runs" "$dq" "bench/$b.dq")
+  p=$(best "$runs" "$python" "bench/$b.py")
   dn=$((d - dq0)); pn=$((p - py0))
   printf '%-8s %9s ms %9s ms %7.1fx   %9s ms %9s ms %7.1fx\n' "$b" "$d" "$p" \
     "$(echo "$p / ($d + 0.001)" | bc -l)" "$dn" "$pn" "$(echo "$pn / ($dn + 0.001)" | bc -l)"

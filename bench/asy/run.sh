@@ -22,19 +22,7 @@ cd "$tmp"
 dq_cmd=("$dq" "$root/examples/helicoid.dq" -o "$tmp/helicoid_dq.png")
 asy_cmd=(asy -f png -render="$render" -noV -o helicoid_asy "$root/bench/asy/helicoid.asy")
 
-# Best-of-N wall time of a command, in milliseconds.
-best() {
-  local best=""
-  for _ in $(seq "$runs"); do
-    local t0 t1 ms
-    t0=$(date +%s%N)
-    "$@" >/dev/null 2>&1
-    t1=$(date +%s%N)
-    ms=$(( (t1 - t0) / 1000000 ))
-    if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
-  done
-  echo "$best"
-}
+source "$root/bench/best.sh"
 
 # The correctness check: both print the final L, P1 and P2; compare the numbers as doubles.
 "${dq_cmd[@]}" >dq.out
@@ -46,8 +34,8 @@ check=$(paste <(nums dq.out) <(nums asy.out) | awk '
         else printf "%d of %d numbers differ, max |diff| %g\n", ne, n, max }')
 [ "$(nums dq.out | wc -l)" -eq "$(nums asy.out | wc -l)" ] || check="different output shapes"
 
-d=$(best "${dq_cmd[@]}")
-a=$(best "${asy_cmd[@]}")
+d=$(best "$runs" "${dq_cmd[@]}")
+a=$(best "$runs" "${asy_cmd[@]}")
 printf '%-28s %10s %10s %8s\n' benchmark DQ Asymptote ratio
 printf '%-28s %8s ms %8s ms %7.1fx\n' "helicoid figure to PNG" "$d" "$a" "$(echo "$a / ($d + 0.001)" | bc -l)"
 echo "(whole-process wall times, best of $runs; $(asy --version 2>&1 | head -1 | cut -d' ' -f1-3), -render=$render)"
