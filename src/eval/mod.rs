@@ -16,7 +16,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-pub use ops::{binary, compare, convert, field, int_arith, real_arith, unary};
+pub use ops::{binary, convert, field, unary};
+use ops::{compare, int_arith, real_arith};
 
 /// A shared variable captured by a closure.
 pub type Cell = Rc<RefCell<Value>>;
