@@ -14,7 +14,7 @@ DQ: compute with dual numbers, quaternions and dual quaternions, and draw the sc
 motions they describe.
 
   dq FILE.dq            check, then run FILE.dq; if it drew anything, write FILE.png here
-  dq FILE.dq -o OUT.png the same, picture to OUT.png
+  dq FILE.dq -o OUT.png the same, picture to OUT.png (OUT.svg: as SVG)
   dq check FILE.dq      report every error in FILE.dq; run nothing
   dq -e 'CODE'          run CODE as a script
   dq -                  read the script from standard input
@@ -47,7 +47,8 @@ struct Cli {
     )]
     code: Option<String>,
 
-    /// Where to write the picture (default: the script's name with .png, in the current directory).
+    /// Where to write the picture: a .png or .svg name (default: the script's name with .png,
+    /// in the current directory).
     #[arg(short = 'o', long = "output", value_name = "OUT.png")]
     output: Option<PathBuf>,
 
@@ -238,7 +239,7 @@ fn finish(
     if picture.is_empty() {
         return ExitCode::SUCCESS;
     }
-    match picture.write_png(&out) {
+    match picture.write_file(&out) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let d = Diagnostics::from(vec![Diagnostic::unplaced(Phase::Io, e.message)]);

@@ -181,3 +181,34 @@ fn the_gallery_shows_each_figure_script_as_it_is() {
         );
     }
 }
+
+#[test]
+fn a_figure_written_as_svg_has_the_size_of_its_png() {
+    let dir = scratch("svg");
+    let script = examples_dir().join("helicoid.dq");
+    let run = |out: &str| {
+        let o = Command::new(env!("CARGO_BIN_EXE_dq"))
+            .arg(&script)
+            .args(["-o", out])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run("h.svg");
+    run("h.png");
+    let (w, h) = png_size(&std::fs::read(dir.join("h.png")).unwrap());
+    let svg = std::fs::read_to_string(dir.join("h.svg")).unwrap();
+    assert!(
+        svg.starts_with(&format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}""#
+        )),
+        "{}",
+        &svg[..200]
+    );
+    // The surface's faces, the lines, the dots and the labels are all there.
+    assert!(svg.matches("<path ").count() > 500);
+    assert_eq!(svg.matches("<circle ").count(), 4);
+    assert!(svg.trim_end().ends_with("</svg>"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,4 +1,4 @@
-//! `write_png` writes whole or not at all.
+//! `write_file` writes PNG or SVG, whole or not at all; SVG matches the PNG.
 
 use dq::algebra::Vec2;
 use dq::render::*;
@@ -28,7 +28,7 @@ fn scratch(name: &str) -> std::path::PathBuf {
 fn successful_write_leaves_only_the_file() {
     let d = scratch("ok");
     let out = d.join("pic.png");
-    picture().write_png(&out).unwrap();
+    picture().write_file(&out).unwrap();
     let bytes = std::fs::read(&out).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
     let names: Vec<_> = std::fs::read_dir(&d)
@@ -39,7 +39,7 @@ fn successful_write_leaves_only_the_file() {
     // Overwriting replaces it whole.
     let mut p = picture();
     p.set_size(32.0, 32.0);
-    p.write_png(&out).unwrap();
+    p.write_file(&out).unwrap();
     assert_ne!(std::fs::read(&out).unwrap(), bytes);
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
     std::fs::remove_dir_all(&d).unwrap();
@@ -49,7 +49,7 @@ fn successful_write_leaves_only_the_file() {
 fn missing_directory_errors_and_leaves_nothing() {
     let d = scratch("missing");
     let out = d.join("no-such-dir").join("pic.png");
-    let err = picture().write_png(&out).unwrap_err();
+    let err = picture().write_file(&out).unwrap_err();
     assert!(err.to_string().contains("no-such-dir"), "{err}");
     assert!(!out.exists());
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
@@ -63,7 +63,7 @@ fn unwritable_target_errors_naming_it_and_cleans_up() {
     let out = d.join("taken");
     std::fs::create_dir(&out).unwrap();
     std::fs::write(out.join("keep"), b"x").unwrap();
-    let err = picture().write_png(&out).unwrap_err();
+    let err = picture().write_file(&out).unwrap_err();
     assert!(err.message.contains("taken"), "{err}");
     let names: Vec<_> = std::fs::read_dir(&d)
         .unwrap()
@@ -74,18 +74,134 @@ fn unwritable_target_errors_naming_it_and_cleans_up() {
 }
 
 #[test]
-fn a_non_png_name_is_refused_and_nothing_is_written() {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("render_png_svg");
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    let mut pic = dq::render::Picture::new();
-    pic.dot2(
-        dq::algebra::Vec2::new(0.0, 0.0),
-        &dq::render::Pen::default(),
-    );
-    let target = dir.join("picture.svg");
-    let err = pic
-        .write_png(&target)
-        .expect_err("an .svg name must be refused");
-    assert!(err.message.contains("only PNG"), "{}", err.message);
+fn another_extension_is_refused_and_nothing_is_written() {
+    let d = scratch("jpg");
+    let target = d.join("picture.jpg");
+    let err = picture()
+        .write_file(&target)
+        .expect_err("a .jpg name must be refused");
+    assert!(err.message.contains(".png and .svg"), "{}", err.message);
     assert!(!target.exists());
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
+}
+
+/// The numbers of an SVG path's `d` attribute, as (x, y) points.
+fn path_points(d: &str) -> Vec<(f64, f64)> {
+    let nums: Vec<f64> = d
+        .split(|c: char| c.is_ascii_alphabetic() || c == ' ')
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().unwrap())
+        .collect();
+    nums.chunks(2).map(|c| (c[0], c[1])).collect()
+}
+
+fn attribute<'a>(element: &'a str, name: &str) -> &'a str {
+    let start = element.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+    let len = element[start..].find('"').unwrap();
+    &element[start..start + len]
+}
+
+#[test]
+fn svg_has_the_png_size_and_the_same_elements() {
+    let mut pic = picture();
+    pic.dot2(
+        Vec2::new(1.0, 0.5),
+        &Pen::color(Rgb {
+            r: 1.0,
+            g: 0.0,
+            b: 0.0,
+        }),
+    );
+    pic.draw_path2(
+        &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(2.0, 1.0)], Join::Straight),
+        &Pen::opacity(0.5),
+        ArrowSpec::NONE,
+    );
+    let png = pic.render().unwrap();
+    let svg = pic.to_svg().unwrap();
+    assert!(svg.starts_with("<svg "), "{svg}");
+    assert!(svg.trim_end().ends_with("</svg>"));
+    assert!(svg.contains(&format!(
+        r#"width="{}" height="{}""#,
+        png.width(),
+        png.height()
+    )));
+    assert_eq!(svg.matches("<circle ").count(), 1);
+    assert!(svg.contains(r##"fill="#ff0000""##));
+    assert!(svg.contains(r#"stroke-opacity="0.5""#));
+    // The arrow head of the first path is a filled triangle.
+    assert!(svg
+        .lines()
+        .any(|l| l.starts_with("<path") && l.contains("Z\" fill=")));
+}
+
+#[test]
+fn svg_labels_are_outlines_placed_where_the_png_puts_their_ink() {
+    let mut pic = Picture::new();
+    pic.set_size(200.0, 80.0);
+    pic.dot2(Vec2::ZERO, &Pen::default());
+    pic.dot2(Vec2::new(4.0, 1.0), &Pen::default());
+    pic.label2(
+        "$P_0' = \\Lambda$",
+        Vec2::new(2.0, 0.5),
+        Vec2::ZERO,
+        &Pen::default(),
+    );
+    let svg = pic.to_svg().unwrap();
+    assert!(!svg.contains("<text"), "labels need no font in the file");
+    // The label is the one element with curves.
+    let label = svg
+        .lines()
+        .find(|l| l.starts_with("<path") && l.contains('Q'))
+        .expect("the label's outline path");
+    let pts = path_points(attribute(label, "d"));
+    let bbox = pts
+        .iter()
+        .fold((f64::MAX, f64::MAX, f64::MIN, f64::MIN), |b, &(x, y)| {
+            (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y))
+        });
+    // The PNG's dark pixels away from the two dots are the label's ink.
+    let png = pic.render().unwrap();
+    let (w, h) = (png.width() as usize, png.height() as usize);
+    let mut ink = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for y in 0..h {
+        for x in 0..w {
+            let p = png.pixels()[y * w + x];
+            let near_dot = x < w / 6 || x > w - w / 6;
+            if p.red() < 128 && !near_dot {
+                let (x, y) = (x as f64, y as f64);
+                ink = (
+                    ink.0.min(x),
+                    ink.1.min(y),
+                    ink.2.max(x + 1.0),
+                    ink.3.max(y + 1.0),
+                );
+            }
+        }
+    }
+    for (a, b) in [
+        (bbox.0, ink.0),
+        (bbox.1, ink.1),
+        (bbox.2, ink.2),
+        (bbox.3, ink.3),
+    ] {
+        assert!(
+            (a - b).abs() < 2.0,
+            "outline box {bbox:?} against ink box {ink:?}"
+        );
+    }
+}
+
+#[test]
+fn an_svg_name_writes_svg_whole() {
+    let d = scratch("svg");
+    let out = d.join("pic.svg");
+    picture().write_file(&out).unwrap();
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("<svg ") && text.trim_end().ends_with("</svg>"));
+    assert_eq!(
+        std::fs::read_dir(&d).unwrap().count(),
+        1,
+        "no temporary file left"
+    );
 }

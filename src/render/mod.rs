@@ -3,7 +3,7 @@
 //!
 //! # Model
 //! As in Asymptote, drawing statements add to a [`Picture`]; nothing is rasterised until
-//! [`Picture::render`] / [`Picture::write_png`]. 3-D primitives stay in 3-D until then.
+//! [`Picture::render`] / [`Picture::write_file`] (PNG or SVG). 3-D primitives stay in 3-D until then.
 //! At output, 3-D content is projected with [`Picture::projection`] into 2-D user units
 //! (for a perspective projection, one unit at the target's depth is one unit); 2-D content
 //! is already in user units and is drawn over the projected 3-D content, in drawing order;
@@ -28,6 +28,7 @@ pub mod path;
 pub mod pen;
 mod raster;
 mod scene;
+mod svg;
 pub mod tex;
 
 pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
@@ -292,20 +293,30 @@ impl Picture {
             .encode_png()
             .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
     }
-    /// Write the PNG to `path` whole or not at all: a temporary file in the same directory
-    /// is written and synced, then renamed over `path`; on any failure it is removed.
-    pub fn write_png(&self, path: &std::path::Path) -> Result<(), RenderError> {
-        // Only PNG exists: refuse another extension rather than write PNG bytes under it.
-        match path.extension().and_then(|e| e.to_str()) {
-            Some(ext) if !ext.eq_ignore_ascii_case("png") => {
+    /// The picture as an SVG document: the same elements, fitted the same way, as vectors
+    /// (labels as glyph outlines, so no font is needed to view it).
+    pub fn to_svg(&self) -> Result<String, RenderError> {
+        let (prims3, prims2) = self.primitives();
+        svg::render(&prims3, &prims2, self.size, self.unitsize)
+    }
+
+    /// Write the picture to `path`, as SVG for a `.svg` name and PNG otherwise (a name without
+    /// an extension, or `.png`), whole or not at all: a temporary file in the same directory is
+    /// written and synced, then renamed over `path`; on any failure it is removed.
+    pub fn write_file(&self, path: &std::path::Path) -> Result<(), RenderError> {
+        let bytes = match path.extension().and_then(|e| e.to_str()) {
+            Some(ext) if ext.eq_ignore_ascii_case("svg") => self.to_svg()?.into_bytes(),
+            None => self.to_png()?,
+            Some(ext) if ext.eq_ignore_ascii_case("png") => self.to_png()?,
+            // Refuse another extension rather than write PNG bytes under it.
+            Some(_) => {
                 return Err(RenderError::new(format!(
-                    "cannot write {}: only PNG output exists; give the file a .png name",
+                    "cannot write {}: DQ writes .png and .svg pictures; give the file one of \
+                     those names",
                     path.display()
-                )));
+                )))
             }
-            _ => {}
-        }
-        let bytes = self.to_png()?;
+        };
         write_atomic(path, &bytes)
     }
 

@@ -1,6 +1,6 @@
 //! Fitting and painting projected primitives with tiny-skia (and ab_glyph for text).
 
-use super::scene::{label_box, Prim, Rgba};
+use super::scene::{label_box, Head, Prim, Rgba};
 use super::tex::{self, Layout};
 use super::{RenderError, MARGIN, MAX_SIDE};
 use crate::algebra::Vec2;
@@ -12,14 +12,14 @@ use tiny_skia::{
 
 /// Map from user coordinates (y up) to pixels (y down).
 #[derive(Clone, Copy, Debug)]
-struct Fit {
-    s: f64,
+pub(crate) struct Fit {
+    pub s: f64,
     ox: f64,
     oy: f64,
 }
 
 impl Fit {
-    fn px(&self, p: Vec2) -> Vec2 {
+    pub(crate) fn px(&self, p: Vec2) -> Vec2 {
         Vec2::new(self.ox + self.s * p.x, self.oy - self.s * p.y)
     }
 }
@@ -151,12 +151,12 @@ fn paint(c: Rgba) -> Paint<'static> {
     p
 }
 
-fn ok(v: Vec2) -> bool {
+pub(crate) fn ok(v: Vec2) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.x.abs() < 1e7 && v.y.abs() < 1e7
 }
 
 /// Cut `len` px off the start (or end) of a polyline.
-fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
+pub(crate) fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
     while len > 0.0 && pts.len() >= 2 {
         let d = (pts[1] - pts[0]).norm();
         if d > len {
@@ -169,12 +169,13 @@ fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
     }
 }
 
-pub(crate) fn render(
+/// The picture's size in pixels and the map onto it, fitted to `size` (or `unitsize`).
+pub(crate) fn fit_picture(
     prims3: &[Prim],
     prims2: &[Prim],
     size: (f64, f64),
     unitsize: Option<f64>,
-) -> Result<Pixmap, RenderError> {
+) -> Result<(u32, u32, Fit), RenderError> {
     let mut ext = Vec::new();
     for p in prims3.iter().chain(prims2) {
         p.extents(&mut ext);
@@ -193,6 +194,16 @@ pub(crate) fn render(
     } else {
         fit(&ext, size, unitsize)?
     };
+    Ok((w, h, f))
+}
+
+pub(crate) fn render(
+    prims3: &[Prim],
+    prims2: &[Prim],
+    size: (f64, f64),
+    unitsize: Option<f64>,
+) -> Result<Pixmap, RenderError> {
+    let (w, h, f) = fit_picture(prims3, prims2, size, unitsize)?;
     let mut pm = Pixmap::new(w, h)
         .ok_or_else(|| RenderError::new(format!("cannot allocate a {w} × {h} image")))?;
     pm.fill(Color::WHITE);
@@ -278,13 +289,7 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
             pm.stroke_path(&path, &paint(style.color), &st, Transform::identity(), None);
         }
         Prim::Head { head, color } => {
-            let tip = f.px(head.tip);
-            let d = Vec2::new(head.dir.x, -head.dir.y);
-            let n = Vec2::new(-d.y, d.x);
-            let a = 15f64.to_radians();
-            let back = tip - d * (head.size * a.cos());
-            let half = head.size * a.sin();
-            let (l, r) = (back + n * half, back - n * half);
+            let [tip, l, r] = head_triangle(head, f);
             if ![tip, l, r].iter().all(|&p| ok(p)) {
                 return;
             }
@@ -360,13 +365,27 @@ fn blend(pm: &mut Pixmap, x: i64, y: i64, color: Rgba, cov: f64) {
     }
 }
 
+/// An arrow head's tip and back corners, in pixels: a 30° wedge.
+pub(crate) fn head_triangle(head: &Head, f: &Fit) -> [Vec2; 3] {
+    let tip = f.px(head.tip);
+    let d = Vec2::new(head.dir.x, -head.dir.y);
+    let n = Vec2::new(-d.y, d.x);
+    let a = 15f64.to_radians();
+    let back = tip - d * (head.size * a.cos());
+    let half = head.size * a.sin();
+    [tip, back + n * half, back - n * half]
+}
+
+/// The baseline origin (px, y down) of a label anchored at pixel `c`.
+pub(crate) fn label_origin(layout: &Layout, c: Vec2, align: Vec2) -> Vec2 {
+    let (x0, y0, _, _) = label_box(layout, align, 0.0);
+    Vec2::new(c.x + x0, c.y - (y0 + layout.descent))
+}
+
 /// Draw a laid-out label whose anchor is at pixel `c`.
 pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
     let Some(fonts) = tex::fonts() else { return };
-    let (x0, y0, _, _) = label_box(layout, align, 0.0);
-    // Baseline origin in px (y down).
-    let ox = c.x + x0;
-    let oy = c.y - (y0 + layout.descent);
+    let Vec2 { x: ox, y: oy } = label_origin(layout, c, align);
     for g in &layout.glyphs {
         let font = fonts.get(g.face);
         let upem = font.units_per_em().unwrap_or(2048.0);

@@ -9,7 +9,11 @@ pub const COMMANDS: &[(&str, &str, &str)] = &[
     ),
     ("type", "EXPR", "the type of EXPR, without evaluating it"),
     ("vars", "", "the variables and functions of this session"),
-    ("save", "FILE.png", "write the picture drawn so far"),
+    (
+        "save",
+        "FILE.png",
+        "write the picture drawn so far (FILE.svg: as SVG)",
+    ),
     ("clear", "", "erase the picture"),
     ("load", "FILE.dq", "run a script in this session"),
     ("quit", "", "leave (Ctrl-D does too)"),

@@ -232,30 +232,26 @@ impl Repl {
     }
 
     fn save(&mut self, file: &str) {
-        let path = match png_path(file) {
-            Ok(p) => p,
-            Err(msg) => return eprintln!("{msg}"),
-        };
+        let path = save_path(file);
         let picture = self.interp.picture();
         if picture.is_empty() {
             return eprintln!("nothing to save: the picture is empty (draw something first)");
         }
-        match picture.write_png(&path) {
+        match picture.write_file(&path) {
             Ok(()) => println!("wrote {}", path.display()),
             Err(e) => eprintln!("{}", e.message),
         }
     }
 }
 
-/// The file `:save` writes: `.png` is added when there is no extension.
-fn png_path(file: &str) -> Result<PathBuf, String> {
+/// The file `:save` writes: `.png` is added when there is no extension (`.png` and `.svg`
+/// choose the format; the picture refuses any other).
+fn save_path(file: &str) -> PathBuf {
     let path = PathBuf::from(file);
-    match path.extension().and_then(|e| e.to_str()) {
-        None => Ok(path.with_extension("png")),
-        Some(e) if e.eq_ignore_ascii_case("png") => Ok(path),
-        Some(e) => Err(format!(
-            "`:save` writes PNG pictures, not .{e}: give a name ending in .png"
-        )),
+    if path.extension().is_none() {
+        path.with_extension("png")
+    } else {
+        path
     }
 }
 
@@ -294,11 +290,12 @@ mod tests {
     }
 
     #[test]
-    fn save_wants_png() {
-        assert_eq!(png_path("a.png"), Ok(PathBuf::from("a.png")));
-        assert_eq!(png_path("a.PNG"), Ok(PathBuf::from("a.PNG")));
-        assert_eq!(png_path("pic"), Ok(PathBuf::from("pic.png")));
-        assert!(png_path("a.svg").unwrap_err().contains(".png"));
+    fn save_adds_png_to_a_bare_name() {
+        assert_eq!(save_path("a.png"), PathBuf::from("a.png"));
+        assert_eq!(save_path("a.svg"), PathBuf::from("a.svg"));
+        assert_eq!(save_path("pic"), PathBuf::from("pic.png"));
+        let refused = crate::render::Picture::new().write_file(Path::new("a.jpg"));
+        assert!(refused.unwrap_err().message.contains(".png and .svg"));
     }
 
     #[test]

@@ -199,7 +199,7 @@ fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
         }
     };
     m.picture
-        .write_png(&path)
+        .write_file(&path)
         .map_err(|e| RtError::new(e.message))?;
     m.shipped = true;
     Ok(())
@@ -220,7 +220,7 @@ fn table() -> Vec<Builtin> {
             m.picture.set_unitsize(positive("unitsize", u)?);
             Ok::<_, RtError>(())
         }),
-        builtin!("void shipout(string name = \"\")", "Write the picture now (to NAME.png, or the script's picture file).", m; |name: Rc<str>| shipout(m, &name)),
+        builtin!("void shipout(string name = \"\")", "Write the picture now: to NAME (.png added to a bare name; NAME.svg writes SVG), or to the script's picture file.", m; |name: Rc<str>| shipout(m, &name)),
         builtin!("void erase()", "Clear the picture.", m; | | {
             m.picture.clear();
             m.shipped = false;
