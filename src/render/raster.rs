@@ -156,7 +156,7 @@ pub(crate) fn ok(v: Vec2) -> bool {
 }
 
 /// Cut `len` px off the start (or end) of a polyline.
-pub(crate) fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
+fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
     while len > 0.0 && pts.len() >= 2 {
         let d = (pts[1] - pts[0]).norm();
         if d > len {
@@ -252,21 +252,9 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
             phase,
             trim,
         } => {
-            let mut q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
-            if !q.iter().all(|&p| ok(p)) {
+            let Some(q) = line_pixels(pts, *trim, f) else {
                 return;
-            }
-            if trim.0 > 0.0 {
-                trim_start(&mut q, trim.0);
-            }
-            if trim.1 > 0.0 {
-                q.reverse();
-                trim_start(&mut q, trim.1);
-                q.reverse();
-            }
-            if q.len() < 2 {
-                return;
-            }
+            };
             let mut pb = PathBuilder::new();
             pb.move_to(q[0].x as f32, q[0].y as f32);
             for p in &q[1..] {
@@ -275,9 +263,7 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
             let Some(path) = pb.finish() else { return };
             let dash = style.dash.as_ref().and_then(|d| {
                 let arr: Vec<f32> = d.iter().map(|&v| v as f32).collect();
-                let total: f64 = d.iter().sum();
-                let off = (phase * f.s).rem_euclid(total.max(1e-9));
-                StrokeDash::new(arr, off as f32)
+                StrokeDash::new(arr, dash_offset(d, *phase, f) as f32)
             });
             let st = Stroke {
                 width: style.width as f32,
@@ -363,6 +349,30 @@ fn blend(pm: &mut Pixmap, x: i64, y: i64, color: Rgba, cov: f64) {
     if let Some(p) = PremultipliedColorU8::from_rgba(r, g, b, na) {
         *px = p;
     }
+}
+
+/// A polyline's points in pixels, cut short under its arrow heads; `None` if nothing of it
+/// is left to draw (or a point is not finite).
+pub(crate) fn line_pixels(pts: &[Vec2], trim: (f64, f64), f: &Fit) -> Option<Vec<Vec2>> {
+    let mut q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
+    if !q.iter().all(|&p| ok(p)) {
+        return None;
+    }
+    if trim.0 > 0.0 {
+        trim_start(&mut q, trim.0);
+    }
+    if trim.1 > 0.0 {
+        q.reverse();
+        trim_start(&mut q, trim.1);
+        q.reverse();
+    }
+    (q.len() >= 2).then_some(q)
+}
+
+/// Where in its dash pattern (px) a piece of line starts, so that dashes run on across pieces.
+pub(crate) fn dash_offset(dash: &[f64], phase: f64, f: &Fit) -> f64 {
+    let total: f64 = dash.iter().sum();
+    (phase * f.s).rem_euclid(total.max(1e-9))
 }
 
 /// An arrow head's tip and back corners, in pixels: a 30° wedge.

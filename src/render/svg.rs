@@ -1,7 +1,7 @@
 //! SVG output: the primitives of the PNG, fitted and ordered the same way, as vector elements.
 //! Labels become the outlines of their glyphs, so the file needs no font to show as the PNG.
 
-use super::raster::{fit_picture, head_triangle, label_origin, ok, trim_start, Fit};
+use super::raster::{dash_offset, fit_picture, head_triangle, label_origin, line_pixels, ok, Fit};
 use super::scene::{Prim, Rgba};
 use super::tex::{self, Layout};
 use super::RenderError;
@@ -61,25 +61,12 @@ fn element(out: &mut String, prim: &Prim, f: &Fit) {
             phase,
             trim,
         } => {
-            let mut q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
-            if !q.iter().all(|&p| ok(p)) {
+            let Some(q) = line_pixels(pts, *trim, f) else {
                 return;
-            }
-            if trim.0 > 0.0 {
-                trim_start(&mut q, trim.0);
-            }
-            if trim.1 > 0.0 {
-                q.reverse();
-                trim_start(&mut q, trim.1);
-                q.reverse();
-            }
-            if q.len() < 2 {
-                return;
-            }
+            };
             let dash = match &style.dash {
                 Some(d) if !d.is_empty() => {
-                    let total: f64 = d.iter().sum();
-                    let offset = (phase * f.s).rem_euclid(total.max(1e-9));
+                    let offset = dash_offset(d, *phase, f);
                     let list: Vec<String> = d.iter().map(|v| num(*v)).collect();
                     format!(
                         r#" stroke-dasharray="{}" stroke-dashoffset="{}""#,
