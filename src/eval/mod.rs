@@ -794,7 +794,7 @@ impl Machine {
         }
     }
 
-    pub fn eval(&mut self, e: &Ex) -> Result<Value, RtError> {
+    fn eval(&mut self, e: &Ex) -> Result<Value, RtError> {
         if self.low_on_stack() {
             return self.grow(|m| m.eval(e));
         }

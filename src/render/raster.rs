@@ -392,14 +392,19 @@ pub(crate) fn label_origin(layout: &Layout, c: Vec2, align: Vec2) -> Vec2 {
     Vec2::new(c.x + x0, c.y - (y0 + layout.descent))
 }
 
+/// The ab_glyph scale at which a glyph of `size` bp per em is drawn (1 bp = 1 px).
+pub(crate) fn glyph_scale(font: &ab_glyph::FontRef<'static>, size: f64) -> PxScale {
+    let upem = font.units_per_em().unwrap_or(2048.0);
+    PxScale::from((size as f32) * font.height_unscaled() / upem)
+}
+
 /// Draw a laid-out label whose anchor is at pixel `c`.
 pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
     let Some(fonts) = tex::fonts() else { return };
     let Vec2 { x: ox, y: oy } = label_origin(layout, c, align);
     for g in &layout.glyphs {
         let font = fonts.get(g.face);
-        let upem = font.units_per_em().unwrap_or(2048.0);
-        let scale = PxScale::from((g.size as f32) * font.height_unscaled() / upem);
+        let scale = glyph_scale(font, g.size);
         let gx = (ox + g.x) as f32;
         let gy = (oy - g.y) as f32;
         if !(gx.is_finite() && gy.is_finite()) {

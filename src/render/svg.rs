@@ -1,12 +1,14 @@
 //! SVG output: the primitives of the PNG, fitted and ordered the same way, as vector elements.
 //! Labels become the outlines of their glyphs, so the file needs no font to show as the PNG.
 
-use super::raster::{dash_offset, fit_picture, head_triangle, label_origin, line_pixels, ok, Fit};
+use super::raster::{
+    dash_offset, fit_picture, glyph_scale, head_triangle, label_origin, line_pixels, ok, Fit,
+};
 use super::scene::{Prim, Rgba};
 use super::tex::{self, Layout};
 use super::RenderError;
 use crate::algebra::Vec2;
-use ab_glyph::{Font, OutlineCurve, PxScale, ScaleFont};
+use ab_glyph::{Font, OutlineCurve, ScaleFont};
 use std::fmt::Write;
 
 pub(crate) fn render(
@@ -134,10 +136,7 @@ fn label(out: &mut String, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
     let mut d = String::new();
     for g in &layout.glyphs {
         let font = fonts.get(g.face);
-        let upem = font.units_per_em().unwrap_or(2048.0);
-        let scaled = font.as_scaled(PxScale::from(
-            (g.size as f32) * font.height_unscaled() / upem,
-        ));
+        let scaled = font.as_scaled(glyph_scale(font, g.size));
         let (hs, vs) = (
             scaled.h_scale_factor() as f64,
             scaled.v_scale_factor() as f64,
