@@ -136,6 +136,9 @@ impl SourceMap {
             return false;
         };
         let start = (span.start as usize).min(file.text.len());
+        if !file.text.is_char_boundary(start) {
+            return false; // not a place in the text; the ordinary report copes
+        }
         let line_start = file.text[..start].rfind('\n').map_or(0, |i| i + 1);
         let line_end = file.text[start..]
             .find('\n')
