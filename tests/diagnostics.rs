@@ -47,6 +47,7 @@ cases! {
     unknown_name => 1,
     use_before_declaration => 1,
     no_overload => 1,
+    ambiguous_call => 1,
     wrong_return => 1,
     type_mismatch => 1,
     dual_inverse => 1,

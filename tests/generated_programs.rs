@@ -166,7 +166,7 @@ impl<'a> Gen<'a> {
                 let b = self.exact(ty, d);
                 format!("({c} ? {a} : {b})")
             }
-            _ => self.operation(ty, d),
+            _ => self.operation(ty, d, false),
         }
     }
 
@@ -178,11 +178,13 @@ impl<'a> Gen<'a> {
         }
         match self.pick(3) {
             0 => self.leaf(ty),
-            _ => self.operation(ty, depth - 1),
+            _ => self.operation(ty, depth - 1, true),
         }
     }
 
-    fn operation(&mut self, ty: Ty, d: u32) -> String {
+    /// An operation giving `ty`; with `exact`, its type is `ty` itself, not a narrower one
+    /// (an operator's first operand is then exact too: `2.5 + 0` is a real, not a quat).
+    fn operation(&mut self, ty: Ty, d: u32, exact: bool) -> String {
         match ty {
             Ty::Bool => match self.pick(5) {
                 0 => {
@@ -217,10 +219,10 @@ impl<'a> Gen<'a> {
                     let t = [Ty::Dual, Ty::Quat][self.pick(2)];
                     format!("abs({})", self.exact(t, d))
                 }
-                3 => format!("-({})", self.expr(ty, d)),
+                3 => format!("-({})", self.first(ty, d, exact)),
                 _ => {
                     let op = ["+", "-", "*", "/"][self.pick(4)];
-                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                    format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
                 }
             },
             Ty::Dual => match self.pick(5) {
@@ -233,7 +235,7 @@ impl<'a> Gen<'a> {
                 2 => format!("exp({})", self.exact(ty, d)),
                 _ => {
                     let op = ["+", "-", "*"][self.pick(3)];
-                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                    format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
                 }
             },
             Ty::Quat => match self.pick(5) {
@@ -248,7 +250,7 @@ impl<'a> Gen<'a> {
                 2 => format!("exp({})", self.exact(ty, d)),
                 _ => {
                     let op = ["+", "-", "*"][self.pick(3)];
-                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                    format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
                 }
             },
             Ty::DualQuat => match self.pick(5) {
@@ -261,9 +263,18 @@ impl<'a> Gen<'a> {
                 2 => format!("motor({}, {})", self.exact(Ty::Dual, d), self.exact(ty, d)),
                 _ => {
                     let op = ["+", "-", "*"][self.pick(3)];
-                    format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
+                    format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
                 }
             },
+        }
+    }
+
+    /// The first operand of an operation giving `ty`.
+    fn first(&mut self, ty: Ty, d: u32, exact: bool) -> String {
+        if exact {
+            self.exact(ty, d)
+        } else {
+            self.expr(ty, d)
         }
     }
 

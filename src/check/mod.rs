@@ -1709,30 +1709,47 @@ impl<'s> Checker<'s> {
         args: &[(Option<ast::Ident>, ArgVal, Span)],
     ) -> Option<(Binding, Rc<Signature>, Vec<Slot>, u32)> {
         let mut best: Option<(Binding, Rc<Signature>, Vec<Slot>, u32)> = None;
-        let mut tie = false;
+        // The signatures that tie with `best`.
+        let mut tied: Vec<Rc<Signature>> = Vec::new();
         for (b, sig) in cands {
             if let Some((order, cost)) = self.match_signature(sig, args) {
                 match &best {
                     Some((_, _, _, c)) if *c < cost => {}
-                    Some((_, _, _, c)) if *c == cost => tie = true,
+                    Some((_, _, _, c)) if *c == cost => tied.push(sig.clone()),
                     _ => {
-                        tie = false;
+                        tied.clear();
                         best = Some((b.clone(), sig.clone(), order, cost));
                     }
                 }
             }
         }
-        if tie {
-            if let Some((_, sig, _, _)) = &best {
-                let span = args.first().map_or(Span::default(), |a| a.2);
-                self.diags.push(err(
-                    span,
-                    format!(
-                        "the call of `{}` matches several overloads equally well",
-                        sig.name
-                    ),
-                ));
+        if let (Some((_, sig, _, _)), false) = (&best, tied.is_empty()) {
+            let span = args.first().map_or(Span::default(), |a| a.2);
+            let mut d = err(
+                span,
+                format!(
+                    "the call of `{}` matches several overloads equally well",
+                    sig.name
+                ),
+            )
+            .with_label(format!(
+                "({}) fits each candidate below equally well",
+                args.iter()
+                    .map(|(_, a, _)| Self::arg_type_name(a))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+            for s in std::iter::once(sig).chain(&tied) {
+                d = d.with_note(format!("candidate: {s}"));
             }
+            d = d.with_note(format!(
+                "convert an argument to say which one is meant, e.g. `{}({}(...))`",
+                sig.name,
+                sig.params
+                    .first()
+                    .map_or(String::new(), |p| p.ty.to_string())
+            ));
+            self.diags.push(d);
         }
         best
     }
