@@ -648,8 +648,17 @@ fn mutated() -> impl Strategy<Value = String> {
         })
 }
 
+/// 100 cases a run, or `PROPTEST_CASES` for a longer search.
+fn config() -> ProptestConfig {
+    if std::env::var_os("PROPTEST_CASES").is_some() {
+        ProptestConfig::default()
+    } else {
+        ProptestConfig::with_cases(100)
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+    #![proptest_config(config())]
 
     #[test]
     fn well_formed_programs_run_or_fail_at_runtime(

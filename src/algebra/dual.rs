@@ -667,10 +667,9 @@ mod tests {
 
         #[test]
         fn powi_matches_repeated_multiplication(
-            a in -3.0..3.0f64, b in -3.0..3.0f64, n in -6i64..8,
+            a in 0.1..3.0f64, neg in any::<bool>(), b in -3.0..3.0f64, n in -6i64..8,
         ) {
-            prop_assume!(a.abs() > 0.1);
-            let z = Dual::new(a, b);
+            let z = Dual::new(if neg { -a } else { a }, b);
             let mut p = Dual::ONE;
             let base = if n < 0 { z.inverse().unwrap() } else { z };
             for _ in 0..n.abs() { p *= base; }

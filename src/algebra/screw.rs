@@ -41,6 +41,9 @@ fn params(fname: &str, m: DualQuat) -> Result<(Dual, DualQuat)> {
         let along = vo.dot(a);
         let half_slide = -wo * s + along * w;
         let ao = (vo - a * along) / s;
+        // Dividing by a small s magnifies the rounding left along a; project it out again so
+        // the axis meets the Plücker condition (a, a°) = 0 to rounding.
+        let ao = ao - a * ao.dot(a);
         return Ok((Dual::new(theta, 2.0 * half_slide), screw(a, ao)));
     }
     let t = (vo * w - v * wo + v.cross(vo)) * 2.0;
