@@ -69,17 +69,21 @@ pub fn int_arith(op: BinOp, x: i64, y: i64) -> Result<i64, String> {
                 Ok(x - floor_div(x, y) * y)
             }
         }
-        BinOp::Pow => {
-            if y < 0 {
-                return Err(format!(
-                    "negative exponent in the int power {x}^{y}: write {x}.0^{y} for a real result"
-                ));
-            }
-            u32::try_from(y)
+        BinOp::Pow => match x {
+            // Exact ints for every exponent, negative or huge (Asymptote also allows 1 and
+            // −1 to negative powers).
+            1 => Ok(1),
+            -1 => Ok(if y % 2 == 0 { 1 } else { -1 }),
+            _ if y < 0 => Err(format!(
+                "negative exponent in the int power {x}^{y}: an int power is an int; \
+                 write {x}.0^{y} for a real result"
+            )),
+            0 => Ok(i64::from(y == 0)),
+            _ => u32::try_from(y)
                 .ok()
                 .and_then(|n| x.checked_pow(n))
-                .ok_or_else(|| int_overflow(x, "^", y))
-        }
+                .ok_or_else(|| int_overflow(x, "^", y)),
+        },
         _ => Err(format!("internal error: {op:?} on int and int")),
     }
 }
