@@ -169,6 +169,27 @@ fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
     }
 }
 
+/// The same ink ranges from fewer extents: at any scale, of the points that share a padding
+/// only the extreme ones can bound the ink, so each padding keeps two corners of its points'
+/// bounding box. (Faces all share one padding; this makes fitting a surface of a million faces
+/// a few passes over a short list instead of sixty over millions.)
+fn compact(ext: Vec<Ext>) -> Vec<Ext> {
+    let mut boxes: std::collections::HashMap<[u64; 4], (Vec2, Vec2)> =
+        std::collections::HashMap::new();
+    for (p, pad) in ext {
+        let b = boxes.entry(pad.map(f64::to_bits)).or_insert((p, p));
+        b.0 = Vec2::new(b.0.x.min(p.x), b.0.y.min(p.y));
+        b.1 = Vec2::new(b.1.x.max(p.x), b.1.y.max(p.y));
+    }
+    boxes
+        .into_iter()
+        .flat_map(|(pad, (lo, hi))| {
+            let pad = pad.map(f64::from_bits);
+            [(lo, pad), (hi, pad)]
+        })
+        .collect()
+}
+
 /// The picture's size in pixels and the map onto it, fitted to `size` (or `unitsize`).
 pub(crate) fn fit_picture(
     prims3: &[Prim],
@@ -181,6 +202,7 @@ pub(crate) fn fit_picture(
         p.extents(&mut ext);
     }
     ext.retain(|(p, pad)| ok(*p) && pad.iter().all(|v| v.is_finite()));
+    let ext = compact(ext);
     let (w, h, f) = if ext.is_empty() {
         (
             1,
@@ -425,5 +447,34 @@ pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2,
                 );
             });
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compacted_extents_give_the_same_ranges_at_every_scale() {
+        // Points on a wobbly curve with a few shared paddings and some of their own.
+        let ext: Vec<Ext> = (0..500)
+            .map(|i| {
+                let t = i as f64 * 0.37;
+                let p = Vec2::new(t.sin() * (1.0 + t), (2.0 * t).cos() - 0.01 * t);
+                let pad = match i % 4 {
+                    0 => [0.5; 4],
+                    1 => [1.25; 4],
+                    2 => [3.0, 0.0, 1.0, 7.5],
+                    _ => [i as f64 * 0.01, 0.2, 0.0, i as f64 * 0.02],
+                };
+                (p, pad)
+            })
+            .collect();
+        let small = compact(ext.clone());
+        assert_eq!(small.len(), 2 * (3 + 125)); // a box per padding
+        for s in [1e-3, 0.5, 1.0, 7.0, 40.0, 1e4] {
+            assert_eq!(ranges(&ext, s), ranges(&small, s), "scale {s}");
+        }
+        assert!(compact(Vec::new()).is_empty());
     }
 }
