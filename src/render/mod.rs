@@ -350,11 +350,8 @@ impl Picture {
                 }
             }
         }
-        // Far (large depth) first; stable for equal depths (drawing order).
-        p3.sort_by(|a, b| b.0.total_cmp(&a.0));
-        labels3.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let mut prims3: Vec<Prim> = p3.into_iter().map(|(_, p)| p).collect();
-        prims3.extend(labels3.into_iter().map(|(_, p)| p));
+        let mut prims3 = far_to_near(p3);
+        prims3.extend(far_to_near(labels3));
         let mut prims2 = Vec::new();
         for item in &self.items2 {
             match item {
@@ -382,6 +379,15 @@ impl Picture {
         }
         (prims3, prims2)
     }
+}
+
+/// The primitives far (large depth) to near, equal depths in drawing order. Sorts small
+/// (depth, index) keys and then moves each primitive once: a surface has a million faces.
+fn far_to_near(prims: Vec<(f64, Prim)>) -> Vec<Prim> {
+    let mut order: Vec<(f64, usize)> = prims.iter().map(|(z, _)| *z).zip(0..).collect();
+    order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut slots: Vec<Option<Prim>> = prims.into_iter().map(|(_, p)| Some(p)).collect();
+    order.iter().filter_map(|&(_, i)| slots[i].take()).collect()
 }
 
 fn rgba(pen: &Pen) -> Rgba {
