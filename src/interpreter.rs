@@ -60,6 +60,7 @@
 use crate::check::{Checker, Session};
 use crate::diagnostic::{Diagnostic, Phase, SourceMap};
 use crate::eval::{InterruptHandle, Limits, Machine, Output, RtError};
+use crate::progress::Progress;
 use crate::syntax::{self, ast::FileId};
 use crate::types::Type;
 use crate::value::Value;
@@ -382,6 +383,12 @@ impl Interpreter {
     /// A handle that stops a run from another thread (see [`InterruptHandle`]).
     pub fn interrupt_handle(&self) -> InterruptHandle {
         self.machine.interrupt.clone()
+    }
+
+    /// What the interpreter is doing and how far it has got, readable from another thread
+    /// (the `dq` command's status line; see [`Progress`]).
+    pub fn progress(&self) -> Progress {
+        self.machine.progress.clone()
     }
 
     /// The limits in force.

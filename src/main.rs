@@ -5,7 +5,10 @@ use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Duration;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 const ABOUT: &str = "DQ: compute with dual numbers, quaternions and dual quaternions, and draw the screw motions they describe.";
 
@@ -173,19 +176,27 @@ fn run(cli: Cli) -> ExitCode {
         (None, _, Some(code)) => {
             stop_on_ctrl_c(&interp);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
+            let status = StatusLine::start(&interp, "the script");
             let result = interp.run("<command line>", code);
-            finish(&mut interp, result, cli.output.as_deref(), Path::new("out"))
+            finish(
+                &mut interp,
+                result,
+                status,
+                cli.output.as_deref(),
+                Path::new("out"),
+            )
         }
         (None, Some(file), None) => {
             stop_on_ctrl_c(&interp);
-            let (result, stem) = if file.as_os_str() == "-" {
+            let (result, status, stem) = if file.as_os_str() == "-" {
                 match read_stdin() {
                     Ok(src) => {
                         interp.set_default_output(default_output(
                             cli.output.as_deref(),
                             Path::new("out"),
                         ));
-                        (interp.run("<stdin>", &src), PathBuf::from("out"))
+                        let status = StatusLine::start(&interp, "the script");
+                        (interp.run("<stdin>", &src), status, PathBuf::from("out"))
                     }
                     Err(e) => return usage_error(&e),
                 }
@@ -195,9 +206,11 @@ fn run(cli: Cli) -> ExitCode {
                     .map(PathBuf::from)
                     .unwrap_or_else(|| PathBuf::from("out"));
                 interp.set_default_output(default_output(cli.output.as_deref(), &stem));
-                (interp.run_path(file), stem)
+                let name = file.file_name().map_or(file.as_os_str(), |n| n);
+                let status = StatusLine::start(&interp, &name.to_string_lossy());
+                (interp.run_path(file), status, stem)
             };
-            finish(&mut interp, result, cli.output.as_deref(), &stem)
+            finish(&mut interp, result, status, cli.output.as_deref(), &stem)
         }
     }
 }
@@ -207,12 +220,69 @@ fn run(cli: Cli) -> ExitCode {
 /// is inside one long built-in call) ends the process with status 130.
 fn stop_on_ctrl_c(interp: &Interpreter) {
     let handle = interp.interrupt_handle();
+    let progress = interp.progress();
     let _ = ctrlc::set_handler(move || {
         if handle.is_pending() {
+            progress.clear();
             std::process::exit(130);
         }
         handle.interrupt();
     });
+}
+
+/// A status line on a terminal's standard error for long work: after a second, what the
+/// run is doing (steps so far, or primitives painted), redrawn four times a second and erased
+/// when the line is dropped, before any report. Nothing when standard error is not a terminal.
+struct StatusLine {
+    stop: Arc<AtomicBool>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl StatusLine {
+    const DELAY: Duration = Duration::from_secs(1);
+    const PERIOD: Duration = Duration::from_millis(250);
+
+    fn start(interp: &Interpreter, what: &str) -> StatusLine {
+        let stop = Arc::new(AtomicBool::new(false));
+        if !std::io::stderr().is_terminal() {
+            return StatusLine { stop, thread: None };
+        }
+        let progress = interp.progress();
+        progress.set_output_to_terminal(std::io::stdout().is_terminal());
+        let what = what.to_string();
+        let stopped = stop.clone();
+        let thread = std::thread::Builder::new()
+            .name("status line".into())
+            .spawn(move || {
+                let start = Instant::now();
+                loop {
+                    std::thread::park_timeout(Self::PERIOD);
+                    if stopped.load(Ordering::Relaxed) {
+                        break;
+                    }
+                    let t = start.elapsed();
+                    if t >= Self::DELAY {
+                        match dq::progress::status_text(&progress, &what, t.as_secs_f64()) {
+                            Some(text) => progress.show(&text),
+                            None => progress.clear(),
+                        }
+                    }
+                }
+                progress.clear();
+            })
+            .ok();
+        StatusLine { stop, thread }
+    }
+}
+
+impl Drop for StatusLine {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            t.thread().unpark();
+            let _ = t.join();
+        }
+    }
 }
 
 fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {
@@ -225,10 +295,12 @@ fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {
 fn finish(
     interp: &mut Interpreter,
     result: Result<(), Diagnostics>,
+    status: StatusLine,
     output: Option<&Path>,
     stem: &Path,
 ) -> ExitCode {
     if let Err(d) = result {
+        drop(status);
         return report(interp, &d);
     }
     if interp.machine().shipped {
@@ -239,7 +311,9 @@ fn finish(
     if picture.is_empty() {
         return ExitCode::SUCCESS;
     }
-    match picture.write_file(&out) {
+    let written = picture.write_file(&out);
+    drop(status);
+    match written {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let d = Diagnostics::from(vec![Diagnostic::unplaced(Phase::Io, e.message)]);

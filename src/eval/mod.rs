@@ -6,6 +6,7 @@ mod ops;
 
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Conversion, Ex, ExKind, FunctionIr, Place, St, StKind, Unboxed};
+use crate::progress::{Progress, Stage};
 use crate::render::Picture;
 use crate::syntax::ast::Span;
 use crate::types::Type;
@@ -235,6 +236,8 @@ pub struct Machine {
     /// a call; it is recomputed at each entry point and on each new segment.
     stack_floor: usize,
     pub interrupt: InterruptHandle,
+    /// Steps so far and the stage, for a status line (see [`Progress`]).
+    pub progress: Progress,
 }
 
 impl Default for Machine {
@@ -245,6 +248,9 @@ impl Default for Machine {
 
 impl Machine {
     pub fn new() -> Self {
+        let progress = Progress::default();
+        let mut picture = Picture::new();
+        picture.report_to(progress.clone());
         Machine {
             globals: Vec::new(),
             stack: Vec::with_capacity(1024),
@@ -256,7 +262,7 @@ impl Machine {
             limits: Limits::default(),
             output: Output::Stdout,
             written: 0,
-            picture: Picture::new(),
+            picture,
             shipped: false,
             projection_slot: None,
             default_output: std::path::PathBuf::from("out.png"),
@@ -264,6 +270,7 @@ impl Machine {
             arg_pool: Vec::new(),
             stack_floor: usize::MAX,
             interrupt: InterruptHandle::default(),
+            progress,
         }
     }
 
@@ -278,6 +285,14 @@ impl Machine {
         self.base = 0;
         self.depth = 0;
         self.stack_floor = stack_floor();
+        self.progress.set_steps(0);
+        self.progress.set_stage(Stage::Running);
+        let result = self.statements(program);
+        self.progress.set_stage(Stage::Idle);
+        result
+    }
+
+    fn statements(&mut self, program: &[St]) -> Result<(), RtError> {
         for st in program {
             match self.exec(st)? {
                 Flow::Normal => {}
@@ -298,7 +313,11 @@ impl Machine {
         self.base = 0;
         self.depth = 0;
         self.stack_floor = stack_floor();
-        self.eval(e)
+        self.progress.set_steps(0);
+        self.progress.set_stage(Stage::Running);
+        let result = self.eval(e);
+        self.progress.set_stage(Stage::Idle);
+        result
     }
 
     /// Whether the stack is nearly used up here. Each recursive evaluation function asks
@@ -341,6 +360,7 @@ impl Machine {
         match &mut self.output {
             Output::Stdout => {
                 use std::io::Write;
+                self.progress.before_output(text);
                 let mut out = std::io::stdout().lock();
                 // A closed pipe is not the script's error; stop quietly.
                 let _ = out.write_all(text.as_bytes());
@@ -361,6 +381,7 @@ impl Machine {
             }
         }
         if self.steps & 0x3ff == 0 {
+            self.progress.set_steps(self.steps);
             if self.interrupt.take() {
                 return Err(RtError::new("interrupted"));
             }

@@ -36,6 +36,7 @@ pub use pen::{color_names, named_color, LineType, Pen, Rgb};
 pub use scene::{Projection, ProjectionKind, Surface};
 
 use crate::algebra::{Vec2, Vec3};
+use crate::progress::{Progress, Stage};
 use scene::{Head, Prim, Rgba, StrokeStyle};
 use std::fmt;
 
@@ -147,6 +148,8 @@ pub struct Picture {
     size: (f64, f64),
     unitsize: Option<f64>,
     pub projection: Projection,
+    /// Where rendering reports how far it has got.
+    progress: Progress,
 }
 
 impl Default for Picture {
@@ -168,7 +171,12 @@ impl Picture {
             size: (400.0, 400.0),
             unitsize: None,
             projection: Projection::default(),
+            progress: Progress::default(),
         }
+    }
+    /// Report rendering progress (primitives painted) to `progress` from now on.
+    pub fn report_to(&mut self, progress: Progress) {
+        self.progress = progress;
     }
     /// Fit the picture into w × h pixels keeping its aspect ratio (`size(w, h)`).
     /// Clears any unit size.
@@ -284,26 +292,45 @@ impl Picture {
 
     /// Rasterise the picture.
     pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
-        let (prims3, prims2) = self.primitives();
-        raster::render(&prims3, &prims2, self.size, self.unitsize)
+        self.reporting(|| {
+            let (prims3, prims2) = self.primitives();
+            raster::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
+        })
     }
     /// The rendered picture as PNG bytes.
     pub fn to_png(&self) -> Result<Vec<u8>, RenderError> {
-        self.render()?
-            .encode_png()
-            .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
+        let pixmap = self.render()?;
+        self.reporting(|| {
+            self.progress.set_stage(Stage::Writing);
+            pixmap
+                .encode_png()
+                .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
+        })
     }
     /// The picture as an SVG document: the same elements, fitted the same way, as vectors
     /// (labels as glyph outlines, so no font is needed to view it).
     pub fn to_svg(&self) -> Result<String, RenderError> {
-        let (prims3, prims2) = self.primitives();
-        svg::render(&prims3, &prims2, self.size, self.unitsize)
+        self.reporting(|| {
+            let (prims3, prims2) = self.primitives();
+            svg::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
+        })
+    }
+
+    /// Runs a rendering step, reporting it as such, then restores the stage before it (a
+    /// `shipout` renders in the middle of a run).
+    fn reporting<T>(&self, step: impl FnOnce() -> T) -> T {
+        let before = self.progress.stage();
+        self.progress.set_stage(Stage::Preparing);
+        let result = step();
+        self.progress.set_stage(before);
+        result
     }
 
     /// Write the picture to `path`, as SVG for a `.svg` name and PNG otherwise (a name without
     /// an extension, or `.png`), whole or not at all: a temporary file in the same directory is
     /// written and synced, then renamed over `path`; on any failure it is removed.
     pub fn write_file(&self, path: &std::path::Path) -> Result<(), RenderError> {
+        let before = self.progress.stage();
         let bytes = match path.extension().and_then(|e| e.to_str()) {
             Some(ext) if ext.eq_ignore_ascii_case("svg") => self.to_svg()?.into_bytes(),
             None => self.to_png()?,
@@ -317,7 +344,10 @@ impl Picture {
                 )))
             }
         };
-        write_atomic(path, &bytes)
+        self.progress.set_stage(Stage::Writing);
+        let written = write_atomic(path, &bytes);
+        self.progress.set_stage(before);
+        written
     }
 
     /// Projected, depth-sorted 3-D primitives (far to near) and the 2-D ones in order.

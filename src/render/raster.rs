@@ -4,6 +4,7 @@ use super::scene::{label_box, Head, Prim, Rgba};
 use super::tex::{self, Layout};
 use super::{RenderError, MARGIN, MAX_SIDE};
 use crate::algebra::Vec2;
+use crate::progress::Progress;
 use ab_glyph::{point, Font, PxScale};
 use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke,
@@ -224,15 +225,31 @@ pub(crate) fn render(
     prims2: &[Prim],
     size: (f64, f64),
     unitsize: Option<f64>,
+    progress: &Progress,
 ) -> Result<Pixmap, RenderError> {
     let (w, h, f) = fit_picture(prims3, prims2, size, unitsize)?;
     let mut pm = Pixmap::new(w, h)
         .ok_or_else(|| RenderError::new(format!("cannot allocate a {w} × {h} image")))?;
     pm.fill(Color::WHITE);
-    for p in prims3.iter().chain(prims2) {
-        draw(&mut pm, p, &f);
-    }
+    for_each_reported(prims3, prims2, progress, |p| draw(&mut pm, p, &f));
     Ok(pm)
+}
+
+/// Calls `paint` on every primitive, 3-D ones first, counting them into `progress`.
+pub(crate) fn for_each_reported(
+    prims3: &[Prim],
+    prims2: &[Prim],
+    progress: &Progress,
+    mut paint: impl FnMut(&Prim),
+) {
+    progress.start_drawing(prims3.len() + prims2.len());
+    for (i, p) in prims3.iter().chain(prims2).enumerate() {
+        if i.is_multiple_of(4096) {
+            progress.set_drawn(i);
+        }
+        paint(p);
+    }
+    progress.set_drawn(prims3.len() + prims2.len());
 }
 
 fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {

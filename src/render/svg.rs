@@ -2,12 +2,14 @@
 //! Labels become the outlines of their glyphs, so the file needs no font to show as the PNG.
 
 use super::raster::{
-    dash_offset, fit_picture, glyph_scale, head_triangle, label_origin, line_pixels, ok, Fit,
+    dash_offset, fit_picture, for_each_reported, glyph_scale, head_triangle, label_origin,
+    line_pixels, ok, Fit,
 };
 use super::scene::{Prim, Rgba};
 use super::tex::{self, Layout};
 use super::RenderError;
 use crate::algebra::Vec2;
+use crate::progress::Progress;
 use ab_glyph::{Font, OutlineCurve, ScaleFont};
 use std::fmt::Write;
 
@@ -16,6 +18,7 @@ pub(crate) fn render(
     prims2: &[Prim],
     size: (f64, f64),
     unitsize: Option<f64>,
+    progress: &Progress,
 ) -> Result<String, RenderError> {
     let (w, h, f) = fit_picture(prims3, prims2, size, unitsize)?;
     let mut out = String::new();
@@ -25,9 +28,7 @@ pub(crate) fn render(
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
     );
     let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    for p in prims3.iter().chain(prims2) {
-        element(&mut out, p, &f);
-    }
+    for_each_reported(prims3, prims2, progress, |p| element(&mut out, p, &f));
     out.push_str("</svg>\n");
     Ok(out)
 }
