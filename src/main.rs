@@ -224,6 +224,7 @@ fn stop_on_ctrl_c(interp: &Interpreter) {
     let _ = ctrlc::set_handler(move || {
         if handle.is_pending() {
             progress.clear();
+            dq::render::remove_partial_file();
             std::process::exit(130);
         }
         handle.interrupt();

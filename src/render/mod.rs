@@ -714,6 +714,19 @@ fn surface_prims(
 }
 
 /// Write `bytes` to `path` atomically (temporary file in the same directory, then rename).
+/// The temporary file [`write_atomic`] is writing now, if any.
+static WRITING: std::sync::Mutex<Option<std::path::PathBuf>> = std::sync::Mutex::new(None);
+
+/// Removes the temporary file of a write in progress: for a process about to exit in the
+/// middle of one (a second Ctrl-C), so that no half file is left behind.
+pub fn remove_partial_file() {
+    if let Ok(mut writing) = WRITING.lock() {
+        if let Some(tmp) = writing.take() {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
 pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), RenderError> {
     use std::io::Write;
     use std::sync::atomic::{AtomicUsize, Ordering};
@@ -744,6 +757,9 @@ pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), RenderEr
         std::process::id(),
         COUNTER.fetch_add(1, Ordering::Relaxed)
     ));
+    if let Ok(mut writing) = WRITING.lock() {
+        *writing = Some(tmp.clone());
+    }
     let result = (|| {
         let mut f = std::fs::OpenOptions::new()
             .write(true)
@@ -755,6 +771,9 @@ pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), RenderEr
         drop(f);
         std::fs::rename(&tmp, path).map_err(|e| fail("rename failed", &e))
     })();
+    if let Ok(mut writing) = WRITING.lock() {
+        *writing = None;
+    }
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
