@@ -1,6 +1,7 @@
 //! The `dq` command: a thin user of the library.
 
 use clap::{Parser, Subcommand};
+use dq::progress::Stage;
 use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
@@ -170,11 +171,11 @@ fn run(cli: Cli) -> ExitCode {
             }
         }
         (Some(Command::Repl), _, _) | (None, None, None) => {
-            stop_on_ctrl_c(&interp);
+            stop_on_ctrl_c(&interp, true);
             dq::repl::run(interp)
         }
         (None, _, Some(code)) => {
-            stop_on_ctrl_c(&interp);
+            stop_on_ctrl_c(&interp, false);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
             let status = StatusLine::start(&interp, "the script");
             let result = interp.run("<command line>", code);
@@ -187,7 +188,7 @@ fn run(cli: Cli) -> ExitCode {
             )
         }
         (None, Some(file), None) => {
-            stop_on_ctrl_c(&interp);
+            stop_on_ctrl_c(&interp, false);
             let (result, status, stem) = if file.as_os_str() == "-" {
                 match read_stdin() {
                     Ok(src) => {
@@ -217,12 +218,15 @@ fn run(cli: Cli) -> ExitCode {
 
 /// Ctrl-C stops the running script with the error `interrupted`: no picture is written and
 /// the REPL keeps its state. A second Ctrl-C before the interpreter has noticed the first (it
-/// is inside one long built-in call) ends the process with status 130.
-fn stop_on_ctrl_c(interp: &Interpreter) {
+/// is inside one long built-in call) ends the process with status 130. Outside the REPL, so
+/// does a first Ctrl-C when no script is running to notice it (while checking, or while the
+/// picture is drawn after the run).
+fn stop_on_ctrl_c(interp: &Interpreter, in_repl: bool) {
     let handle = interp.interrupt_handle();
     let progress = interp.progress();
     let _ = ctrlc::set_handler(move || {
-        if handle.is_pending() {
+        let unnoticed = !in_repl && progress.stage() != Stage::Running;
+        if handle.is_pending() || unnoticed {
             progress.clear();
             dq::render::remove_partial_file();
             std::process::exit(130);

@@ -47,6 +47,34 @@ fn a_long_run_shows_its_steps_and_erases_the_line_before_the_report() {
 }
 
 #[test]
+fn ctrl_c_while_drawing_ends_at_once_and_leaves_no_file() {
+    let dir = scratch(
+        "draw",
+        "triple f(pair p) { return (p.x, p.y, sin(3p.x) * cos(2p.y)); }
+         draw(surface(f, (0, 0), (pi, pi), 300, 200), nolight);",
+    );
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_dq"));
+    cmd.args(["forever.dq", "-o", "pic.png"])
+        .env("NO_COLOR", "1")
+        .env("TERM", "xterm")
+        .current_dir(&dir);
+    let mut p = spawn_command(cmd, Some(60_000)).expect("dq starts in a pty");
+    // The script has run; the picture is being prepared or painted.
+    p.exp_string("\r\x1b[2Kdrawing: ")
+        .expect("the drawing status");
+    p.send_control('c').unwrap();
+    p.exp_eof().expect("dq ends");
+    // No script is running to notice an interrupt, so the first Ctrl-C ends dq.
+    assert!(matches!(p.process.wait(), Ok(WaitStatus::Exited(_, 130))));
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(left, ["forever.dq"], "no picture and no temporary file");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn no_status_line_when_standard_error_is_not_a_terminal() {
     // 1.6 s: long enough for a status line on a terminal.
     let dir = scratch("pipe", "write(1); while (true) {}");
