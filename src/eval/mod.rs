@@ -3,6 +3,7 @@
 //! algebra values stay unboxed in [`Value`].
 
 mod ops;
+mod stack;
 
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Conversion, Ex, ExKind, FunctionIr, Place, St, StKind, Unboxed};
@@ -19,6 +20,7 @@ use std::time::{Duration, Instant};
 
 pub use ops::{binary, convert, field, unary};
 use ops::{compare, int_arith, real_arith};
+use stack::Stack;
 
 /// A shared variable captured by a closure.
 pub type Cell = Rc<RefCell<Value>>;
@@ -193,17 +195,14 @@ enum Flow {
 /// call made directly; anything else is evaluated by `$node` (out of line, so that the leaves
 /// inline).
 macro_rules! unboxed_leaf {
-    ($m:ident, $e:ident, $variant:ident, $node:ident) => {
+    ($m:ident, $e:ident, $variant:ident, $node:ident, $call:ident) => {
         match &$e.kind {
             ExKind::Const(Value::$variant(x)) => Ok(*x),
             ExKind::Load(p) => match $m.peek(*p) {
                 Some(Value::$variant(x)) => Ok(*x),
                 _ => $m.$node($e),
             },
-            ExKind::CallValue { callee, args } => match $m.call_expr(callee, args, $e.span)? {
-                Value::$variant(x) => Ok(x),
-                _ => Err(RtError::new("internal error: a call returned another type").at($e.span)),
-            },
+            ExKind::CallValue { callee, args } => $m.$call(callee, args, $e.span),
             _ => $m.$node($e),
         }
     };
@@ -212,7 +211,7 @@ macro_rules! unboxed_leaf {
 /// The running state of an interpreter.
 pub struct Machine {
     pub globals: Vec<Value>,
-    stack: Vec<Value>,
+    stack: Stack,
     base: usize,
     captures: Rc<[Cell]>,
     depth: usize,
@@ -253,7 +252,7 @@ impl Machine {
         picture.report_to(progress.clone());
         Machine {
             globals: Vec::new(),
-            stack: Vec::with_capacity(1024),
+            stack: Stack::new(),
             base: 0,
             captures: Rc::from(Vec::new()),
             depth: 0,
@@ -699,7 +698,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_int(&mut self, e: &Ex) -> Result<i64, RtError> {
-        unboxed_leaf!(self, e, Int, eval_int_node)
+        unboxed_leaf!(self, e, Int, eval_int_node, call_int)
     }
 
     #[inline(never)]
@@ -764,7 +763,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_real(&mut self, e: &Ex) -> Result<f64, RtError> {
-        unboxed_leaf!(self, e, Real, eval_real_node)
+        unboxed_leaf!(self, e, Real, eval_real_node, call_real)
     }
 
     #[inline(never)]
@@ -789,7 +788,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_dualquat(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
-        unboxed_leaf!(self, e, DualQuat, eval_dualquat_node)
+        unboxed_leaf!(self, e, DualQuat, eval_dualquat_node, call_dualquat)
     }
 
     #[inline(never)]
@@ -1053,34 +1052,68 @@ impl Machine {
         self.tick().map_err(|e| e.at(span))
     }
 
-    /// Calls a closure with argument expressions evaluated in the caller's frame.
-    /// A call of a function value (a named function is a variable holding one).
+    /// The closure a call expression calls. A named function is a variable: it is read in
+    /// place, and the call keeps its own reference in case the body reassigns the variable.
+    #[inline(always)]
+    fn callee(&mut self, callee: &Ex) -> Result<Rc<Closure>, RtError> {
+        if let ExKind::Load(p) = &callee.kind {
+            if let Some(Value::Function(c)) = self.peek(*p) {
+                return Ok(c.clone());
+            }
+        }
+        match self.eval(callee)? {
+            Value::Function(c) => Ok(c),
+            _ => Err(RtError::new("this function variable holds no function yet").at(callee.span)),
+        }
+    }
+
+    /// A call of a function value, with argument expressions evaluated in the caller's frame.
     fn call_expr(
         &mut self,
         callee: &Ex,
         args: &[Option<Ex>],
         span: Span,
     ) -> Result<Value, RtError> {
-        // A named function is a variable: read it in place (the call keeps its own
-        // reference, in case the body reassigns the variable).
-        let in_place = match &callee.kind {
-            ExKind::Load(p) => match self.peek(*p) {
-                Some(Value::Function(c)) => Some(c.clone()),
-                _ => None,
-            },
-            _ => None,
-        };
-        let closure = match in_place {
-            Some(c) => c,
-            None => match self.eval(callee)? {
-                Value::Function(c) => c,
-                _ => {
-                    return Err(RtError::new("this function variable holds no function yet")
-                        .at(callee.span))
-                }
-            },
-        };
+        let closure = self.callee(callee)?;
         self.call_with_exprs(&closure, args, span)
+    }
+
+    /// A call whose result the checker typed `int`: a user function's result comes back as a
+    /// plain `i64`, not through a `Value`.
+    fn call_int(&mut self, callee: &Ex, args: &[Option<Ex>], span: Span) -> Result<i64, RtError> {
+        let closure = self.callee(callee)?;
+        let result = match &*closure {
+            Closure::User { func, captures } => {
+                let new_base = self.push_args(args)?;
+                return self.invoke(func, captures, new_base, span, Self::run_body_int);
+            }
+            _ => self.call_with_exprs(&closure, args, span)?,
+        };
+        match result {
+            Value::Int(n) => Ok(n),
+            _ => Err(RtError::new("internal error: an int call returned another type").at(span)),
+        }
+    }
+
+    fn call_real(&mut self, callee: &Ex, args: &[Option<Ex>], span: Span) -> Result<f64, RtError> {
+        match self.call_expr(callee, args, span)? {
+            Value::Real(x) => Ok(x),
+            _ => Err(RtError::new("internal error: a real call returned another type").at(span)),
+        }
+    }
+
+    fn call_dualquat(
+        &mut self,
+        callee: &Ex,
+        args: &[Option<Ex>],
+        span: Span,
+    ) -> Result<DualQuat, RtError> {
+        match self.call_expr(callee, args, span)? {
+            Value::DualQuat(x) => Ok(x),
+            _ => {
+                Err(RtError::new("internal error: a dualquat call returned another type").at(span))
+            }
+        }
     }
 
     fn call_with_exprs(
@@ -1091,21 +1124,8 @@ impl Machine {
     ) -> Result<Value, RtError> {
         match closure {
             Closure::User { func, captures } => {
-                let new_base = self.stack.len();
-                for a in args {
-                    let v = match a {
-                        Some(a) => match self.eval_value(a) {
-                            Ok(v) => v,
-                            Err(err) => {
-                                self.stack.truncate(new_base);
-                                return Err(err);
-                            }
-                        },
-                        None => Value::Void,
-                    };
-                    self.stack.push(v);
-                }
-                self.invoke(func, captures, new_base, span)
+                let new_base = self.push_args(args)?;
+                self.invoke(func, captures, new_base, span, Self::run_body)
             }
             Closure::Builtin { id, .. } => {
                 let mut vals = Vec::with_capacity(args.len());
@@ -1124,6 +1144,50 @@ impl Machine {
         }
     }
 
+    /// Evaluates a user function's arguments onto the stack (a missing one, to be defaulted,
+    /// as `Void`); returns where they start. On an error the stack is as before.
+    #[inline(always)]
+    fn push_args(&mut self, args: &[Option<Ex>]) -> Result<usize, RtError> {
+        let new_base = self.stack.len();
+        for a in args {
+            if let Err(err) = self.push_arg(a) {
+                self.stack.truncate(new_base);
+                return Err(err);
+            }
+        }
+        Ok(new_base)
+    }
+
+    /// Pushes one argument. An int, the common case, is computed unboxed and written straight
+    /// into its slot; anything else goes through [`Machine::push_value`], out of line, so
+    /// that the int case stays small.
+    #[inline(always)]
+    fn push_arg(&mut self, a: &Option<Ex>) -> Result<(), RtError> {
+        match a {
+            Some(
+                e @ Ex {
+                    kind: ExKind::Unboxed(Unboxed::Int, op, ..),
+                    ..
+                },
+            ) if !op.is_comparison() => {
+                let n = self.eval_int_here(e)?;
+                self.stack.push_int(n);
+                Ok(())
+            }
+            _ => self.push_value(a),
+        }
+    }
+
+    #[inline(never)]
+    fn push_value(&mut self, a: &Option<Ex>) -> Result<(), RtError> {
+        let v = match a {
+            Some(e) => self.eval_value(e)?,
+            None => Value::Void,
+        };
+        self.stack.push(v);
+        Ok(())
+    }
+
     /// Calls a function value with argument values (for built-ins such as `diff` and
     /// `surface` that call back into the script).
     pub(crate) fn call_value(
@@ -1138,8 +1202,10 @@ impl Machine {
         match &**closure {
             Closure::User { func, captures } => {
                 let new_base = self.stack.len();
-                self.stack.extend(args.iter().cloned());
-                self.invoke(func, captures, new_base, span)
+                for a in args {
+                    self.stack.push(a.clone());
+                }
+                self.invoke(func, captures, new_base, span, Self::run_body)
             }
             Closure::Builtin { id, .. } => self.call_builtin(*id, args).map_err(|e| e.at(span)),
             Closure::Partial { id, bound, .. } => {
@@ -1149,15 +1215,17 @@ impl Machine {
         }
     }
 
-    /// Runs a user function whose arguments are on the stack from `new_base`.
+    /// Runs a user function whose arguments are on the stack from `new_base`, its body by
+    /// `body` ([`Machine::run_body`], or [`Machine::run_body_int`] for a plain int result).
     #[inline(always)]
-    fn invoke(
+    fn invoke<R>(
         &mut self,
         func: &Rc<FunctionIr>,
         captures: &Rc<[Cell]>,
         new_base: usize,
         span: Span,
-    ) -> Result<Value, RtError> {
+        body: fn(&mut Self, &FunctionIr) -> Result<R, RtError>,
+    ) -> Result<R, RtError> {
         if let Err(err) = self.enter(span) {
             self.stack.truncate(new_base);
             return Err(err);
@@ -1171,9 +1239,9 @@ impl Machine {
         let saved_captures =
             (!captures.is_empty()).then(|| std::mem::replace(&mut self.captures, captures.clone()));
         let mut result = if self.low_on_stack() {
-            self.grow(|m| m.run_body(func))
+            self.grow(|m| body(m, func))
         } else {
-            self.run_body(func)
+            body(self, func)
         };
         self.base = saved_base;
         if let Some(c) = saved_captures {
@@ -1187,8 +1255,9 @@ impl Machine {
         result
     }
 
+    /// Fills defaulted parameters and moves captured ones into cells.
     #[inline(always)]
-    fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
+    fn prepare_frame(&mut self, func: &FunctionIr) -> Result<(), RtError> {
         for (i, d) in &func.defaults {
             if matches!(self.stack.get(self.base + i), Some(Value::Void)) {
                 let v = self.eval(d)?;
@@ -1200,12 +1269,25 @@ impl Machine {
             let v = std::mem::take(&mut self.stack[slot]);
             self.stack[slot] = Value::Cell(Rc::new(RefCell::new(v)));
         }
-        // `T f(…) { return e; }`: no statement machinery.
-        if let [St {
-            kind: StKind::Return(Some(e)),
-            ..
-        }] = &func.body[..]
-        {
+        Ok(())
+    }
+
+    /// A body that is a single `return e;` (then no statement machinery is needed).
+    #[inline(always)]
+    fn single_return(func: &FunctionIr) -> Option<&Ex> {
+        match &func.body[..] {
+            [St {
+                kind: StKind::Return(Some(e)),
+                ..
+            }] => Some(e),
+            _ => None,
+        }
+    }
+
+    #[inline(always)]
+    fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
+        self.prepare_frame(func)?;
+        if let Some(e) = Self::single_return(func) {
             // An int function's result evaluated unboxed (the checker made it an int).
             return if matches!(func.ret, Type::Int) {
                 self.eval_int_here(e).map(Value::Int)
@@ -1216,6 +1298,21 @@ impl Machine {
         match self.exec_block(&func.body)? {
             Flow::Return(v) => Ok(v),
             _ => Ok(Value::Void),
+        }
+    }
+
+    /// [`Machine::run_body`] for a function the checker typed `int`.
+    #[inline(always)]
+    fn run_body_int(&mut self, func: &FunctionIr) -> Result<i64, RtError> {
+        self.prepare_frame(func)?;
+        if let Some(e) = Self::single_return(func) {
+            return self.eval_int_here(e);
+        }
+        match self.exec_block(&func.body)? {
+            Flow::Return(Value::Int(n)) => Ok(n),
+            _ => Err(RtError::new(
+                "internal error: an int function returned another type",
+            )),
         }
     }
 }
