@@ -1231,9 +1231,7 @@ impl Machine {
             return Err(err);
         }
         let frame_end = new_base + func.frame_size.max(func.arity);
-        while self.stack.len() < frame_end {
-            self.stack.push(Value::Void);
-        }
+        self.stack.extend_to(frame_end);
         let saved_base = std::mem::replace(&mut self.base, new_base);
         // A function that captures nothing reads no captures: it runs with the caller's.
         let saved_captures =

@@ -49,6 +49,15 @@ impl Stack {
         }
     }
 
+    /// Makes `len` at least `end`, the new slots `Void` (they are already).
+    #[inline(always)]
+    pub(super) fn extend_to(&mut self, end: usize) {
+        while self.slots.len() < end {
+            self.grow();
+        }
+        self.len = self.len.max(end);
+    }
+
     #[cold]
     #[inline(never)]
     fn grow(&mut self) {
@@ -125,6 +134,15 @@ mod tests {
         assert!(matches!(s[10], Value::Real(x) if x == 0.5));
         s[0] = Value::Bool(true);
         assert!(matches!(s.get(0), Some(Value::Bool(true))));
+        s.extend_to(5000);
+        assert_eq!(s.len(), 5000);
+        assert!(matches!(s.get(4999), Some(Value::Void)));
+        assert!(
+            matches!(s.get(10), Some(Value::Real(_))),
+            "extending keeps what is there"
+        );
+        s.extend_to(3);
+        assert_eq!(s.len(), 5000, "never shrinks");
         s.clear();
         assert_eq!(s.len(), 0);
         assert!(s.get(0).is_none());
