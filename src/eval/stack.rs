@@ -65,12 +65,17 @@ impl Stack {
         self.slots.resize_with(self.slots.len() + n, || Value::Void);
     }
 
-    /// Drops the values above `len`.
+    /// Drops the values above `len`. Numbers own nothing: they are overwritten in place,
+    /// without a call to the general drop.
     #[inline(always)]
     pub(super) fn truncate(&mut self, len: usize) {
         if len < self.len {
             for slot in &mut self.slots[len..self.len] {
-                *slot = Value::Void;
+                if owns_nothing(slot) {
+                    std::mem::forget(std::mem::replace(slot, Value::Void));
+                } else {
+                    *slot = Value::Void;
+                }
             }
             self.len = len;
         }
@@ -89,6 +94,26 @@ impl Stack {
     pub(super) fn get_mut(&mut self, i: usize) -> Option<&mut Value> {
         self.slots[..self.len].get_mut(i)
     }
+}
+
+/// Whether dropping `v` would free nothing.
+#[inline(always)]
+fn owns_nothing(v: &Value) -> bool {
+    matches!(
+        v,
+        Value::Void
+            | Value::Bool(_)
+            | Value::Int(_)
+            | Value::Real(_)
+            | Value::Pair(_)
+            | Value::Triple(_)
+            | Value::Dual(_)
+            | Value::Quat(_)
+            | Value::DualQuat(_)
+            | Value::Light(_)
+            | Value::Arrow(_)
+            | Value::Cycle
+    )
 }
 
 impl std::ops::Index<usize> for Stack {
