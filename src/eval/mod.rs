@@ -195,14 +195,14 @@ enum Flow {
 /// call made directly; anything else is evaluated by `$node` (out of line, so that the leaves
 /// inline).
 macro_rules! unboxed_leaf {
-    ($m:ident, $e:ident, $variant:ident, $node:ident, $call:ident) => {
+    ($m:ident, $e:ident, $variant:ident, $node:ident) => {
         match &$e.kind {
             ExKind::Const(Value::$variant(x)) => Ok(*x),
             ExKind::Load(p) => match $m.peek(*p) {
                 Some(Value::$variant(x)) => Ok(*x),
                 _ => $m.$node($e),
             },
-            ExKind::CallValue { callee, args } => $m.$call(callee, args, $e.span),
+            ExKind::CallValue { callee, args } => $m.call_plain(callee, args, $e.span),
             _ => $m.$node($e),
         }
     };
@@ -698,7 +698,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_int(&mut self, e: &Ex) -> Result<i64, RtError> {
-        unboxed_leaf!(self, e, Int, eval_int_node, call_int)
+        unboxed_leaf!(self, e, Int, eval_int_node)
     }
 
     #[inline(never)]
@@ -763,7 +763,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_real(&mut self, e: &Ex) -> Result<f64, RtError> {
-        unboxed_leaf!(self, e, Real, eval_real_node, call_real)
+        unboxed_leaf!(self, e, Real, eval_real_node)
     }
 
     #[inline(never)]
@@ -788,7 +788,7 @@ impl Machine {
 
     #[inline(always)]
     fn eval_dualquat(&mut self, e: &Ex) -> Result<DualQuat, RtError> {
-        unboxed_leaf!(self, e, DualQuat, eval_dualquat_node, call_dualquat)
+        unboxed_leaf!(self, e, DualQuat, eval_dualquat_node)
     }
 
     #[inline(never)]
@@ -1078,42 +1078,29 @@ impl Machine {
         self.call_with_exprs(&closure, args, span)
     }
 
-    /// A call whose result the checker typed `int`: a user function's result comes back as a
-    /// plain `i64`, not through a `Value`.
-    fn call_int(&mut self, callee: &Ex, args: &[Option<Ex>], span: Span) -> Result<i64, RtError> {
-        let closure = self.callee(callee)?;
-        let result = match &*closure {
-            Closure::User { func, captures } => {
-                let new_base = self.push_args(args)?;
-                return self.invoke(func, captures, new_base, span, Self::run_body_int);
-            }
-            _ => self.call_with_exprs(&closure, args, span)?,
-        };
-        match result {
-            Value::Int(n) => Ok(n),
-            _ => Err(RtError::new("internal error: an int call returned another type").at(span)),
-        }
-    }
-
-    fn call_real(&mut self, callee: &Ex, args: &[Option<Ex>], span: Span) -> Result<f64, RtError> {
-        match self.call_expr(callee, args, span)? {
-            Value::Real(x) => Ok(x),
-            _ => Err(RtError::new("internal error: a real call returned another type").at(span)),
-        }
-    }
-
-    fn call_dualquat(
+    /// A call whose result the checker typed `int`, `real` or `dualquat`: a user function's
+    /// result comes back as the plain number, not through a `Value`.
+    fn call_plain<T: Plain>(
         &mut self,
         callee: &Ex,
         args: &[Option<Ex>],
         span: Span,
-    ) -> Result<DualQuat, RtError> {
-        match self.call_expr(callee, args, span)? {
-            Value::DualQuat(x) => Ok(x),
-            _ => {
-                Err(RtError::new("internal error: a dualquat call returned another type").at(span))
+    ) -> Result<T, RtError> {
+        let closure = self.callee(callee)?;
+        let result = match &*closure {
+            Closure::User { func, captures } => {
+                let new_base = self.push_args(args)?;
+                return self.invoke(func, captures, new_base, span, Self::run_body_plain::<T>);
             }
-        }
+            _ => self.call_with_exprs(&closure, args, span)?,
+        };
+        T::from_value(result).ok_or_else(|| {
+            RtError::new(format!(
+                "internal error: a {} call returned another type",
+                T::NAME
+            ))
+            .at(span)
+        })
     }
 
     fn call_with_exprs(
@@ -1299,18 +1286,68 @@ impl Machine {
         }
     }
 
-    /// [`Machine::run_body`] for a function the checker typed `int`.
+    /// [`Machine::run_body`] for a function the checker typed `int`, `real` or `dualquat`.
     #[inline(always)]
-    fn run_body_int(&mut self, func: &FunctionIr) -> Result<i64, RtError> {
+    fn run_body_plain<T: Plain>(&mut self, func: &FunctionIr) -> Result<T, RtError> {
         self.prepare_frame(func)?;
         if let Some(e) = Self::single_return(func) {
-            return self.eval_int_here(e);
+            return T::eval(self, e);
         }
-        match self.exec_block(&func.body)? {
-            Flow::Return(Value::Int(n)) => Ok(n),
-            _ => Err(RtError::new(
-                "internal error: an int function returned another type",
-            )),
+        let returned = match self.exec_block(&func.body)? {
+            Flow::Return(v) => T::from_value(v),
+            _ => None,
+        };
+        returned.ok_or_else(|| {
+            RtError::new(format!(
+                "internal error: a {} function returned another type",
+                T::NAME
+            ))
+        })
+    }
+}
+
+/// A result type the evaluator computes unboxed.
+trait Plain: Sized {
+    const NAME: &'static str;
+    fn eval(m: &mut Machine, e: &Ex) -> Result<Self, RtError>;
+    fn from_value(v: Value) -> Option<Self>;
+}
+
+impl Plain for i64 {
+    const NAME: &'static str = "int";
+    #[inline(always)]
+    fn eval(m: &mut Machine, e: &Ex) -> Result<i64, RtError> {
+        m.eval_int_here(e)
+    }
+    fn from_value(v: Value) -> Option<i64> {
+        v.as_int()
+    }
+}
+
+impl Plain for f64 {
+    const NAME: &'static str = "real";
+    #[inline(always)]
+    fn eval(m: &mut Machine, e: &Ex) -> Result<f64, RtError> {
+        m.eval_real(e)
+    }
+    fn from_value(v: Value) -> Option<f64> {
+        match v {
+            Value::Real(x) => Some(x),
+            _ => None,
+        }
+    }
+}
+
+impl Plain for DualQuat {
+    const NAME: &'static str = "dualquat";
+    #[inline(always)]
+    fn eval(m: &mut Machine, e: &Ex) -> Result<DualQuat, RtError> {
+        m.eval_dualquat_here(e)
+    }
+    fn from_value(v: Value) -> Option<DualQuat> {
+        match v {
+            Value::DualQuat(x) => Some(x),
+            _ => None,
         }
     }
 }
