@@ -1723,8 +1723,33 @@ impl<'s> Checker<'s> {
                 }
             }
         }
-        if let (Some((_, sig, _, _)), false) = (&best, tied.is_empty()) {
-            let span = args.first().map_or(Span::default(), |a| a.2);
+        let Some((_, sig, order, _)) = &best else {
+            return None;
+        };
+        // The first parameter whose type tells the tied overloads apart. There is none when
+        // they are the same declaration twice, an error reported where it was declared.
+        let telling = (0..sig.params.len()).find(|&i| {
+            tied.iter()
+                .any(|t| t.params.get(i).is_some_and(|p| p.ty != sig.params[i].ty))
+        });
+        let types = |s: &Signature| s.params.iter().map(|p| p.ty.clone()).collect::<Vec<_>>();
+        let duplicate = tied.iter().all(|t| types(t) == types(sig));
+        if !duplicate {
+            // The argument that goes to the telling parameter (for the best candidate).
+            let arg = match telling.map(|i| order.get(i)) {
+                Some(Some(Slot::Arg(ai))) => args.get(*ai),
+                _ => None,
+            };
+            let span = arg.or(args.first()).map_or(Span::default(), |a| a.2);
+            let mut targets: Vec<String> = Vec::new();
+            for s in std::iter::once(sig).chain(&tied) {
+                if let Some(p) = telling.and_then(|i| s.params.get(i)) {
+                    let t = format!("`{}`", p.ty);
+                    if !targets.contains(&t) {
+                        targets.push(t);
+                    }
+                }
+            }
             let mut d = err(
                 span,
                 format!(
@@ -1732,23 +1757,31 @@ impl<'s> Checker<'s> {
                     sig.name
                 ),
             )
-            .with_label(format!(
-                "({}) fits each candidate below equally well",
-                args.iter()
-                    .map(|(_, a, _)| Self::arg_type_name(a))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ));
+            .with_label(match arg {
+                Some((_, a, _)) => format!(
+                    "this {} widens as well to {}",
+                    Self::arg_type_name(a),
+                    targets.join(" as to ")
+                ),
+                None => "the arguments fit each candidate below equally well".to_string(),
+            });
             for s in std::iter::once(sig).chain(&tied) {
                 d = d.with_note(format!("candidate: {s}"));
             }
-            d = d.with_note(format!(
-                "convert an argument to say which one is meant, e.g. `{}({}(...))`",
-                sig.name,
-                sig.params
-                    .first()
-                    .map_or(String::new(), |p| p.ty.to_string())
-            ));
+            if let Some(i) = telling {
+                let ty = &sig.params[i].ty;
+                d = d.with_note(if sig.params.len() == 1 {
+                    format!(
+                        "convert the argument to the type you mean, e.g. `{}({ty}(...))`",
+                        sig.name
+                    )
+                } else {
+                    format!(
+                        "convert argument {} to the type you mean, e.g. `{ty}(...)`",
+                        i + 1
+                    )
+                });
+            }
             self.diags.push(d);
         }
         best
