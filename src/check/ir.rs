@@ -303,7 +303,7 @@ impl Ex {
 }
 
 impl Drop for Ex {
-    /// A checked operator chain nests as deep as its source; see [`crate::deep_drop`].
+    /// A checked operator chain nests as deep as its source; see `deep_drop.rs`.
     fn drop(&mut self) {
         crate::deep_drop::drop_operands(self);
     }

@@ -1203,7 +1203,7 @@ impl Machine {
     }
 
     /// Runs a user function whose arguments are on the stack from `new_base`, its body by
-    /// `body` ([`Machine::run_body`], or [`Machine::run_body_int`] for a plain int result).
+    /// `body` ([`Machine::run_body`], or [`Machine::run_body_plain`] for a plain number).
     #[inline(always)]
     fn invoke<R>(
         &mut self,

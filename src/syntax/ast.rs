@@ -308,7 +308,7 @@ impl UnaryOp {
 
 impl Drop for Expr {
     /// Operator chains (`a + b + …` with thousands of terms) nest as deep as they are long;
-    /// see [`crate::deep_drop`].
+    /// see `deep_drop.rs`.
     fn drop(&mut self) {
         crate::deep_drop::drop_operands(self);
     }

@@ -1,6 +1,6 @@
 //! The parser: tokens to [`ast`](super::ast) with chumsky, operators by its pratt module.
 //!
-//! The grammar is written out in `grammar/dq.ebnf`. Before chumsky runs, [`prescan`] checks the
+//! The grammar is written out in `grammar/dq.ebnf`. Before chumsky runs, `prescan` checks the
 //! bracket structure and the nesting depth in one cheap pass, so that unbalanced brackets get
 //! precise messages and no input can make the parser recurse deeply.
 
