@@ -51,7 +51,7 @@ fn ctrl_c_while_drawing_ends_at_once_and_leaves_no_file() {
     let dir = scratch(
         "draw",
         "triple f(pair p) { return (p.x, p.y, sin(3p.x) * cos(2p.y)); }
-         draw(surface(f, (0, 0), (pi, pi), 300, 200), nolight);",
+         draw(surface(f, (0, 0), (pi, pi), 600, 400), nolight);",
     );
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_dq"));
     cmd.args(["forever.dq", "-o", "pic.png"])
@@ -59,7 +59,9 @@ fn ctrl_c_while_drawing_ends_at_once_and_leaves_no_file() {
         .env("TERM", "xterm")
         .current_dir(&dir);
     let mut p = spawn_command(cmd, Some(60_000)).expect("dq starts in a pty");
-    // The script has run; the picture is being prepared or painted.
+    // The script has run; the picture is being prepared or painted. (240,000 faces take
+    // seconds to draw in a debug build, long past the status line's first second, on any
+    // machine this suite runs on; Ctrl-C ends the wait as soon as the line shows.)
     p.exp_string("\r\x1b[2Kdrawing: ")
         .expect("the drawing status");
     p.send_control('c').unwrap();
