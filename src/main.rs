@@ -1,15 +1,12 @@
 //! The `dq` command: a thin user of the library.
 
 use clap::{Parser, Subcommand};
-use dq::progress::Stage;
+use dq::progress::{Stage, StatusLine};
 use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
-use std::thread::JoinHandle;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const ABOUT: &str = "DQ: compute with dual numbers, quaternions and dual quaternions, and draw the screw motions they describe.";
 
@@ -177,7 +174,7 @@ fn run(cli: Cli) -> ExitCode {
         (None, _, Some(code)) => {
             stop_on_ctrl_c(&interp, false);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
-            let status = StatusLine::start(&interp, "the script");
+            let status = StatusLine::start(&interp.progress(), "the script");
             let result = interp.run("<command line>", code);
             finish(
                 &mut interp,
@@ -196,7 +193,7 @@ fn run(cli: Cli) -> ExitCode {
                             cli.output.as_deref(),
                             Path::new("out"),
                         ));
-                        let status = StatusLine::start(&interp, "the script");
+                        let status = StatusLine::start(&interp.progress(), "the script");
                         (interp.run("<stdin>", &src), status, PathBuf::from("out"))
                     }
                     Err(e) => return usage_error(&e),
@@ -208,7 +205,7 @@ fn run(cli: Cli) -> ExitCode {
                     .unwrap_or_else(|| PathBuf::from("out"));
                 interp.set_default_output(default_output(cli.output.as_deref(), &stem));
                 let name = file.file_name().map_or(file.as_os_str(), |n| n);
-                let status = StatusLine::start(&interp, &name.to_string_lossy());
+                let status = StatusLine::start(&interp.progress(), &name.to_string_lossy());
                 (interp.run_path(file), status, stem)
             };
             finish(&mut interp, result, status, cli.output.as_deref(), &stem)
@@ -233,61 +230,6 @@ fn stop_on_ctrl_c(interp: &Interpreter, in_repl: bool) {
         }
         handle.interrupt();
     });
-}
-
-/// A status line on a terminal's standard error for long work: after a second, what the
-/// run is doing (steps so far, or primitives painted), redrawn four times a second and erased
-/// when the line is dropped, before any report. Nothing when standard error is not a terminal.
-struct StatusLine {
-    stop: Arc<AtomicBool>,
-    thread: Option<JoinHandle<()>>,
-}
-
-impl StatusLine {
-    const DELAY: Duration = Duration::from_secs(1);
-    const PERIOD: Duration = Duration::from_millis(250);
-
-    fn start(interp: &Interpreter, what: &str) -> StatusLine {
-        let stop = Arc::new(AtomicBool::new(false));
-        if !std::io::stderr().is_terminal() {
-            return StatusLine { stop, thread: None };
-        }
-        let progress = interp.progress();
-        progress.set_output_to_terminal(std::io::stdout().is_terminal());
-        let what = what.to_string();
-        let stopped = stop.clone();
-        let thread = std::thread::Builder::new()
-            .name("status line".into())
-            .spawn(move || {
-                let start = Instant::now();
-                loop {
-                    std::thread::park_timeout(Self::PERIOD);
-                    if stopped.load(Ordering::Relaxed) {
-                        break;
-                    }
-                    let t = start.elapsed();
-                    if t >= Self::DELAY {
-                        match dq::progress::status_text(&progress, &what, t.as_secs_f64()) {
-                            Some(text) => progress.show(&text),
-                            None => progress.clear(),
-                        }
-                    }
-                }
-                progress.clear();
-            })
-            .ok();
-        StatusLine { stop, thread }
-    }
-}
-
-impl Drop for StatusLine {
-    fn drop(&mut self) {
-        self.stop.store(true, Ordering::Relaxed);
-        if let Some(t) = self.thread.take() {
-            t.thread().unpark();
-            let _ = t.join();
-        }
-    }
 }
 
 fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {

@@ -1,11 +1,13 @@
 //! How far a run has got, readable from another thread. The evaluator counts its steps here
-//! and the renderer its primitives; the `dq` command shows them as a status line on the
-//! terminal when a script takes more than a second. Recording costs a relaxed atomic store
+//! and the renderer its primitives; [`StatusLine`] shows them on the terminal when a script
+//! (or a REPL input) takes more than a second. Recording costs a relaxed atomic store
 //! every 1024 steps and every 4096 primitives.
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicU8, Ordering::Relaxed};
 use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 /// What the interpreter is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,6 +138,62 @@ impl Progress {
             let _ = write!(err, "\r\x1b[2K");
             let _ = err.flush();
             *shown = false;
+        }
+    }
+}
+
+/// A status line on a terminal's standard error for long work: after a second, what the
+/// run is doing (steps so far, or primitives painted), redrawn four times a second and erased
+/// when the line is dropped, before any report. Nothing when standard error is not a terminal.
+pub struct StatusLine {
+    stop: Arc<AtomicBool>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl StatusLine {
+    const DELAY: Duration = Duration::from_secs(1);
+    const PERIOD: Duration = Duration::from_millis(250);
+
+    /// Starts the line for work on `progress`; `what` names it ("helicoid.dq").
+    pub fn start(progress: &Progress, what: &str) -> StatusLine {
+        let stop = Arc::new(AtomicBool::new(false));
+        if !std::io::stderr().is_terminal() {
+            return StatusLine { stop, thread: None };
+        }
+        let progress = progress.clone();
+        progress.set_output_to_terminal(std::io::stdout().is_terminal());
+        let what = what.to_string();
+        let stopped = stop.clone();
+        let thread = std::thread::Builder::new()
+            .name("status line".into())
+            .spawn(move || {
+                let start = Instant::now();
+                loop {
+                    std::thread::park_timeout(Self::PERIOD);
+                    if stopped.load(Relaxed) {
+                        break;
+                    }
+                    let t = start.elapsed();
+                    if t >= Self::DELAY {
+                        match status_text(&progress, &what, t.as_secs_f64()) {
+                            Some(text) => progress.show(&text),
+                            None => progress.clear(),
+                        }
+                    }
+                }
+                progress.clear();
+            })
+            .ok();
+        StatusLine { stop, thread }
+    }
+}
+
+impl Drop for StatusLine {
+    fn drop(&mut self) {
+        self.stop.store(true, Relaxed);
+        if let Some(t) = self.thread.take() {
+            t.thread().unpark();
+            let _ = t.join();
         }
     }
 }

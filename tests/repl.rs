@@ -224,3 +224,24 @@ fn quit_leaves_too() {
     p.exp_eof().expect("dq ends");
     assert!(matches!(p.process.wait(), Ok(WaitStatus::Exited(_, 0))));
 }
+
+#[test]
+fn a_long_input_shows_a_status_line_that_is_gone_before_the_report() {
+    let s = Scratch::new("status");
+    let mut p = start(&s.history(), &s.0);
+    p.send_line("write(\"spin\" + \"ning\"); int n = 0; while (true) ++n;")
+        .unwrap();
+    p.flush().unwrap();
+    expect(&mut p, "spinning").expect("the loop started");
+    expect(&mut p, "\r\x1b[2Krunning the input: ").expect("a status line after a second");
+    p.send_control('c').unwrap();
+    let before = expect(&mut p, "runtime error: interrupted").expect("the interruption");
+    let erased = before.rfind("\r\x1b[2K").expect("the line erased");
+    assert!(
+        !before[erased..].contains("running"),
+        "the status line was drawn again after it was erased: {before:?}"
+    );
+    expect(&mut p, "dq> ").expect("a fresh prompt");
+    ask(&mut p, "1 + 1", "2");
+    leave(p);
+}

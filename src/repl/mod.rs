@@ -10,6 +10,7 @@ mod help;
 mod helper;
 
 use crate::diagnostic::Phase;
+use crate::progress::StatusLine;
 use crate::syntax::{self, ast::ExprKind};
 use crate::{Diagnostics, Interpreter, Value};
 use command::Command;
@@ -178,12 +179,19 @@ impl Repl {
         }
     }
 
+    /// Runs `work` on the interpreter with a status line on the terminal should it take more
+    /// than a second; the line is gone before the answer is printed.
+    fn working<T>(&mut self, work: impl FnOnce(&mut Interpreter) -> T) -> T {
+        let _status = StatusLine::start(&self.interp.progress(), "the input");
+        work(&mut self.interp)
+    }
+
     fn evaluate(&mut self, input: &str) {
         let kind = kind_of(input);
         if kind == Kind::Program {
             return self.run_program(input);
         }
-        match self.interp.eval(input) {
+        match self.working(|i| i.eval(input)) {
             Ok(v) => {
                 if kind == Kind::Echo && !matches!(v, Value::Void) {
                     println!("{v}");
@@ -202,7 +210,7 @@ impl Repl {
     }
 
     fn run_program(&mut self, input: &str) {
-        if let Err(d) = self.interp.run("<input>", input) {
+        if let Err(d) = self.working(|i| i.run("<input>", input)) {
             self.report(&d);
         }
     }
@@ -222,7 +230,7 @@ impl Repl {
                 println!("the picture is cleared");
             }
             Command::Load(file) => {
-                if let Err(d) = self.interp.run_path(Path::new(&file)) {
+                if let Err(d) = self.working(|i| i.run_path(Path::new(&file))) {
                     self.report(&d);
                 }
             }
@@ -233,11 +241,10 @@ impl Repl {
 
     fn save(&mut self, file: &str) {
         let path = save_path(file);
-        let picture = self.interp.picture();
-        if picture.is_empty() {
+        if self.interp.picture().is_empty() {
             return eprintln!("nothing to save: the picture is empty (draw something first)");
         }
-        match picture.write_file(&path) {
+        match self.working(|i| i.picture().write_file(&path)) {
             Ok(()) => println!("wrote {}", path.display()),
             Err(e) => eprintln!("{}", e.message),
         }
