@@ -1726,15 +1726,19 @@ impl<'s> Checker<'s> {
         let Some((_, sig, order, _)) = &best else {
             return None;
         };
-        // The first parameter whose type tells the tied overloads apart. There is none when
-        // they are the same declaration twice, an error reported where it was declared.
-        let telling = (0..sig.params.len()).find(|&i| {
-            tied.iter()
-                .any(|t| t.params.get(i).is_some_and(|p| p.ty != sig.params[i].ty))
-        });
-        let types = |s: &Signature| s.params.iter().map(|p| p.ty.clone()).collect::<Vec<_>>();
-        let duplicate = tied.iter().all(|t| types(t) == types(sig));
-        if !duplicate {
+        // Ties with the same parameter types are one declaration twice, an error already
+        // reported where it was declared (and no tie at all is the common case).
+        let same_types = |t: &Signature| {
+            t.params.len() == sig.params.len()
+                && t.params.iter().zip(&sig.params).all(|(a, b)| a.ty == b.ty)
+        };
+        if !tied.iter().all(|t| same_types(t)) {
+            // The first parameter whose type tells the tied overloads apart; none when they
+            // differ only in a defaulted parameter.
+            let telling = (0..sig.params.len()).find(|&i| {
+                tied.iter()
+                    .any(|t| t.params.get(i).is_some_and(|p| p.ty != sig.params[i].ty))
+            });
             // The argument that goes to the telling parameter (for the best candidate).
             let arg = match telling.map(|i| order.get(i)) {
                 Some(Some(Slot::Arg(ai))) => args.get(*ai),

@@ -1271,14 +1271,13 @@ impl Machine {
 
     #[inline(always)]
     fn run_body(&mut self, func: &FunctionIr) -> Result<Value, RtError> {
+        // An int function's result is computed unboxed, wherever it is used.
+        if matches!(func.ret, Type::Int) {
+            return self.run_body_plain::<i64>(func).map(Value::Int);
+        }
         self.prepare_frame(func)?;
         if let Some(e) = Self::single_return(func) {
-            // An int function's result evaluated unboxed (the checker made it an int).
-            return if matches!(func.ret, Type::Int) {
-                self.eval_int_here(e).map(Value::Int)
-            } else {
-                self.eval_value(e)
-            };
+            return self.eval_value(e);
         }
         match self.exec_block(&func.body)? {
             Flow::Return(v) => Ok(v),

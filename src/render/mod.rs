@@ -292,7 +292,7 @@ impl Picture {
 
     /// Rasterise the picture.
     pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
-        self.reporting(|| {
+        self.reporting(Stage::Preparing, || {
             let (prims3, prims2) = self.primitives();
             raster::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
         })
@@ -300,8 +300,7 @@ impl Picture {
     /// The rendered picture as PNG bytes.
     pub fn to_png(&self) -> Result<Vec<u8>, RenderError> {
         let pixmap = self.render()?;
-        self.reporting(|| {
-            self.progress.set_stage(Stage::Writing);
+        self.reporting(Stage::Writing, || {
             pixmap
                 .encode_png()
                 .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
@@ -310,17 +309,17 @@ impl Picture {
     /// The picture as an SVG document: the same elements, fitted the same way, as vectors
     /// (labels as glyph outlines, so no font is needed to view it).
     pub fn to_svg(&self) -> Result<String, RenderError> {
-        self.reporting(|| {
+        self.reporting(Stage::Preparing, || {
             let (prims3, prims2) = self.primitives();
             svg::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
         })
     }
 
-    /// Runs a rendering step, reporting it as such, then restores the stage before it (a
-    /// `shipout` renders in the middle of a run).
-    fn reporting<T>(&self, step: impl FnOnce() -> T) -> T {
+    /// Runs a rendering step as `stage` (the painting inside it moves on to `Drawing`), then
+    /// restores the stage before it (a `shipout` renders in the middle of a run).
+    fn reporting<T>(&self, stage: Stage, step: impl FnOnce() -> T) -> T {
         let before = self.progress.stage();
-        self.progress.set_stage(Stage::Preparing);
+        self.progress.set_stage(stage);
         let result = step();
         self.progress.set_stage(before);
         result
@@ -330,7 +329,6 @@ impl Picture {
     /// an extension, or `.png`), whole or not at all: a temporary file in the same directory is
     /// written and synced, then renamed over `path`; on any failure it is removed.
     pub fn write_file(&self, path: &std::path::Path) -> Result<(), RenderError> {
-        let before = self.progress.stage();
         let bytes = match path.extension().and_then(|e| e.to_str()) {
             Some(ext) if ext.eq_ignore_ascii_case("svg") => self.to_svg()?.into_bytes(),
             None => self.to_png()?,
@@ -344,10 +342,7 @@ impl Picture {
                 )))
             }
         };
-        self.progress.set_stage(Stage::Writing);
-        let written = write_atomic(path, &bytes);
-        self.progress.set_stage(before);
-        written
+        self.reporting(Stage::Writing, || write_atomic(path, &bytes))
     }
 
     /// Projected, depth-sorted 3-D primitives (far to near) and the 2-D ones in order.
