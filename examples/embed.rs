@@ -74,6 +74,7 @@ fn main() {
         max_array_len: 1_000_000,
         max_output: 1 << 20,
         timeout: Some(Duration::from_secs(2)),
+        max_memory: Some(64 << 20),
     });
     let err = dq
         .run("runaway.dq", "int i = 0;\nwhile (true) { ++i; }\n")

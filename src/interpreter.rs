@@ -127,12 +127,14 @@ impl Interpreter {
     /// Parses, checks and runs `source`, which is called `name` in diagnostics. Nothing runs
     /// unless the whole source checks.
     pub fn run(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
+        self.machine.start_guard();
         let file = self.session.sources.add(name, source);
         self.run_file_id(file, source)
     }
 
     /// Runs a file from disk; its imports resolve relative to it.
     pub fn run_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
+        self.machine.start_guard();
         let (file, source) = self.read_file(path)?;
         self.run_file_id(file, &source)
     }
@@ -189,12 +191,14 @@ impl Interpreter {
 
     /// Parses and checks only: reports every error, runs nothing, and keeps no declaration.
     pub fn check(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
+        self.machine.start_guard();
         let file = self.session.sources.add(name, source);
         self.check_only(file, source)
     }
 
     /// Checks a file from disk (its imports resolve relative to it).
     pub fn check_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
+        self.machine.start_guard();
         let (file, source) = self.read_file(path)?;
         self.check_only(file, &source)
     }
@@ -210,6 +214,7 @@ impl Interpreter {
 
     /// Evaluates one expression against the current globals.
     pub fn eval(&mut self, expr: &str) -> Result<Value, Diagnostics> {
+        self.machine.start_guard();
         let (x, _) = self.check_expr(expr)?;
         self.machine.globals.resize(
             self.session
@@ -382,7 +387,7 @@ impl Interpreter {
 
     /// A handle that stops a run from another thread (see [`InterruptHandle`]).
     pub fn interrupt_handle(&self) -> InterruptHandle {
-        self.machine.interrupt.clone()
+        self.machine.interrupt_handle()
     }
 
     /// What the interpreter is doing and how far it has got, readable from another thread

@@ -8,6 +8,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Duration;
 
+// Counts the bytes the interpreter holds, so that --max-memory bounds a run's total.
+#[global_allocator]
+static ALLOC: dq::metered::Metered = dq::metered::Metered;
+
 const ABOUT: &str = "DQ: compute with dual numbers, quaternions and dual quaternions, and draw the screw motions they describe.";
 
 const LONG_ABOUT: &str = "\

@@ -26,6 +26,7 @@ fn fuzz_limits() -> Limits {
         max_array_len: 10_000,
         max_output: 1 << 16,
         timeout: Some(Duration::from_secs(2)),
+        max_memory: Some(256 << 20),
     }
 }
 

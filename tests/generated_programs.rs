@@ -501,6 +501,7 @@ fn limited() -> Interpreter {
         max_array_len: 10_000,
         max_output: 1 << 16,
         timeout: Some(Duration::from_secs(2)),
+        max_memory: Some(256 << 20),
     });
     dq
 }

@@ -27,6 +27,7 @@ fuzz_target!(|data: &[u8]| {
         max_array_len: 10_000,
         max_output: 1 << 16,
         timeout: Some(Duration::from_secs(2)),
+        max_memory: Some(256 << 20),
     });
     match dq.run("fuzz.dq", source) {
         Ok(()) => {

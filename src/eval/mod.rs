@@ -14,10 +14,10 @@ use crate::types::Type;
 use crate::value::Value;
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
+use crate::guard::Guard;
+pub use crate::guard::InterruptHandle;
 pub use ops::{binary, convert, field, unary};
 use ops::{compare, int_arith, real_arith};
 use stack::Stack;
@@ -118,11 +118,20 @@ impl From<String> for RtError {
     }
 }
 
+/// How often (in steps) the evaluator asks its [`Guard`].
+const CHECK_EVERY: u64 = 1024;
+
+/// The default memory budget of a run: with the interpreter's own needs it keeps a run
+/// under 1 GiB.
+pub const DEFAULT_MAX_MEMORY: usize = 512 << 20;
+
 /// Bounds that end a runaway script with a clear error.
 #[derive(Clone, Debug)]
 pub struct Limits {
-    /// Loop iterations plus calls.
+    /// Loop iterations plus calls, and built-ins' work in proportion to its cost.
     pub max_steps: Option<u64>,
+    /// The most bytes a run may hold (see [`crate::metered`]): `None` for no bound.
+    pub max_memory: Option<usize>,
     pub max_call_depth: usize,
     pub max_array_len: usize,
     /// Bytes that `write` may print.
@@ -134,44 +143,12 @@ impl Default for Limits {
     fn default() -> Self {
         Limits {
             max_steps: None,
+            max_memory: Some(DEFAULT_MAX_MEMORY),
             max_call_depth: 10_000,
             max_array_len: 100_000_000,
             max_output: usize::MAX,
             timeout: None,
         }
-    }
-}
-
-/// Asks a running interpreter to stop, from any thread: a Ctrl-C handler, a host's "stop"
-/// button. The run ends with the runtime error `interrupted` at its next check, which comes
-/// every 1024 loop iterations or calls (a single long built-in call is not interrupted).
-///
-/// ```
-/// let mut dq = dq::Interpreter::new();
-/// let stop = dq.interrupt_handle();
-/// std::thread::spawn(move || {
-///     std::thread::sleep(std::time::Duration::from_millis(50));
-///     stop.interrupt();
-/// });
-/// let err = dq.run("spin.dq", "while (true) {}").unwrap_err();
-/// assert!(err.to_string().contains("interrupted"));
-/// ```
-#[derive(Clone, Debug, Default)]
-pub struct InterruptHandle(Arc<AtomicBool>);
-
-impl InterruptHandle {
-    pub fn interrupt(&self) {
-        self.0.store(true, Ordering::Relaxed);
-    }
-
-    /// Whether an interrupt is waiting for the interpreter to reach a check.
-    pub fn is_pending(&self) -> bool {
-        self.0.load(Ordering::Relaxed)
-    }
-
-    /// Takes a pending interrupt (true) or finds none (false).
-    fn take(&self) -> bool {
-        self.0.swap(false, Ordering::Relaxed)
     }
 }
 
@@ -216,7 +193,10 @@ pub struct Machine {
     captures: Rc<[Cell]>,
     depth: usize,
     steps: u64,
-    deadline: Option<Instant>,
+    /// The step count at which the guard is asked next (see [`Machine::charge`]).
+    next_check: u64,
+    /// The bounds of the current run: interrupt, deadline, memory (see [`Guard`]).
+    guard: Guard,
     pub limits: Limits,
     pub output: Output,
     written: usize,
@@ -234,7 +214,6 @@ pub struct Machine {
     /// against it costs a few instructions, where asking `stacker` on every node would cost
     /// a call; it is recomputed at each entry point and on each new segment.
     stack_floor: usize,
-    pub interrupt: InterruptHandle,
     /// Steps so far and the stage, for a status line (see [`Progress`]).
     pub progress: Progress,
 }
@@ -257,7 +236,8 @@ impl Machine {
             captures: Rc::from(Vec::new()),
             depth: 0,
             steps: 0,
-            deadline: None,
+            next_check: CHECK_EVERY,
+            guard: Guard::default(),
             limits: Limits::default(),
             output: Output::Stdout,
             written: 0,
@@ -268,7 +248,6 @@ impl Machine {
             natives: Vec::new(),
             arg_pool: Vec::new(),
             stack_floor: usize::MAX,
-            interrupt: InterruptHandle::default(),
             progress,
         }
     }
@@ -277,9 +256,8 @@ impl Machine {
     pub fn run(&mut self, program: &[St]) -> Result<(), RtError> {
         // The limits apply to each run (and each `eval_top`) afresh.
         self.steps = 0;
+        self.next_check = CHECK_EVERY;
         self.written = 0;
-        self.interrupt.take(); // one that came between runs is not this run's
-        self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
         self.depth = 0;
@@ -305,9 +283,8 @@ impl Machine {
     /// Evaluates one expression at top level (for the REPL and the embedding API).
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
         self.steps = 0;
+        self.next_check = CHECK_EVERY;
         self.written = 0;
-        self.interrupt.take(); // one that came between runs is not this run's
-        self.deadline = self.limits.timeout.map(|t| Instant::now() + t);
         self.stack.clear();
         self.base = 0;
         self.depth = 0;
@@ -371,7 +348,15 @@ impl Machine {
 
     #[inline]
     fn tick(&mut self) -> Result<(), RtError> {
-        self.steps += 1;
+        self.charge(1)
+    }
+
+    /// Counts `cost` steps of work (a loop iteration or a call is one; a built-in charges in
+    /// proportion to what it does) against the step limit, and asks the guard (interrupt,
+    /// deadline, memory) whenever another [`CHECK_EVERY`] steps have passed.
+    #[inline]
+    pub fn charge(&mut self, cost: u64) -> Result<(), RtError> {
+        self.steps = self.steps.saturating_add(cost);
         if let Some(max) = self.limits.max_steps {
             if self.steps > max {
                 return Err(RtError::new(format!(
@@ -379,18 +364,51 @@ impl Machine {
                 )));
             }
         }
-        if self.steps & 0x3ff == 0 {
-            self.progress.set_steps(self.steps);
-            if self.interrupt.take() {
-                return Err(RtError::new("interrupted"));
-            }
-            if let Some(deadline) = self.deadline {
-                if Instant::now() > deadline {
-                    return Err(RtError::new("time limit reached"));
-                }
-            }
+        if self.steps >= self.next_check {
+            self.checkpoint()?;
         }
         Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn checkpoint(&mut self) -> Result<(), RtError> {
+        self.next_check = self.steps.saturating_add(CHECK_EVERY);
+        self.progress.set_steps(self.steps);
+        self.guard
+            .check()
+            .map_err(|stop| RtError::new(stop.to_string()))
+    }
+
+    /// Starts the bounds of a run (its clock and memory count) now; the interpreter calls it
+    /// before checking, so that the limits cover checking, running and writing the picture.
+    /// A pending interrupt from between runs is not this run's.
+    pub fn start_guard(&mut self) -> &Guard {
+        self.guard.interrupt_handle().take();
+        self.guard = Guard::start(
+            self.guard.interrupt_handle().clone(),
+            self.limits.timeout,
+            self.limits.max_memory,
+        );
+        &self.guard
+    }
+
+    /// The bounds of the current run, for built-ins and stages that work long.
+    pub fn guard(&self) -> &Guard {
+        &self.guard
+    }
+
+    /// Whether `bytes` more may be allocated for the script (a string, an array, points):
+    /// asked before an allocation whose size the script chose.
+    pub fn reserve(&self, bytes: usize) -> Result<(), RtError> {
+        self.guard
+            .reserve(bytes)
+            .map_err(|stop| RtError::new(stop.to_string()))
+    }
+
+    /// A handle that stops the run from another thread.
+    pub fn interrupt_handle(&self) -> InterruptHandle {
+        self.guard.interrupt_handle().clone()
     }
 
     pub fn check_array_len(&self, n: usize) -> Result<(), RtError> {
