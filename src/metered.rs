@@ -28,12 +28,19 @@ thread_local! {
     // `const` and without a destructor: reading it never allocates nor registers anything,
     // which an allocator requires, and it works while the thread is being torn down.
     static HELD: Cell<isize> = const { Cell::new(0) };
+    static PEAK: Cell<isize> = const { Cell::new(0) };
     static INSTALLED: Cell<bool> = const { Cell::new(false) };
 }
 
 #[inline]
 fn add(n: isize) {
-    let _ = HELD.try_with(|h| h.set(h.get().wrapping_add(n)));
+    let _ = HELD.try_with(|h| {
+        let now = h.get().wrapping_add(n);
+        h.set(now);
+        if n > 0 {
+            let _ = PEAK.try_with(|p| p.set(p.get().max(now)));
+        }
+    });
     let _ = INSTALLED.try_with(|i| i.set(true));
 }
 
@@ -86,5 +93,19 @@ pub fn held() -> Option<isize> {
         HELD.try_with(Cell::get).ok()
     } else {
         None
+    }
+}
+
+/// The most bytes this thread has held since the last [`reset_peak`] (or since it started),
+/// if [`Metered`] is the global allocator: what a test of the memory budget measures.
+pub fn peak() -> Option<isize> {
+    held()?;
+    PEAK.try_with(Cell::get).ok()
+}
+
+/// Starts measuring [`peak`] afresh from what the thread holds now.
+pub fn reset_peak() {
+    if let Some(now) = held() {
+        let _ = PEAK.try_with(|p| p.set(now));
     }
 }

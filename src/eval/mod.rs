@@ -2,6 +2,7 @@
 //! chosen and widenings explicit, so the inner loop does no lookups by name; numbers and
 //! algebra values stay unboxed in [`Value`].
 
+mod cost;
 mod ops;
 mod stack;
 
@@ -411,16 +412,6 @@ impl Machine {
         self.guard.interrupt_handle().clone()
     }
 
-    pub fn check_array_len(&self, n: usize) -> Result<(), RtError> {
-        if n > self.limits.max_array_len {
-            return Err(RtError::new(format!(
-                "array of {n} elements exceeds the limit of {}",
-                self.limits.max_array_len
-            )));
-        }
-        Ok(())
-    }
-
     #[inline]
     fn load(&self, place: Place) -> Result<Value, RtError> {
         let v = match place {
@@ -645,7 +636,9 @@ impl Machine {
         }
         let old = self.load(place)?;
         let rhs = self.eval(value)?;
-        let new = binary(op, old.clone(), rhs).map_err(|m| RtError::new(m).at(span))?;
+        let new = self
+            .binary_charged(op, old.clone(), rhs)
+            .map_err(|err| err.at(span))?;
         self.store(place, new.clone())?;
         Ok(if yield_old { old } else { new })
     }
@@ -858,7 +851,7 @@ impl Machine {
                 // Long operator chains nest deeply.
                 let x = self.eval(a)?;
                 let y = self.eval(b)?;
-                binary(*op, x, y).map_err(|m| RtError::new(m).at(e.span))
+                self.binary_charged(*op, x, y).map_err(|err| err.at(e.span))
             }
             ExKind::Unboxed(k, op, ..) => Ok(match k {
                 _ if op.is_comparison() => Value::Bool(self.eval_bool(e)?),
@@ -960,7 +953,9 @@ impl Machine {
                     return Err(index_error(i, len).at(index.span));
                 };
                 let old = a.borrow()[iu].clone();
-                let new = binary(*op, old.clone(), rhs).map_err(|m| RtError::new(m).at(e.span))?;
+                let new = self
+                    .binary_charged(*op, old.clone(), rhs)
+                    .map_err(|err| err.at(e.span))?;
                 a.borrow_mut()[iu] = new.clone();
                 Ok(if *yield_old { old } else { new })
             }
@@ -1019,8 +1014,12 @@ impl Machine {
             ExKind::ArrayPush(x, v) => {
                 let a = self.eval_array(x)?;
                 let v = self.eval(v)?;
-                let n = a.borrow().len();
-                self.check_array_len(n + 1).map_err(|err| err.at(e.span))?;
+                let (len, capacity) = {
+                    let items = a.borrow();
+                    (items.len(), items.capacity())
+                };
+                self.check_push(len, capacity)
+                    .map_err(|err| err.at(e.span))?;
                 a.borrow_mut().push(v);
                 Ok(Value::Void)
             }
@@ -1032,10 +1031,10 @@ impl Machine {
             ExKind::ArrayAppend(x, y) => {
                 let a = self.eval_array(x)?;
                 let b = self.eval_array(y)?;
-                let extra: Vec<Value> = b.borrow().clone();
                 let n = a.borrow().len();
-                self.check_array_len(n + extra.len())
+                self.check_array_len(n.saturating_add(b.borrow().len()))
                     .map_err(|err| err.at(e.span))?;
+                let extra: Vec<Value> = b.borrow().clone();
                 a.borrow_mut().extend(extra);
                 Ok(Value::Void)
             }
@@ -1046,6 +1045,7 @@ impl Machine {
     fn call_builtin(&mut self, id: u32, args: &[Value]) -> Result<Value, RtError> {
         let table = crate::stdlib::builtins();
         if let Some(entry) = table.get(id as usize) {
+            self.charge_arguments(args)?;
             return (entry.imp)(self, args);
         }
         let native = self

@@ -260,7 +260,13 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             (a, b) => Err(mismatch("/", &a, &b)),
         },
         BinOp::Concat => match (a, b) {
-            (Str(x), Str(y)) => Ok(Str(format!("{x}{y}").into())),
+            (Str(x), Str(y)) => {
+                // Exactly the room needed: a doubling buffer would hold up to twice the text.
+                let mut s = String::with_capacity(x.len() + y.len());
+                s.push_str(&x);
+                s.push_str(&y);
+                Ok(Str(s.into()))
+            }
             (a, b) => Err(mismatch("+", &a, &b)),
         },
         BinOp::PenCombine => match (a, b) {
@@ -281,34 +287,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             three_d,
         ),
         BinOp::ElementWise { op, shape } => elementwise(op, shape, a, b),
-        BinOp::MatMul => {
-            let x = matrix(&a)?;
-            let y = matrix(&b)?;
-            let inner = y.len();
-            if x.iter().any(|row| row.len() != inner) {
-                return Err(format!(
-                    "cannot multiply a {}×{} matrix by a {}×{} matrix",
-                    x.len(),
-                    x.first().map_or(0, Vec::len),
-                    inner,
-                    y.first().map_or(0, Vec::len)
-                ));
-            }
-            let cols = y.first().map_or(0, Vec::len);
-            if y.iter().any(|row| row.len() != cols) {
-                return Err("the right matrix has rows of different lengths".into());
-            }
-            let rows = x
-                .iter()
-                .map(|row| {
-                    let r = (0..cols)
-                        .map(|j| Real((0..inner).map(|k| row[k] * y[k][j]).sum()))
-                        .collect();
-                    Value::array(r)
-                })
-                .collect();
-            Ok(Value::array(rows))
-        }
+        BinOp::MatMul => mat_mul(&a, &b, &mut || Ok(())).map_err(|e| e.message.clone()),
         BinOp::MatVec => {
             let x = matrix(&a)?;
             let v = vector(&b)?;
@@ -327,6 +306,43 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             ))
         }
     }
+}
+
+/// The product of two `real[][]` matrices; `poll` is called before each row of the result
+/// (the evaluator charges the row's work there, so that a long product can be stopped).
+pub fn mat_mul(
+    a: &Value,
+    b: &Value,
+    poll: &mut dyn FnMut() -> Result<(), super::RtError>,
+) -> Result<Value, super::RtError> {
+    let x = matrix(a)?;
+    let y = matrix(b)?;
+    let inner = y.len();
+    if x.iter().any(|row| row.len() != inner) {
+        return Err(format!(
+            "cannot multiply a {}×{} matrix by a {}×{} matrix",
+            x.len(),
+            x.first().map_or(0, Vec::len),
+            inner,
+            y.first().map_or(0, Vec::len)
+        )
+        .into());
+    }
+    let cols = y.first().map_or(0, Vec::len);
+    if y.iter().any(|row| row.len() != cols) {
+        return Err("the right matrix has rows of different lengths"
+            .to_string()
+            .into());
+    }
+    let mut rows = Vec::with_capacity(x.len());
+    for row in &x {
+        poll()?;
+        let r = (0..cols)
+            .map(|j| Value::Real((0..inner).map(|k| row[k] * y[k][j]).sum()))
+            .collect();
+        rows.push(Value::array(r));
+    }
+    Ok(Value::array(rows))
 }
 
 /// Division rounding toward negative infinity.
