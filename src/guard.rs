@@ -158,6 +158,12 @@ impl Guard {
         Ok(())
     }
 
+    /// How many more bytes the run may allocate, if it has a memory budget.
+    pub fn memory_room(&self) -> Option<usize> {
+        let max = self.max_memory?;
+        Some(max.saturating_sub(self.memory_used().unwrap_or(0)))
+    }
+
     /// The bytes held beyond the run's start, when the metered allocator measures them.
     pub fn memory_used(&self) -> Option<usize> {
         let base = self.memory_base.or_else(crate::metered::held)?;

@@ -275,6 +275,30 @@ fn format_quat(q: &Quat, out: &mut String) {
 }
 
 impl Value {
+    /// Appends the value as [`Value::format_into`] does, but stops once `out` is longer than
+    /// `cap` bytes and says so (`false`): a huge array is not formatted whole to find out that
+    /// it is too long to print.
+    pub fn format_bounded(&self, out: &mut String, cap: usize) -> bool {
+        match self {
+            Value::Array(a) => {
+                out.push('{');
+                for (i, v) in a.borrow().iter().enumerate() {
+                    if i > 0 {
+                        out.push(',');
+                    }
+                    if !v.format_bounded(out, cap) {
+                        return false;
+                    }
+                }
+                out.push('}');
+            }
+            Value::Str(s) if out.len().saturating_add(s.len()) > cap => return false,
+            Value::Cell(c) => return c.borrow().format_bounded(out, cap),
+            v => v.format_into(out),
+        }
+        out.len() <= cap
+    }
+
     /// Appends the value as `write` prints it.
     pub fn format_into(&self, out: &mut String) {
         match self {

@@ -200,3 +200,34 @@ fn an_endless_timeout_is_no_deadline() {
     dq.run("t.dq", "write(1 + 1);").unwrap();
     assert_eq!(dq.take_output(), "2\n");
 }
+
+/// `write` of a value too long for the output limit stops before its text is built whole.
+#[test]
+fn writing_a_huge_value_stops_at_the_output_limit_without_building_it() {
+    let mut dq = Interpreter::new();
+    dq.capture_output();
+    dq.set_limits(Limits {
+        max_output: 1000,
+        ..Limits::default()
+    });
+    dq.run("a.dq", "real[] a = new real[1000000];").unwrap();
+    let before = dq::metered::held().unwrap();
+    dq::metered::reset_peak();
+    let err = dq.run("w.dq", "write(a);").unwrap_err();
+    let peak = dq::metered::peak().unwrap() - before;
+    assert!(err.to_string().contains("output limit"), "{err}");
+    assert!(peak < 64 << 10, "formatting held {peak} bytes");
+    assert_eq!(dq.take_output(), "");
+}
+
+/// `string(x)` of a value whose text would not fit in the memory budget is refused (250,000
+/// dual quaternions hold 18 MB; their text, about 170 bytes each, would take 42 MB more).
+#[test]
+fn the_text_of_a_huge_value_counts_against_the_budget() {
+    let (text, _) = run_measured(
+        "dualquat M = motor(dual(pi/7, 1/3), line(O, (1, 2, 3))); dualquat[] a; \
+         for (int i = 0; i < 250000; ++i) a.push(M); \
+         string s = string(a); write(\"never\");",
+    );
+    assert!(text.contains("memory limit reached"), "{text}");
+}

@@ -1,10 +1,15 @@
-//! lex → parse → check → run with tight limits, output captured, diagnostics rendered.
+//! lex → parse → check → run with tight limits, output captured, diagnostics rendered, and
+//! whatever the script drew rendered as PNG and as SVG.
 #![no_main]
 
 use dq::{Interpreter, Limits};
 use libfuzzer_sys::fuzz_target;
 use std::sync::Once;
 use std::time::Duration;
+
+// As in the `dq` command, so that the memory budget bounds totals.
+#[global_allocator]
+static ALLOC: dq::metered::Metered = dq::metered::Metered;
 
 static INIT: Once = Once::new();
 
@@ -32,6 +37,11 @@ fuzz_target!(|data: &[u8]| {
     match dq.run("fuzz.dq", source) {
         Ok(()) => {
             let _ = dq.take_output();
+            // The renderer too: any picture a script can make must render or fail cleanly.
+            if !dq.picture().is_empty() {
+                let _ = dq.png();
+                let _ = dq.picture().to_svg();
+            }
         }
         Err(diags) => {
             let text = dq.render(&diags, false);

@@ -157,6 +157,39 @@ impl Machine {
         ops::binary(op, a, b).map_err(RtError::new)
     }
 
+    /// Formats values as `write` prints them (separated by spaces), stopping with an error
+    /// as soon as the text would pass what may still be printed (`for_output`) or the memory
+    /// budget: the text of a huge array is never built whole.
+    pub fn format_values(&mut self, values: &[Value], for_output: bool) -> Result<String, RtError> {
+        let output_room = if for_output {
+            self.limits.max_output.saturating_sub(self.written)
+        } else {
+            usize::MAX
+        };
+        // The text is built, then copied once more (into a string value, or printed).
+        let memory_room = self.guard().memory_room().map_or(usize::MAX, |n| n / 2);
+        let cap = output_room.min(memory_room);
+        let mut s = String::new();
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                s.push(' ');
+            }
+            if !v.format_bounded(&mut s, cap) {
+                self.charge(bytes(s.len()))?;
+                return Err(RtError::new(if output_room <= memory_room {
+                    format!(
+                        "output limit reached: more than {} bytes written",
+                        self.limits.max_output
+                    )
+                } else {
+                    crate::guard::Stop::MemoryLimit(self.limits.max_memory.unwrap_or(0)).to_string()
+                }));
+            }
+        }
+        self.charge(bytes(s.len()))?;
+        Ok(s)
+    }
+
     /// Before a built-in call: the work of walking its array, string and path arguments.
     pub(super) fn charge_arguments(&mut self, args: &[Value]) -> Result<(), RtError> {
         let steps: u64 = args.iter().map(work).sum();

@@ -69,13 +69,7 @@ fn dq8(q: DualQuat) -> [f64; 8] {
 }
 
 fn write_values(m: &mut Machine, args: &[Value]) -> Result<Value, RtError> {
-    let mut s = String::new();
-    for (i, v) in args.iter().enumerate() {
-        if i > 0 {
-            s.push(' ');
-        }
-        v.format_into(&mut s);
-    }
+    let mut s = m.format_values(args, true)?;
     s.push('\n');
     m.print(&s)?;
     Ok(Value::Void)
@@ -268,7 +262,7 @@ fn table() -> Vec<Builtin> {
         builtin!(
             "string string(any x)",
             "x formatted as write prints it.",
-            |x: Value| x.to_string()
+            m; |x: Value| m.format_values(std::slice::from_ref(&x), false)
         ),
         builtin!(
             "string format(real x, int digits)",
