@@ -49,6 +49,7 @@ cases! {
     no_overload => 1,
     ambiguous_call => 1,
     wrong_return => 1,
+    abort_is_a_name => 1,
     type_mismatch => 1,
     dual_inverse => 1,
     index_range => 1,

@@ -63,5 +63,6 @@ scripts!(
     widening,
     functions,
     formulas,
-    imports
+    imports,
+    closures
 );

@@ -17,6 +17,9 @@ pub enum Place {
     Capture(u32),
     /// A slot of the global frame (the script's top level, the constants, the built-in state).
     Global(u32),
+    /// A global slot holding a cell: a variable of a block or loop body at the top level that
+    /// a nested function captures, so that each run of its declaration makes a fresh cell.
+    GlobalCell(u32),
 }
 
 /// An implicit widening, inserted by the checker.
@@ -256,7 +259,7 @@ pub struct St {
 #[derive(Clone, Debug)]
 pub enum StKind {
     Expr(Ex),
-    /// Initialise a fresh variable (a `LocalCell` gets a new cell each time).
+    /// Initialise a fresh variable (a `LocalCell` or `GlobalCell` gets a new cell each time).
     Declare(Place, Ex),
     Block(Vec<St>),
     If(Ex, Box<St>, Option<Box<St>>),

@@ -417,12 +417,32 @@ impl<'s> Checker<'s> {
     }
 
     fn top_level(&mut self, stmts: &[Stmt]) -> Vec<St> {
-        self.fns[0].boxed_names = HashSet::new();
         let mut out = Vec::new();
         for s in stmts {
-            self.stmt(s, &mut out);
+            self.top_level_stmt(s, &mut out);
         }
         out
+    }
+
+    /// A statement of the script's (or an import's) top scope. The variables of its blocks and
+    /// loop bodies are globals; those that a function inside the statement mentions live in
+    /// cells, made fresh each time their declaration runs (see [`Checker::declare_var`]).
+    fn top_level_stmt(&mut self, s: &Stmt, out: &mut Vec<St>) {
+        let opens_scope = matches!(
+            s.kind,
+            StmtKind::Block(_)
+                | StmtKind::If { .. }
+                | StmtKind::While { .. }
+                | StmtKind::DoWhile { .. }
+                | StmtKind::For { .. }
+                | StmtKind::ForEach { .. }
+        );
+        self.fns[0].boxed_names = if opens_scope {
+            scan::names_in_nested_functions(&[], std::slice::from_ref(s))
+        } else {
+            HashSet::new()
+        };
+        self.stmt(s, out);
     }
 
     // ----- scopes and names -----
@@ -464,7 +484,7 @@ impl<'s> Checker<'s> {
     /// Declares a variable in the innermost scope and returns where it lives.
     fn declare_var(&mut self, name: &ast::Ident, ty: Type) -> Place {
         let level = self.level();
-        let boxed = level > 0 && self.cur().boxed_names.contains(&name.name);
+        let boxed = self.in_cell(&name.name);
         self.check_redeclaration(name, None);
         let slot = self.alloc_slot(&ty);
         let binding = Binding {
@@ -477,6 +497,14 @@ impl<'s> Checker<'s> {
             self.session.user_globals.push((name.name.clone(), slot));
         }
         place_of(level, slot, boxed)
+    }
+
+    /// Whether a variable declared here may be captured, so lives in a cell that its
+    /// declaration makes anew each time it runs: a closure made in one iteration of a loop
+    /// keeps that iteration's variable. The script's top scope runs once, so its variables
+    /// stay plain globals (the REPL and the embedding API read them by slot).
+    fn in_cell(&mut self, name: &str) -> bool {
+        (self.level() > 0 || self.session.scopes.len() > 2) && self.cur().boxed_names.contains(name)
     }
 
     fn bind(&mut self, name: &ast::Ident, binding: Binding) {
@@ -546,7 +574,7 @@ impl<'s> Checker<'s> {
     /// an enclosing one.
     fn resolve_place(&mut self, level: usize, slot: u32, boxed: bool, span: Span) -> Place {
         let here = self.level();
-        if level == 0 {
+        if level == 0 && !boxed {
             return Place::Global(slot);
         }
         if level == here {
@@ -568,7 +596,7 @@ impl<'s> Checker<'s> {
             return Place::Capture(i);
         }
         let outer = if fn_index - 1 == level {
-            Place::LocalCell(slot)
+            place_of(level, slot, true)
         } else {
             self.capture_into(fn_index - 1, level, slot)
         };
@@ -940,7 +968,7 @@ impl<'s> Checker<'s> {
                 self.import_stack.push(key);
                 let mut body = Vec::new();
                 for s in &program.stmts {
-                    self.stmt(s, &mut body);
+                    self.top_level_stmt(s, &mut body);
                 }
                 self.import_stack.pop();
                 out.push(St {
@@ -978,7 +1006,7 @@ impl<'s> Checker<'s> {
         let Some(name) = &def.name else { return };
         let sig = Rc::new(self.signature_of(def, name.name.clone()));
         let level = self.level();
-        let boxed = level > 0 && self.cur().boxed_names.contains(&name.name);
+        let boxed = self.in_cell(&name.name);
         self.check_redeclaration(name, Some(&sig));
         let ty = sig.function_type();
         let slot = self.alloc_slot(&ty);
@@ -2690,12 +2718,11 @@ enum Slot {
 }
 
 fn place_of(level: usize, slot: u32, boxed: bool) -> Place {
-    if level == 0 {
-        Place::Global(slot)
-    } else if boxed {
-        Place::LocalCell(slot)
-    } else {
-        Place::Local(slot)
+    match (level, boxed) {
+        (0, false) => Place::Global(slot),
+        (0, true) => Place::GlobalCell(slot),
+        (_, true) => Place::LocalCell(slot),
+        (_, false) => Place::Local(slot),
     }
 }
 
@@ -2799,7 +2826,9 @@ fn fields_note(t: &Type) -> String {
     }
 }
 
-/// Whether a statement list always ends in `return` (for the missing-return check).
+/// Whether a statement list always ends in `return` (for the missing-return check). Decided
+/// from the statements' shape alone: no call counts as never returning, whatever its callee
+/// is named (DQ has no built-in that never returns; Asymptote does not exempt its `abort`).
 fn always_returns(stmts: &[Stmt]) -> bool {
     stmts.iter().any(stmt_returns)
 }
@@ -2819,12 +2848,6 @@ fn stmt_returns(s: &Stmt) -> bool {
         StmtKind::For {
             cond: None, body, ..
         } => !scan::contains_break(body),
-        StmtKind::Expr(Expr {
-            kind: ExprKind::Call { callee, .. },
-            ..
-        }) => {
-            matches!(&callee.kind, ExprKind::Name(id) if &*id.name == "abort")
-        }
         _ => false,
     }
 }

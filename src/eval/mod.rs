@@ -431,6 +431,10 @@ impl Machine {
                 _ => None,
             },
             Place::Capture(s) => self.captures.get(s as usize).map(|c| c.borrow().clone()),
+            Place::GlobalCell(s) => match self.globals.get(s as usize) {
+                Some(Value::Cell(c)) => Some(c.borrow().clone()),
+                _ => None,
+            },
         };
         v.ok_or_else(|| RtError::new("internal error: variable slot out of range"))
     }
@@ -454,6 +458,13 @@ impl Machine {
                 }
                 None => None,
             },
+            Place::GlobalCell(s) => match self.globals.get(s as usize) {
+                Some(Value::Cell(c)) => {
+                    *c.borrow_mut() = v;
+                    return Ok(());
+                }
+                _ => None,
+            },
         };
         match slot {
             Some(slot) => {
@@ -473,6 +484,12 @@ impl Machine {
                     "internal error: captured variable is not a cell",
                 )),
             },
+            Place::GlobalCell(s) => match self.globals.get(s as usize) {
+                Some(Value::Cell(c)) => Ok(c.clone()),
+                _ => Err(RtError::new(
+                    "internal error: captured variable is not a cell",
+                )),
+            },
             Place::Capture(s) => self
                 .captures
                 .get(s as usize)
@@ -482,16 +499,20 @@ impl Machine {
         }
     }
 
+    /// Initialises a variable: a captured one gets a new cell each time its declaration runs,
+    /// so that closures made in different iterations of a loop hold different variables.
     fn declare(&mut self, place: Place, v: Value) -> Result<(), RtError> {
-        match place {
-            Place::LocalCell(s) => match self.stack.get_mut(self.base + s as usize) {
-                Some(slot) => {
-                    *slot = Value::Cell(Rc::new(RefCell::new(v)));
-                    Ok(())
-                }
-                None => Err(RtError::new("internal error: variable slot out of range")),
-            },
-            _ => self.store(place, v),
+        let slot = match place {
+            Place::LocalCell(s) => self.stack.get_mut(self.base + s as usize),
+            Place::GlobalCell(s) => self.globals.get_mut(s as usize),
+            _ => return self.store(place, v),
+        };
+        match slot {
+            Some(slot) => {
+                *slot = Value::Cell(Rc::new(RefCell::new(v)));
+                Ok(())
+            }
+            None => Err(RtError::new("internal error: variable slot out of range")),
         }
     }
 
@@ -670,7 +691,7 @@ impl Machine {
         match place {
             Place::Local(s) => self.stack.get(self.base + s as usize),
             Place::Global(s) => self.globals.get(s as usize),
-            Place::LocalCell(_) | Place::Capture(_) => None,
+            Place::LocalCell(_) | Place::Capture(_) | Place::GlobalCell(_) => None,
         }
     }
 
