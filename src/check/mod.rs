@@ -1071,10 +1071,15 @@ impl<'s> Checker<'s> {
         if sig.ret != Type::Void && sig.ret != Type::Error && !always_returns(&def.body) {
             let at = def.name.as_ref().map_or(def.span, |n| n.span);
             self.diags.push(
-                err(
-                    at,
-                    format!("`{}` may end without returning a {}", sig.name, sig.ret),
-                )
+                err(at, {
+                    let ret = sig.ret.to_string();
+                    let article = if ret.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                        "an"
+                    } else {
+                        "a"
+                    };
+                    format!("`{}` may end without returning {article} {ret}", sig.name)
+                })
                 .with_note("add a `return` at the end of the function body"),
             );
         }
