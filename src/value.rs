@@ -249,29 +249,10 @@ impl PartialEq for Value {
     }
 }
 
-/// Formats a real as `write` does: the shortest decimal that reads back to the same f64,
-/// without a decimal point when integral, in exponent form (`1e-20`, `1.5e+16`) outside
-/// 1e-5 ≤ |x| < 1e16.
+/// Formats a real as `write` does (the algebra's one number formatter, see
+/// [`crate::algebra::format`]).
 pub fn format_real(x: f64, out: &mut String) {
-    // One formatter for the language and the algebra's messages.
-    out.push_str(&crate::algebra::fmt_real(x));
-}
-
-/// Appends `x` with an explicit sign (`+2`, `-2`) for the terms of a dual or quaternion.
-fn format_term(x: f64, out: &mut String) {
-    // -0 prints as +0: a sign on zero says nothing to the reader.
-    if x >= 0.0 {
-        out.push('+');
-    }
-    format_real(x, out);
-}
-
-fn format_quat(q: &Quat, out: &mut String) {
-    format_real(q.w, out);
-    for (c, unit) in [(q.x, 'i'), (q.y, 'j'), (q.z, 'k')] {
-        format_term(c, out);
-        out.push(unit);
-    }
+    let _ = crate::algebra::format::write_real(out, x);
 }
 
 impl Value {
@@ -284,34 +265,21 @@ impl Value {
                 let _ = write!(out, "{n}");
             }
             Value::Real(x) => format_real(*x, out),
+            // The algebra types print through their Display, the one formatter.
             Value::Pair(p) => {
-                out.push('(');
-                format_real(p.x, out);
-                out.push(',');
-                format_real(p.y, out);
-                out.push(')');
+                let _ = write!(out, "{p}");
             }
             Value::Triple(p) => {
-                out.push('(');
-                format_real(p.x, out);
-                out.push(',');
-                format_real(p.y, out);
-                out.push(',');
-                format_real(p.z, out);
-                out.push(')');
+                let _ = write!(out, "{p}");
             }
             Value::Dual(d) => {
-                format_real(d.a, out);
-                format_term(d.b, out);
-                out.push('ε');
+                let _ = write!(out, "{d}");
             }
-            Value::Quat(q) => format_quat(q, out),
+            Value::Quat(q) => {
+                let _ = write!(out, "{q}");
+            }
             Value::DualQuat(dq) => {
-                out.push('(');
-                format_quat(&dq.q, out);
-                out.push_str(")+(");
-                format_quat(&dq.qo, out);
-                out.push_str(")ε");
+                let _ = write!(out, "{dq}");
             }
             Value::Str(s) => out.push_str(s),
             Value::Array(a) => {
@@ -381,6 +349,14 @@ mod tests {
     #[test]
     fn algebra_values_print_every_term() {
         assert_eq!(Value::Dual(Dual { a: 1.0, b: -2.0 }).to_string(), "1-2ε");
+        // the same formatter as the algebra's messages: NaN terms keep their sign
+        let nan = Dual::new(1.0, f64::NAN);
+        assert_eq!(Value::Dual(nan).to_string(), "1+nanε");
+        assert_eq!(Value::Dual(nan).to_string(), nan.to_string());
+        assert_eq!(
+            Value::Dual(Dual::new(-f64::NAN, -f64::NAN)).to_string(),
+            "-nan-nanε"
+        );
         let q = Quat {
             w: 1.0,
             x: 2.0,

@@ -3,7 +3,8 @@
 //! Every smooth function extends by f(a + bε) = f(a) + b f′(a) ε, so the dual part of
 //! f(x + ε) is the derivative f′(x).
 
-use super::{err, fmt_real, fmt_term, Result};
+use super::format::{write_real, write_term};
+use super::{err, fmt_real, Result};
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -17,7 +18,9 @@ pub struct Dual {
 impl fmt::Display for Dual {
     /// `1+2ε`, `1-2ε`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}{}ε", fmt_real(self.a), fmt_term(self.b))
+        write_real(f, self.a)?;
+        write_term(f, self.b)?;
+        f.write_str("ε")
     }
 }
 
@@ -101,7 +104,8 @@ impl Dual {
         Dual::new(r, r * phi)
     }
 
-    /// zⁿ = aⁿ + n aⁿ⁻¹ b ε for any integer n; negative n with a = 0 is an error.
+    /// zⁿ = aⁿ + n aⁿ⁻¹ b ε for any integer n (i64::MIN included); negative n with a = 0 is
+    /// an error.
     pub fn powi(self, n: i64) -> Result<Dual> {
         if n < 0 && self.a == 0.0 {
             return err(format!(
@@ -111,11 +115,9 @@ impl Dual {
         if n == 0 {
             return Ok(Dual::ONE);
         }
-        // a^(n−1), then aⁿ = a^(n−1)·a (exact for a = 0, n = 1).
-        let am1 = match i32::try_from(n - 1) {
-            Ok(k) => self.a.powi(k),
-            Err(_) => self.a.powf((n - 1) as f64),
-        };
+        // a^(n−1), then aⁿ = a^(n−1)·a (exact for a = 0, n = 1). n − 1 is taken in i128, as
+        // it does not fit in an i64 for n = i64::MIN.
+        let am1 = real_powi(self.a, i128::from(n) - 1);
         Ok(self.chain(am1 * self.a, n as f64 * am1))
     }
 
@@ -264,7 +266,7 @@ impl Dual {
                 "asin of a dual number with real part outside (-1, 1) ({self})"
             ));
         }
-        Ok(self.chain(self.a.asin(), 1.0 / (1.0 - self.a * self.a).sqrt()))
+        Ok(self.chain(self.a.asin(), 1.0 / one_minus_square_root(self.a)))
     }
 
     /// arccos z = arccos a − b/√(1−a²) ε; an error unless |a| < 1.
@@ -274,7 +276,7 @@ impl Dual {
                 "acos of a dual number with real part outside (-1, 1) ({self})"
             ));
         }
-        Ok(self.chain(self.a.acos(), -1.0 / (1.0 - self.a * self.a).sqrt()))
+        Ok(self.chain(self.a.acos(), -1.0 / one_minus_square_root(self.a)))
     }
 
     /// arctan z = arctan a + b/(1+a²) ε.
@@ -306,6 +308,30 @@ impl Dual {
     #[inline]
     pub fn is_finite(self) -> bool {
         self.a.is_finite() && self.b.is_finite()
+    }
+}
+
+/// √(1 − a²) as √((1 − a)(1 + a)): 1 − a and 1 + a are exact for |a| ≤ 1, so the root keeps
+/// its full precision next to ±1, where 1 − a² would have lost the low bits of a.
+fn one_minus_square_root(a: f64) -> f64 {
+    ((1.0 - a) * (1.0 + a)).sqrt()
+}
+
+/// The real power aᵏ for any integer k (an i128, so that i64::MIN − 1 fits), with the sign of
+/// a negative a from the parity of k even where k is too large for an f64 to hold exactly.
+pub fn real_powi(a: f64, k: i128) -> f64 {
+    if let Ok(k) = i32::try_from(k) {
+        return a.powi(k);
+    }
+    // |a|ᵏ = |a|^k₁ · |a|^k₂ with k₁ = k rounded to an f64 and k₂ = k − k₁ (an exact small
+    // integer): powf alone would see only k₁, off by a relative 2⁻⁵³ that the power magnifies.
+    let k1 = k as f64;
+    let k2 = i32::try_from(k - k1 as i128).unwrap_or(0);
+    let magnitude = a.abs().powf(k1) * a.abs().powi(k2);
+    if a < 0.0 && k % 2 != 0 {
+        -magnitude
+    } else {
+        magnitude
     }
 }
 

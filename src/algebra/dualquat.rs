@@ -2,7 +2,7 @@
 //!
 //! In dual form Q = Q₀ + Q₁i + Q₂j + Q₃k with dual coefficients Qₙ = qₙ + qₙ°ε.
 
-use super::{err, Dual, Quat, Result, Vec3};
+use super::{err, scale, Dual, Quat, Result, Vec3};
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -145,7 +145,8 @@ impl DualQuat {
         Dual::new(self.q.norm_squared(), 2.0 * Quat::dot(self.q, self.qo))
     }
 
-    /// The dual norm |Q| = |q| + ((q, q°)/|q|)ε; an error for q = 0.
+    /// The dual norm |Q| = |q| + ((q, q°)/|q|)ε; an error for q = 0. Where |q|² would
+    /// overflow or underflow the dual part is (q/|q|, q°).
     pub fn abs(self) -> Result<Dual> {
         let n = self.q.norm();
         if n == 0.0 || !n.is_finite() {
@@ -153,7 +154,10 @@ impl DualQuat {
                 "abs of a dual quaternion with zero principal part ({self})"
             ));
         }
-        Ok(Dual::new(n, Quat::dot(self.q, self.qo) / n))
+        if scale::safe(self.q.norm_squared()) {
+            return Ok(Dual::new(n, Quat::dot(self.q, self.qo) / n));
+        }
+        Ok(Dual::new(n, Quat::dot(self.q / n, self.qo)))
     }
 
     /// The invariant (q, q°).
@@ -162,27 +166,42 @@ impl DualQuat {
         Quat::dot(self.q, self.qo)
     }
 
-    /// The parameter (q, q°)/|q|² (the pitch, for a pure Q); an error for q = 0.
+    /// The parameter (q, q°)/|q|² (the pitch, for a pure Q); an error for q = 0. Where |q|²
+    /// would overflow or underflow it is (q/|q|, q°)/|q|.
     pub fn parameter(self) -> Result<f64> {
         let n2 = self.q.norm_squared();
-        if n2 == 0.0 || !n2.is_finite() {
+        if scale::safe(n2) {
+            return Ok(self.invariant() / n2);
+        }
+        let n = self.q.norm();
+        if n == 0.0 || !n.is_finite() {
             return err(format!(
                 "parameter of a dual quaternion with zero principal part ({self})"
             ));
         }
-        Ok(self.invariant() / n2)
+        Ok(Quat::dot(self.q / n, self.qo) / n)
     }
 
     /// Q⁻¹ = Q* (|Q|²)⁻¹ with the dual inverse (n + sε)⁻¹ = 1/n − (s/n²)ε; an error for q = 0.
+    /// Where |q|² would overflow or underflow it is q⁻¹ − q⁻¹q°q⁻¹ε with the rescaled
+    /// [`Quat::inverse`].
     pub fn inverse(self) -> Result<DualQuat> {
         let n2 = self.q.norm_squared();
-        if n2 == 0.0 || !n2.is_finite() {
-            return err(format!(
-                "inverse of a dual quaternion with zero principal part ({self})"
-            ));
+        if scale::safe(n2) {
+            let s = 2.0 * Quat::dot(self.q, self.qo);
+            return Ok(Dual::new(1.0 / n2, -s / (n2 * n2)) * self.conj());
         }
-        let s = 2.0 * Quat::dot(self.q, self.qo);
-        Ok(Dual::new(1.0 / n2, -s / (n2 * n2)) * self.conj())
+        let Ok(qi) = self.q.inverse() else {
+            let why = if self.q.is_zero() {
+                "with zero principal part"
+            } else if self.q.is_finite() {
+                "whose inverse overflows"
+            } else {
+                "with a non-finite principal part"
+            };
+            return err(format!("inverse of a dual quaternion {why} ({self})"));
+        };
+        Ok(DualQuat::new(qi, -(qi * self.qo * qi)))
     }
 
     /// The full normalisation Q/|Q| = q/|q| + (q°/|q| − (q, q°) q/|q|³)ε: the result has
@@ -190,6 +209,10 @@ impl DualQuat {
     pub fn unit(self) -> Result<DualQuat> {
         let n = self.q.norm();
         if n == 0.0 || !n.is_finite() {
+            if n.is_infinite() && self.is_finite() {
+                // |q| overflows only for components near the largest real: halve them first.
+                return (self * 0.5).unit();
+            }
             return err(format!(
                 "unit of a dual quaternion with zero principal part ({self})"
             ));

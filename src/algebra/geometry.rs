@@ -10,14 +10,10 @@
 //! | plane | **n** + dε | **n**·**x** + d = 0 |
 
 use super::quat::{fmt_matrix3, ROTATION_MATRIX_TOL};
-use super::{err, fmt_real, Dual, DualQuat, Quat, Result, Vec3};
+use super::{err, fmt_real, scale, Dual, DualQuat, Quat, Result, Vec3};
 
 /// The tolerance within which `motor`'s axis must be a unit line.
 pub const AXIS_TOL: f64 = 1e-9;
-
-fn fmt_vec(v: Vec3) -> String {
-    format!("({},{},{})", fmt_real(v.x), fmt_real(v.y), fmt_real(v.z))
-}
 
 /// The affine point P = 1 + **p**ε.
 #[inline]
@@ -47,7 +43,7 @@ pub fn screw(v: Vec3, m: Vec3) -> DualQuat {
 /// an error for a zero direction.
 pub fn line(p: Vec3, dir: Vec3) -> Result<DualQuat> {
     let Some(v) = dir.try_unit() else {
-        return err(format!("line with the zero direction {}", fmt_vec(dir)));
+        return err(format!("line with the zero direction {dir}"));
     };
     Ok(screw(v, p.cross(v)))
 }
@@ -62,7 +58,7 @@ pub fn plane(n: Vec3, d: f64) -> DualQuat {
 /// an error for a zero normal.
 pub fn plane_through(p: Vec3, n: Vec3) -> Result<DualQuat> {
     let Some(u) = n.try_unit() else {
-        return err(format!("plane_through with the zero normal {}", fmt_vec(n)));
+        return err(format!("plane_through with the zero normal {n}"));
     };
     Ok(plane(u, -u.dot(p)))
 }
@@ -82,10 +78,15 @@ pub fn to_point(p: DualQuat) -> Result<Vec3> {
 pub fn line_point(l: DualQuat) -> Result<Vec3> {
     let v = l.q.vector();
     let n2 = v.norm_squared();
-    if n2 == 0.0 || !n2.is_finite() {
+    if scale::safe(n2) {
+        return Ok(v.cross(l.qo.vector()) / n2);
+    }
+    // ‖v‖² overflows or underflows: the same point from v/‖v‖.
+    let n = v.norm();
+    if n == 0.0 || !n.is_finite() {
         return err(format!("line_point of a line with zero direction ({l})"));
     }
-    Ok(v.cross(l.qo.vector()) / n2)
+    Ok((v / n).cross(l.qo.vector()) / n)
 }
 
 /// The direction **v** of the line **v** + **m**ε.
@@ -136,7 +137,7 @@ pub fn rotor(theta: f64, axis: DualQuat) -> Result<DualQuat> {
 /// The pure translation by d along **a**: 1 + (d/2) unit(**a**) ε; an error for **a** = 0.
 pub fn translator(d: f64, a: Vec3) -> Result<DualQuat> {
     let Some(u) = a.try_unit() else {
-        return err(format!("translator along the zero vector {}", fmt_vec(a)));
+        return err(format!("translator along the zero vector {a}"));
     };
     Ok(DualQuat::new(Quat::IDENTITY, Quat::pure(u * (0.5 * d))))
 }
@@ -173,8 +174,8 @@ pub fn transform_plane(m: DualQuat, pl: DualQuat) -> DualQuat {
 #[inline]
 pub fn transform(m: DualQuat, p: Vec3) -> Result<Vec3> {
     let n2 = m.q.norm_squared();
-    if n2 == 0.0 || !n2.is_finite() {
-        return Err(transform_error(m));
+    if !scale::safe(n2) {
+        return transform_rescaled(m, p);
     }
     let s = 2.0 / n2;
     let (w, wo) = (m.q.w, m.qo.w);
@@ -197,6 +198,18 @@ pub fn transform_unit(m: DualQuat, p: Vec3) -> Vec3 {
     let c = v.cross(p) * 2.0;
     let t = (vo * w - v * wo + v.cross(vo)) * 2.0;
     p + c * w + v.cross(c) + t
+}
+
+/// [`transform`] where |λ|² overflows or underflows: the point is the same for Λ/|λ|
+/// (a real factor cancels in the sandwich), whose |λ| is 1. An error for λ = 0.
+#[cold]
+#[inline(never)]
+fn transform_rescaled(m: DualQuat, p: Vec3) -> Result<Vec3> {
+    let n = m.q.norm();
+    if n == 0.0 || !n.is_finite() || !m.is_finite() {
+        return Err(transform_error(m));
+    }
+    transform(m / n, p)
 }
 
 /// The error of `transform`, kept out of line so that the fast path stays small.
@@ -224,8 +237,15 @@ pub fn rodrigues_hamilton(theta: Dual, axis: DualQuat, l: DualQuat) -> Result<Du
 /// **t** = vec(2λ°λ*) (both divided by |λ|² for a non-unit λ, so that M**p** = transform(Λ, **p**)).
 /// λ = 0 gives [0 0; 0 1].
 pub fn to_matrix4(m: DualQuat) -> [[f64; 4]; 4] {
-    let r = m.q.to_matrix();
     let n2 = m.q.norm_squared();
+    if !scale::safe(n2) {
+        let n = m.q.norm();
+        if n > 0.0 && n.is_finite() {
+            // |λ|² overflows or underflows: the same matrix from Λ/|λ|.
+            return to_matrix4(m / n);
+        }
+    }
+    let r = m.q.to_matrix();
     let t = if n2 == 0.0 {
         Vec3::ZERO
     } else {
@@ -255,7 +275,7 @@ pub fn from_matrix4(m: [[f64; 4]; 4]) -> Result<DualQuat> {
         return err(format!(
             "dualquat from a matrix that is not rigid (rotation {}, last row {})",
             fmt_matrix3(&r),
-            fmt_vec(Vec3::new(m[3][0], m[3][1], m[3][2])) + "," + &fmt_real(m[3][3])
+            Vec3::new(m[3][0], m[3][1], m[3][2]).to_string() + "," + &fmt_real(m[3][3])
         ));
     }
     let q = Quat::from_matrix(r).map_err(|e| {

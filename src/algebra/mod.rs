@@ -18,13 +18,16 @@
 
 pub mod dual;
 pub mod dualquat;
+pub mod format;
 pub mod geometry;
 pub mod quat;
+pub(crate) mod scale;
 pub mod screw;
 pub mod vector;
 
 pub use dual::Dual;
 pub use dualquat::DualQuat;
+pub use format::fmt_real;
 pub use quat::Quat;
 pub use vector::{Vec2, Vec3};
 
@@ -62,57 +65,9 @@ pub(crate) fn err<T>(message: impl Into<String>) -> Result<T> {
     Err(AlgebraError::new(message))
 }
 
-/// Formats a real the way the language prints it: the shortest decimal that reads back to the
-/// same f64, without a decimal point when integral, in exponent form (`1e-20`, `1.5e+16`)
-/// outside 1e-5 ≤ |x| < 1e16.
-pub fn fmt_real(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    if !x.is_finite() {
-        return if x.is_nan() {
-            "nan".to_string()
-        } else if x > 0.0 {
-            "inf".to_string()
-        } else {
-            "-inf".to_string()
-        };
-    }
-    let ax = x.abs();
-    if (1e-5..1e16).contains(&ax) {
-        format!("{x}")
-    } else {
-        let s = format!("{x:e}");
-        match s.split_once('e') {
-            Some((m, e)) if !e.starts_with('-') => format!("{m}e+{e}"),
-            _ => s,
-        }
-    }
-}
-
-/// Writes `x` as a signed term (`+2`, `-2`) for the sum notation of duals and quaternions.
-pub(crate) fn fmt_term(x: f64) -> String {
-    let s = fmt_real(x);
-    if s.starts_with('-') {
-        s
-    } else {
-        format!("+{s}")
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn reals_print_like_the_language() {
-        assert_eq!(fmt_real(2.0), "2");
-        assert_eq!(fmt_real(0.1), "0.1");
-        assert_eq!(fmt_real(-0.5), "-0.5");
-        assert_eq!(fmt_real(1e-20), "1e-20");
-        assert_eq!(fmt_real(1.5e16), "1.5e+16");
-        assert_eq!(fmt_real(-0.0), "0");
-    }
 
     #[test]
     fn error_displays_its_message() {

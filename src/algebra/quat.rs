@@ -1,7 +1,8 @@
 //! Hamilton quaternions q = w + xi + yj + zk with i² = j² = k² = ijk = −1.
 
-use super::{err, fmt_real, fmt_term, Result, Vec3};
-use std::fmt;
+use super::format::{write_real, write_term};
+use super::{err, fmt_real, scale, Result, Vec3};
+use std::fmt::{self, Write};
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A quaternion q = w + xi + yj + zk = w + **q** (scalar part w, vector part (x, y, z)).
@@ -16,14 +17,12 @@ pub struct Quat {
 impl fmt::Display for Quat {
     /// `1+2i+3j-4k` (all four terms).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}{}i{}j{}k",
-            fmt_real(self.w),
-            fmt_term(self.x),
-            fmt_term(self.y),
-            fmt_term(self.z)
-        )
+        write_real(f, self.w)?;
+        for (c, unit) in [(self.x, 'i'), (self.y, 'j'), (self.z, 'k')] {
+            write_term(f, c)?;
+            f.write_char(unit)?;
+        }
+        Ok(())
     }
 }
 
@@ -101,10 +100,16 @@ impl Quat {
         self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
     }
 
-    /// |q| = √(q q*).
+    /// |q| = √(q q*), without overflow or underflow for components from 1e-308 to 1e308.
     #[inline]
     pub fn norm(self) -> f64 {
-        self.norm_squared().sqrt()
+        scale::norm(self.norm_squared(), &self.to_array())
+    }
+
+    /// True when every component is zero (of either sign).
+    #[inline]
+    pub fn is_zero(self) -> bool {
+        self == Quat::ZERO
     }
 
     /// The 4-D dot product (p, q) = ½(pq* + qp*) = p₀q₀ + (**p**, **q**).
@@ -125,22 +130,38 @@ impl Quat {
         self.w.is_finite() && self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
 
-    /// q⁻¹ = q*/|q|²; an error for q = 0.
+    /// q⁻¹ = q*/|q|²; an error for q = 0, a non-finite q, or a q so small that q⁻¹
+    /// overflows. Where |q|² would overflow or underflow it is (q*/|q|)/|q|.
     pub fn inverse(self) -> Result<Quat> {
         let n2 = self.norm_squared();
-        if n2 == 0.0 || !n2.is_finite() {
+        if scale::safe(n2) {
+            return Ok(self.conj() / n2);
+        }
+        // |q| overflows only for components near the largest real: halve them, then halve q⁻¹.
+        let (h, back) = if self.norm().is_finite() {
+            (self, 1.0)
+        } else {
+            (self * 0.5, 0.5)
+        };
+        let n = h.norm();
+        let inv = h.conj() / n / n * back;
+        if self.is_zero() || !self.is_finite() || !inv.is_finite() {
             return err(format!("inverse of the quaternion {self}"));
         }
-        Ok(self.conj() / n2)
+        Ok(inv)
     }
 
-    /// q/|q|; an error for q = 0.
+    /// q/|q|; an error for q = 0 or a non-finite q.
     pub fn unit(self) -> Result<Quat> {
-        let n = self.norm();
-        if n == 0.0 || !n.is_finite() {
+        if self.is_zero() || !self.is_finite() {
             return err(format!("unit of the quaternion {self}"));
         }
-        Ok(self / n)
+        let n = self.norm();
+        if n.is_finite() {
+            return Ok(self / n);
+        }
+        // |q| overflows only for components near the largest real: halve them first.
+        Ok((self * 0.5) / (self * 0.5).norm())
     }
 
     /// exp q = e^w (cos‖**q**‖ + sin‖**q**‖ **q**/‖**q**‖).
@@ -195,9 +216,13 @@ impl Quat {
         Ok(acc)
     }
 
-    /// qᵗ = exp(t log q); 0ᵗ = 0 for t > 0, an error for q = 0 and t ≤ 0.
+    /// qᵗ = exp(t log q); for an integer t exactly qᵗ, the repeated product of
+    /// [`Quat::powi`] (so 0⁰ = 1). Otherwise 0ᵗ = 0 for t > 0, an error for q = 0 and t < 0.
     pub fn powf(self, t: f64) -> Result<Quat> {
-        if self.norm_squared() == 0.0 {
+        if t.fract() == 0.0 && t.abs() < 9.0e15 {
+            return self.powi(t as i64);
+        }
+        if self.is_zero() {
             if t > 0.0 {
                 return Ok(Quat::ZERO);
             }
@@ -233,12 +258,7 @@ impl Quat {
     /// cos(θ/2) + sin(θ/2) unit(**a**); an error for a zero axis.
     pub fn from_axis_angle(theta: f64, axis: Vec3) -> Result<Quat> {
         let Some(a) = axis.try_unit() else {
-            return err(format!(
-                "rotation about the zero axis ({},{},{})",
-                fmt_real(axis.x),
-                fmt_real(axis.y),
-                fmt_real(axis.z)
-            ));
+            return err(format!("rotation about the zero axis {axis}"));
         };
         let (s, c) = (0.5 * theta).sin_cos();
         Ok(Quat::from_parts(c, a * s))
@@ -248,8 +268,12 @@ impl Quat {
     #[inline]
     pub fn rotate(self, p: Vec3) -> Result<Vec3> {
         let n2 = self.norm_squared();
-        if n2 == 0.0 || !n2.is_finite() {
-            return err(format!("rotate by the quaternion {self}"));
+        if !scale::safe(n2) {
+            // |q|² overflows or underflows (or q = 0): the same turn by q/|q|.
+            return match self.unit() {
+                Ok(u) => u.rotate(p),
+                Err(_) => err(format!("rotate by the quaternion {self}")),
+            };
         }
         let v = self.vector();
         let t = v.cross(p) * (2.0 / n2);
@@ -258,9 +282,15 @@ impl Quat {
 
     /// The rotation matrix R of unit(q) (the standard one, see FORMULAS.md):
     /// R₀₀ = λ₀²+λ₁²−λ₂²−λ₃², R₀₁ = 2(λ₁λ₂ − λ₀λ₃), … all divided by |q|² so that a non-unit
-    /// q still gives a rotation. The zero quaternion gives the zero matrix.
+    /// q still gives a rotation (of any size: q/|q| where |q|² would overflow or underflow).
+    /// The zero quaternion gives the zero matrix.
     pub fn to_matrix(self) -> [[f64; 3]; 3] {
         let n2 = self.norm_squared();
+        if !scale::safe(n2) {
+            if let Ok(u) = self.unit() {
+                return u.to_matrix();
+            }
+        }
         let s = if n2 == 0.0 { 0.0 } else { 1.0 / n2 };
         let Quat { w, x, y, z } = self;
         [

@@ -4,16 +4,14 @@
 //! For a unit Λ = λ + λ°ε with w = λ₀ ≥ 0 (Λ and −Λ are the same motion), λ = w + **v**,
 //! λ° = w° + **v**°, s = ‖**v**‖ = sin(θ/2), w = cos(θ/2):
 //! θ = 2 atan2(s, w) ∈ [0, π], **a** = **v**/s, θ°/2 = −w°s + (**v**°, **a**)w,
-//! **a**° = (**v**° − (**v**°, **a**)**a**)/s. For s below [`TRANSLATION_TOL`] the motion is a
+//! **a**° = (**v**° − (**v**°, **a**)**a**)/s, for every s > 0 however small (a turn of 1e-300
+//! rad is kept). For s = 0 (or a turn so small that **a**° overflows) the motion is a
 //! translation by **t** = 2 vec(λ°λ*): the axis is the line through the origin along **t**
 //! (θ = 0, θ° = ‖**t**‖); the identity has θ = 0 + 0ε and axis Oz.
 
 use super::dualquat::PURE_TOL;
 use super::geometry::screw;
 use super::{err, AlgebraError, Dual, DualQuat, Quat, Result, Vec3};
-
-/// sin(θ/2) below which a motor is treated as a pure translation (a turn below 2e-14 rad).
-pub const TRANSLATION_TOL: f64 = 1e-14;
 
 /// The normalised representative with w ≥ 0 of ±unit(m).
 fn normalised(fname: &str, m: DualQuat) -> Result<DualQuat> {
@@ -35,8 +33,9 @@ fn params(fname: &str, m: DualQuat) -> Result<(Dual, DualQuat)> {
     let v = u.q.vector();
     let vo = u.qo.vector();
     let s = v.norm();
-    if s > TRANSLATION_TOL {
+    if s > 0.0 {
         let a = v / s;
+        // atan2 keeps θ to full relative precision however small s is.
         let theta = 2.0 * s.atan2(w);
         let along = vo.dot(a);
         let half_slide = -wo * s + along * w;
@@ -44,7 +43,11 @@ fn params(fname: &str, m: DualQuat) -> Result<(Dual, DualQuat)> {
         // Dividing by a small s magnifies the rounding left along a; project it out again so
         // the axis meets the Plücker condition (a, a°) = 0 to rounding.
         let ao = ao - a * ao.dot(a);
-        return Ok((Dual::new(theta, 2.0 * half_slide), screw(a, ao)));
+        if ao.to_array().iter().all(|c| c.is_finite()) {
+            return Ok((Dual::new(theta, 2.0 * half_slide), screw(a, ao)));
+        }
+        // The axis is farther than the largest real: the turn (below 1e-308 of the slide)
+        // is not representable beside it, and the motion is the translation below.
     }
     let t = (vo * w - v * wo + v.cross(vo)) * 2.0;
     let d = t.norm();
@@ -77,11 +80,33 @@ pub fn log(m: DualQuat) -> Result<DualQuat> {
     Ok((th * 0.5) * a)
 }
 
-/// (φ cos φ − sin φ)/φ³ = sinc′(φ)/φ, accurate near 0.
-fn sinc_prime_over_x(x: f64) -> f64 {
-    if x.abs() < 0.1 {
+/// The Taylor coefficients of sinc′(φ)/φ = Σₙ (−1)ⁿ 2n/(2n+1)! φ²⁽ⁿ⁻¹⁾, n = 1…12, each
+/// the f64 nearest the fraction.
+const SINC_PRIME_OVER_X_SERIES: [f64; 12] = [
+    -0.3333333333333333,     // -1/3
+    0.03333333333333333,     // 1/30
+    -0.0011904761904761906,  // -1/840
+    2.2045855379188714e-05,  // 1/45360
+    -2.505210838544172e-07,  // -1/3991680
+    1.9270852604185937e-09,  // 1/518918400
+    -1.0706029224547743e-11, // -1/93405312000
+    4.498331606952833e-14,   // 1/22230464256000
+    -1.4797143443923793e-16, // -1/6758061133824000
+    3.9145882126782523e-19,  // 1/2554547108585472000
+    -8.509974375387505e-22,  // -1/1175091669949317120000
+    1.5472680682522736e-24,  // 1/646300418472124416000000
+];
+
+/// (φ cos φ − sin φ)/φ³ = sinc′(φ)/φ, to a few ulps everywhere. Below 1.5 the closed form
+/// loses digits to cancellation (118 ulps at φ = 0.1, 7 at 0.2), so it is the series there,
+/// whose first omitted term is below 1e-20 of the sum.
+pub(crate) fn sinc_prime_over_x(x: f64) -> f64 {
+    if x.abs() < 1.5 {
         let x2 = x * x;
-        -1.0 / 3.0 + x2 * (1.0 / 30.0 + x2 * (-1.0 / 840.0 + x2 * (1.0 / 45360.0 - x2 / 3991680.0)))
+        SINC_PRIME_OVER_X_SERIES
+            .iter()
+            .rev()
+            .fold(0.0, |acc, c| acc * x2 + c)
     } else {
         (x * x.cos() - x.sin()) / (x * x * x)
     }
@@ -111,9 +136,26 @@ pub fn exp(x: DualQuat) -> Result<DualQuat> {
     Ok(sinc_phi * x.screw_part() + cos_phi)
 }
 
-/// The power Λᵗ = exp(t log Λ): the screw motion about the same axis by tΘ (turn tθ, slide
-/// tθ°) — not a straight-line slide. Uses ±unit(m) with w ≥ 0.
+/// The power Qᵗ. For an integer t it is Qᵗ = Q·Q⋯Q exactly ([`DualQuat::powi`]; Q⁰ = 1, and
+/// Q⁻ⁿ needs q ≠ 0), for any Q. Otherwise Q = |Q|·U with the dual norm |Q| (a dual number,
+/// which commutes with every dual quaternion) and U = ±unit(Q) with w ≥ 0, and
+/// Qᵗ = |Q|ᵗ·exp(t log U): for a unit motor the screw motion about the same axis by tΘ (turn
+/// tθ, slide tθ°), not a straight-line slide. An error for a non-finite Q, and for q = 0 with
+/// a non-integer t.
 pub fn pow(m: DualQuat, t: f64) -> Result<DualQuat> {
+    if !m.is_finite() {
+        return err(format!("pow of the non-finite dual quaternion {m}"));
+    }
+    if t.fract() == 0.0 && t.abs() < 9.0e15 {
+        return m.powi(t as i64);
+    }
+    let u = normalised("pow", m)?;
+    let norm = m.abs()?.powf(t)?;
+    Ok(unit_pow(u, t)? * norm)
+}
+
+/// Λᵗ = exp(t log Λ) for a normalised Λ (unit, w ≥ 0).
+fn unit_pow(m: DualQuat, t: f64) -> Result<DualQuat> {
     exp(log(m)? * t)
 }
 
@@ -127,7 +169,7 @@ pub fn sclerp(a: DualQuat, b: DualQuat, t: f64) -> Result<DualQuat> {
         b = -b;
     }
     let d = a.conj() * b;
-    Ok(a * pow(d, t)?)
+    Ok(a * unit_pow(d, t)?)
 }
 
 #[cfg(test)]
@@ -138,6 +180,35 @@ mod tests {
     use crate::algebra::quat::tests::{arb_axis, arb_vec, vclose};
     use proptest::prelude::*;
     use std::f64::consts::PI;
+
+    // Printed by tests/reference/numerics.py (mpmath, 60 digits, rounded to f64):
+    // (x cos x - sin x)/x^3 at 1e-08, 0.05, 0.1, 0.5, 1.0, 1.4, 1.49, 1.5, 2.0, 3.0
+    const SINC_PRIME_OVER_X: [f64; 10] = [
+        -0.3333333333333333,
+        -0.3332500074401317,
+        -0.3330001190255757,
+        -0.3250740612721331,
+        -0.3011686789397568,
+        -0.27241098029450544,
+        -0.26496241745126375,
+        -0.2641153138081482,
+        -0.2176988874899958,
+        -0.11522583325411866,
+    ];
+
+    #[test]
+    fn sinc_prime_over_x_is_accurate_on_both_sides_of_the_switch() {
+        let points = [1e-8, 0.05, 0.1, 0.5, 1.0, 1.4, 1.49, 1.5, 2.0, 3.0];
+        for (x, want) in points.into_iter().zip(SINC_PRIME_OVER_X) {
+            let got = sinc_prime_over_x(x);
+            // a few ulps (the closed form used from 0.1 up was 118 ulps off there)
+            assert!(
+                (got - want).abs() <= 4.0 * f64::EPSILON * want.abs(),
+                "{x}: {got} vs {want}"
+            );
+            assert_eq!(sinc_prime_over_x(-x), got);
+        }
+    }
 
     fn pm_close(x: DualQuat, y: DualQuat, tol: f64) -> bool {
         dqclose(x, y, tol) || dqclose(x, -y, tol)
@@ -228,7 +299,16 @@ mod tests {
         assert!(log(DualQuat::EPS).is_err());
         assert!(exp(DualQuat::IDENTITY).is_err());
         assert!(exp(DualQuat::EPS).is_err());
-        assert!(pow(DualQuat::ZERO, 1.0).is_err());
+        assert!(pow(DualQuat::ZERO, 0.5).is_err());
+        assert!(pow(DualQuat::EPS, -1.0).is_err());
+        // an integer power is the repeated product, defined for any Q: (q°ε)² = 0
+        assert_eq!(pow(DualQuat::EPS, 1.0).unwrap(), DualQuat::EPS);
+        assert_eq!(pow(DualQuat::EPS, 2.0).unwrap(), DualQuat::ZERO);
+        assert!(pow(
+            DualQuat::new(Quat::new(f64::NAN, 0.0, 0.0, 0.0), Quat::ZERO),
+            2.0
+        )
+        .is_err());
         assert!(sclerp(DualQuat::ZERO, DualQuat::IDENTITY, 0.5).is_err());
         let e = exp(DualQuat::IDENTITY).unwrap_err();
         assert!(e.message.starts_with("exp of"));

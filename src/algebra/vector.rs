@@ -1,5 +1,8 @@
 //! Euclidean vectors: `Vec2` (the language's `pair`) and `Vec3` (its `triple`).
 
+use super::format::{write_pair, write_triple};
+use super::scale;
+use std::fmt;
 use std::ops::{Add, AddAssign, Div, Index, Mul, Neg, Sub, SubAssign};
 
 /// A point or vector of the plane, the language's `pair`.
@@ -15,6 +18,20 @@ pub struct Vec3 {
     pub x: f64,
     pub y: f64,
     pub z: f64,
+}
+
+impl fmt::Display for Vec2 {
+    /// `(1,2)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_pair(f, self.x, self.y)
+    }
+}
+
+impl fmt::Display for Vec3 {
+    /// `(1,2,3)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_triple(f, self.x, self.y, self.z)
+    }
 }
 
 impl Vec2 {
@@ -42,11 +59,19 @@ impl Vec2 {
     pub fn norm(self) -> f64 {
         self.x.hypot(self.y)
     }
-    /// The unit vector along `self`, or `None` for the zero vector.
+    /// The unit vector along `self`, or `None` for the zero (or non-finite) vector.
     #[inline]
     pub fn try_unit(self) -> Option<Vec2> {
+        if !(self.x.is_finite() && self.y.is_finite()) || self == Vec2::ZERO {
+            return None;
+        }
         let n = self.norm();
-        (n > 0.0 && n.is_finite()).then(|| self / n)
+        // The length overflows only for coordinates near the largest real: halve them first.
+        Some(if n.is_finite() {
+            self / n
+        } else {
+            (self * 0.5) / (self * 0.5).norm()
+        })
     }
 }
 
@@ -94,15 +119,24 @@ impl Vec3 {
     pub fn norm_squared(self) -> f64 {
         self.dot(self)
     }
+    /// The length, without overflow or underflow for coordinates from 1e-308 to 1e308.
     #[inline]
     pub fn norm(self) -> f64 {
-        self.norm_squared().sqrt()
+        scale::norm(self.norm_squared(), &self.to_array())
     }
     /// The unit vector along `self`, or `None` for the zero (or non-finite) vector.
     #[inline]
     pub fn try_unit(self) -> Option<Vec3> {
+        if !self.to_array().iter().all(|c| c.is_finite()) || self == Vec3::ZERO {
+            return None;
+        }
         let n = self.norm();
-        (n > 0.0 && n.is_finite()).then(|| self / n)
+        // The length overflows only for coordinates near the largest real: halve them first.
+        Some(if n.is_finite() {
+            self / n
+        } else {
+            (self * 0.5) / (self * 0.5).norm()
+        })
     }
     #[inline]
     pub fn to_array(self) -> [f64; 3] {

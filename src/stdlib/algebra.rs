@@ -188,7 +188,7 @@ fn table() -> Vec<Builtin> {
         ),
         builtin!(
             "quat pow(quat q, real t)",
-            "qᵗ = exp(t log q).",
+            "qᵗ = exp(t log q); for an integer t exactly q^t, the repeated product.",
             |q: Quat, t: f64| q.powf(t)
         ),
         builtin!(
@@ -497,7 +497,7 @@ fn table() -> Vec<Builtin> {
         ),
         builtin!(
             "dualquat pow(dualquat M, real t)",
-            "The screw motion scaled by t: exp(t·log M).",
+            "For an integer t exactly M^t; otherwise |M|ᵗ·exp(t·log M), the screw motion scaled by t.",
             |m: DualQuat, t: f64| screw::pow(m, t)
         ),
         builtin!(

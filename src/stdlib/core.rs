@@ -272,12 +272,12 @@ fn table() -> Vec<Builtin> {
         ),
         builtin!(
             "string format(real x, int digits)",
-            "x with a fixed number of decimals.",
+            "x with a fixed number of decimals (nan, inf print as write prints them).",
             |x: f64, digits: i64| {
                 let d = usize::try_from(digits)
                     .map_err(|_| format!("format: digits must be ≥ 0, found {digits}"))?
                     .min(40);
-                Ok::<_, String>(format!("{x:.d$}"))
+                Ok::<_, String>(crate::algebra::format::fmt_fixed(x, d))
             }
         ),
         builtin!(
