@@ -7,6 +7,9 @@
 //! digits, each result rounded to the nearest f64); the script names each one's inputs. Its
 //! last constant, SINC_PRIME_OVER_X, is in the unit tests of src/algebra/screw.rs.
 
+// The script prints asin(0.5) = π/6 and acos(0.5) = π/3 as the numbers they are.
+#![allow(clippy::approx_constant)]
+
 use dq::algebra::dual::real_powi;
 use dq::algebra::geometry::{line, rotor, to_matrix4, transform};
 use dq::algebra::{screw, Dual, DualQuat, Quat, Vec3};
@@ -423,7 +426,7 @@ fn pow_of_a_non_unit_dual_quaternion_is_its_power() {
             dq_close(screw::pow(q, n as f64).unwrap(), product, 1e-14),
             "{n}"
         );
-        product = product * q;
+        product *= q;
     }
     let inv = q.inverse().unwrap();
     assert!(dq_close(
@@ -462,7 +465,7 @@ proptest! {
         prop_assume!(q.q.norm() > 0.3);
         let base = if n < 0 { q.inverse().unwrap() } else { q };
         let mut product = DualQuat::IDENTITY;
-        for _ in 0..n.unsigned_abs() { product = product * base; }
+        for _ in 0..n.unsigned_abs() { product *= base; }
         let p = screw::pow(q, n as f64).unwrap();
         prop_assert!(dq_close(p, product, 1e-12), "{p} vs {product}");
         // a non-integer power is continuous there: Q^(n + 1e-9) is close to Qⁿ up to sign
