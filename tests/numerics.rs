@@ -222,7 +222,7 @@ fn asin_and_acos_derivatives_are_accurate_next_to_one() {
         let s = Dual::new(a, 1.0).asin().unwrap();
         let c = Dual::new(a, 1.0).acos().unwrap();
         assert_ulps(&[s.a, c.a], &[ASIN_VALUE[i], ACOS_VALUE[i]], 1);
-        // 1/√(1 − a²) was off by up to 5e-7 relatively at 1 − 1e-10
+        // 1/√(1 − a²) was 2.5e-11 off relatively (2·10⁵ ulps) at 1 − 1e-10
         assert_ulps(&[s.b, -c.b], &[ASIN_DERIVATIVE[i], ASIN_DERIVATIVE[i]], 2);
     }
     assert!(Dual::new(1.0, 1.0).asin().is_err());

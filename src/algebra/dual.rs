@@ -313,7 +313,7 @@ impl Dual {
 
 /// √(1 − a²) as √((1 − a)(1 + a)): next to 1, 1 − a is exact (and next to −1, 1 + a), so the
 /// root keeps its full relative precision there, where 1 − a² would have lost the low bits of
-/// a (a relative 5e-7 at a = 1 − 1e-10).
+/// a (a relative 2.5e-11, 2·10⁵ ulps, at a = 1 − 1e-10).
 fn one_minus_square_root(a: f64) -> f64 {
     ((1.0 - a) * (1.0 + a)).sqrt()
 }
