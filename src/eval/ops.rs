@@ -220,13 +220,8 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
                 return Err(mismatch("^", &a, &b));
             };
             match a {
-                Real(x) => {
-                    let y = match i32::try_from(n) {
-                        Ok(n) => x.powi(n),
-                        Err(_) => x.powf(n as f64),
-                    };
-                    Ok(Real(y))
-                }
+                // Exact in the exponent's parity beyond 2⁵³ ((-1)^(2⁶³−1) is −1).
+                Real(x) => Ok(Real(crate::algebra::dual::real_powi(x, n as i128))),
                 Dual(z) => z.powi(n).map(Dual).map_err(|e| e.to_string()),
                 Quat(q) => q.powi(n).map(Quat).map_err(|e| e.to_string()),
                 DualQuat(q) => q.powi(n).map(DualQuat).map_err(|e| e.to_string()),
