@@ -75,6 +75,8 @@ fn main() {
         max_output: 1 << 20,
         timeout: Some(Duration::from_secs(2)),
         max_memory: Some(64 << 20),
+        max_files: 0,        // shipout may write no file
+        max_source: 1 << 20, // bytes of a script or an import
     });
     let err = dq
         .run("runaway.dq", "int i = 0;\nwhile (true) { ++i; }\n")

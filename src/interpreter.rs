@@ -60,6 +60,7 @@
 use crate::check::{Checker, Session};
 use crate::diagnostic::{Diagnostic, Phase, SourceMap};
 use crate::eval::{InterruptHandle, Limits, Machine, Output, RtError};
+use crate::files::SessionFiles;
 use crate::progress::Progress;
 use crate::syntax::{self, ast::FileId};
 use crate::types::Type;
@@ -121,6 +122,7 @@ impl Interpreter {
         let mut machine = Machine::new();
         machine.globals = Session::prelude_values();
         machine.projection_slot = session.global_slot(crate::check::well_known::CURRENTPROJECTION);
+        machine.files = session.files.clone();
         Interpreter { session, machine }
     }
 
@@ -128,6 +130,7 @@ impl Interpreter {
     /// unless the whole source checks.
     pub fn run(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
         self.machine.start_guard();
+        self.machine.files.start_run();
         let file = self.session.sources.add(name, source);
         self.run_file_id(file, source)
     }
@@ -135,13 +138,15 @@ impl Interpreter {
     /// Runs a file from disk; its imports resolve relative to it.
     pub fn run_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
         self.machine.start_guard();
+        self.machine.files.start_run();
         let (file, source) = self.read_file(path)?;
         self.run_file_id(file, &source)
     }
 
-    /// Reads a script from disk into the source map (its imports resolve relative to it).
+    /// Reads a script from disk into the source map (its imports resolve relative to it): a
+    /// regular file within [`Limits::max_source`], remembered so that no picture replaces it.
     fn read_file(&mut self, path: &Path) -> Result<(FileId, String), Diagnostics> {
-        let source = std::fs::read_to_string(path).map_err(|e| {
+        let source = self.session.files.read_source(path).map_err(|e| {
             Diagnostics::from(vec![Diagnostic::unplaced(
                 Phase::Io,
                 format!("cannot read {}: {e}", path.display()),
@@ -215,6 +220,7 @@ impl Interpreter {
     /// Evaluates one expression against the current globals.
     pub fn eval(&mut self, expr: &str) -> Result<Value, Diagnostics> {
         self.machine.start_guard();
+        self.machine.files.start_run();
         let (x, _) = self.check_expr(expr)?;
         self.machine.globals.resize(
             self.session
@@ -382,6 +388,7 @@ impl Interpreter {
     /// assert!(err.to_string().contains("output limit"));
     /// ```
     pub fn set_limits(&mut self, limits: Limits) {
+        self.machine.files.set_max_source(limits.max_source);
         self.machine.limits = limits;
     }
 
@@ -417,6 +424,21 @@ impl Interpreter {
     /// ```
     pub fn png(&mut self) -> Result<Vec<u8>, crate::render::RenderError> {
         self.picture().to_png()
+    }
+
+    /// Writes the picture to `path` (PNG, or SVG for a `.svg` name) as the `dq` command does
+    /// after a run, refusing to write over a script or import this session has read.
+    pub fn write_picture(&mut self, path: &Path) -> Result<(), crate::render::RenderError> {
+        self.machine.sync_picture();
+        self.machine
+            .picture
+            .write_file_sparing(path, &self.machine.files)
+    }
+
+    /// The files this session has read and the pictures written in this run (a host that
+    /// reads a script itself can add it with [`SessionFiles::protect`]).
+    pub fn files(&self) -> &SessionFiles {
+        &self.machine.files
     }
 
     /// Where `shipout()` without a name writes.

@@ -3,7 +3,7 @@
 use clap::{Parser, Subcommand};
 use dq::progress::{Stage, StatusLine};
 use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
-use std::io::{IsTerminal, Read};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Duration;
@@ -31,7 +31,12 @@ A first script:
   dualquat L = line(O, (1, 1, 0));           // the line through O along (1,1,0)
   write(transform_line(motor(Θ, line(O, Z)), L));
 
-Exit status: 0 success; 1 an error in the script; 2 a usage or I/O error.
+Limits, for scripts you do not trust: see the flags below. A run never writes a picture
+over its script or an import, and `shipout` writes at most --max-files pictures.
+
+Exit status: 0 success; 1 an error in the script (a limit reached, too); 2 a usage or I/O
+error (a file that cannot be read or written, a failed write to standard output); 141
+standard output closed (`dq … | head`); 130, 143, 129 ended by SIGINT, SIGTERM, SIGHUP.
 Documentation: docs/ in the DQ repository (language reference, library, drawing).";
 
 #[derive(Parser, Debug)]
@@ -62,22 +67,110 @@ struct Cli {
 }
 
 #[derive(clap::Args, Debug, Clone)]
+#[command(
+    next_help_heading = "Limits (each ends the run with an error naming it; BYTES takes K, M, G suffixes: 512M)"
+)]
 struct LimitArgs {
-    /// Stop after this many loop iterations and calls (for untrusted scripts).
+    /// Stop after N steps: loop iterations and calls, and long built-ins' work by its cost
+    /// [default: no limit].
     #[arg(long, value_name = "N")]
     max_steps: Option<u64>,
-    /// Stop after this many seconds of running.
+    /// Stop after this many seconds, counting checking, running, drawing and writing the
+    /// picture [default: no limit].
     #[arg(long, value_name = "SECONDS")]
     timeout: Option<f64>,
-    /// The deepest allowed nesting of calls.
+    /// The deepest nesting of calls, at most 100000 (each level needs native stack, which
+    /// --max-memory does not count).
     #[arg(long, value_name = "N", default_value_t = 10_000)]
     max_depth: usize,
-    /// The longest allowed array.
+    /// The most memory the run may hold: values, strings, arrays, the picture, output text;
+    /// `none` for no limit.
+    #[arg(long, value_name = "BYTES", value_parser = parse_memory,
+          default_value_t = Memory(dq::Limits::default().max_memory))]
+    max_memory: Memory,
+    /// The longest array, in elements [default: 100000000].
     #[arg(long, value_name = "N")]
     max_array: Option<usize>,
-    /// The most bytes `write` may print.
-    #[arg(long, value_name = "BYTES")]
-    max_output: Option<usize>,
+    /// The most bytes `write` may print [default: no limit].
+    #[arg(long, value_name = "BYTES", value_parser = parse_bytes)]
+    max_output: Option<Bytes>,
+    /// The most pictures `shipout` may write in one run.
+    #[arg(long, value_name = "N", default_value_t = dq::files::DEFAULT_MAX_FILES)]
+    max_files: usize,
+    /// The largest script or import (which must be a regular file; standard input is read
+    /// up to this much too).
+    #[arg(long, value_name = "BYTES", value_parser = parse_bytes,
+          default_value_t = Bytes(dq::files::DEFAULT_MAX_SOURCE))]
+    max_source: Bytes,
+}
+
+/// The deepest `--max-depth`: deeper recursion would need more native stack than the
+/// interpreter's thread has (see `main`), and its growth is not counted by `--max-memory`.
+const MAX_DEPTH: usize = 100_000;
+
+/// A memory budget: a number of bytes or none.
+#[derive(Clone, Copy, Debug)]
+struct Memory(Option<usize>);
+
+fn parse_memory(text: &str) -> Result<Memory, String> {
+    if text.eq_ignore_ascii_case("none") {
+        return Ok(Memory(None));
+    }
+    parse_bytes(text).map(|n| Memory(Some(n.0)))
+}
+
+impl std::fmt::Display for Memory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Some(n) => Bytes(n).fmt(f),
+            None => f.write_str("none"),
+        }
+    }
+}
+
+/// A size in bytes, shown with the largest binary suffix that divides it (`16M`).
+#[derive(Clone, Copy, Debug)]
+struct Bytes(usize);
+
+impl std::fmt::Display for Bytes {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (suffix, shift) in [("T", 40), ("G", 30), ("M", 20), ("K", 10)] {
+            if self.0 != 0 && self.0 % (1usize << shift) == 0 {
+                return write!(f, "{}{suffix}", self.0 >> shift);
+            }
+        }
+        write!(f, "{}", self.0)
+    }
+}
+
+/// `1000`, `64K`, `512M`, `1.5G`, `2GiB`: bytes, with binary multiples.
+fn parse_bytes(text: &str) -> Result<Bytes, String> {
+    let t = text.trim();
+    let digits = t
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(t.len());
+    let (number, unit) = t.split_at(digits);
+    let shift = match unit.trim().to_ascii_uppercase().as_str() {
+        "" | "B" => 0,
+        "K" | "KB" | "KIB" => 10,
+        "M" | "MB" | "MIB" => 20,
+        "G" | "GB" | "GIB" => 30,
+        "T" | "TB" | "TIB" => 40,
+        _ => {
+            return Err(format!(
+                "`{text}` is not a size: write bytes, or 64K, 512M, 1G"
+            ))
+        }
+    };
+    let x: f64 = number
+        .parse()
+        .map_err(|_| format!("`{text}` is not a size: write bytes, or 64K, 512M, 1G"))?;
+    let bytes = (x * (1u64 << shift) as f64).round();
+    // usize::MAX as f64 rounds up to 2^64, which is already too large.
+    if !(bytes < usize::MAX as f64) {
+        return Err(format!("`{text}` is too large a size"));
+    }
+    Ok(Bytes(bytes as usize))
 }
 
 #[derive(Subcommand, Debug)]
@@ -93,26 +186,40 @@ enum Command {
 
 impl LimitArgs {
     fn to_limits(&self) -> Result<Limits, String> {
-        let mut l = Limits {
-            max_steps: self.max_steps,
-            max_call_depth: self.max_depth,
-            ..Limits::default()
-        };
-        if let Some(t) = self.timeout {
-            if !(t > 0.0 && t.is_finite()) {
+        if self.max_depth > MAX_DEPTH {
+            return Err(format!(
+                "--max-depth is at most {MAX_DEPTH}: deeper recursion needs more stack than \
+                 dq has (the interpreter grows its stack as it recurses, outside --max-memory)"
+            ));
+        }
+        let timeout = match self.timeout {
+            None => None,
+            Some(t) if t > 0.0 && t.is_finite() => {
+                // A timeout too long for a `Duration` (1e19 s) is no deadline at all.
+                Some(Duration::try_from_secs_f64(t).unwrap_or(Duration::MAX))
+            }
+            Some(t) => {
                 return Err(format!(
                     "--timeout must be a positive number of seconds, not {t}"
-                ));
+                ))
             }
-            l.timeout = Some(Duration::from_secs_f64(t));
-        }
+        };
+        let mut limits = Limits {
+            max_steps: self.max_steps,
+            max_memory: self.max_memory.0,
+            max_call_depth: self.max_depth,
+            timeout,
+            max_files: self.max_files,
+            max_source: self.max_source.0,
+            ..Limits::default()
+        };
         if let Some(n) = self.max_array {
-            l.max_array_len = n;
+            limits.max_array_len = n;
         }
         if let Some(n) = self.max_output {
-            l.max_output = n;
+            limits.max_output = n.0;
         }
-        Ok(l)
+        Ok(limits)
     }
 }
 
@@ -131,7 +238,25 @@ fn main() -> ExitCode {
     }
 }
 
+/// Status 141 (128 + SIGPIPE): standard output was closed, as for a tool SIGPIPE ended.
+const STDOUT_CLOSED: u8 = 141;
+
 fn report(interp: &Interpreter, d: &Diagnostics) -> ExitCode {
+    // The reader of our output has gone (`dq … | head -1`): nothing to tell anyone.
+    if dq::stdout::state() == dq::stdout::State::Closed {
+        return ExitCode::from(STDOUT_CLOSED);
+    }
+    if dq::stdout::state() == dq::stdout::State::Failed {
+        // The run stopped because its output could not be written: an I/O error.
+        let mut d = d.clone();
+        for item in &mut d.items {
+            if item.phase == Phase::Runtime {
+                item.phase = Phase::Io;
+            }
+        }
+        eprint!("{}", interp.render(&d, std::io::stderr().is_terminal()));
+        return ExitCode::from(d.exit_code() as u8);
+    }
     eprint!("{}", interp.render(d, std::io::stderr().is_terminal()));
     ExitCode::from(d.exit_code() as u8)
 }
@@ -141,12 +266,14 @@ fn usage_error(msg: &str) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn read_stdin() -> Result<String, String> {
-    let mut s = String::new();
-    std::io::stdin()
-        .read_to_string(&mut s)
-        .map_err(|e| format!("cannot read standard input: {e}"))?;
-    Ok(s)
+/// Reads the script on standard input, at most `--max-source` bytes; a script redirected
+/// from a file is protected like any other source.
+fn read_stdin(interp: &Interpreter) -> Result<String, String> {
+    if let Some(file) = dq::files::stdin_identity() {
+        interp.files().protect(PathBuf::from("<stdin>"), file);
+    }
+    dq::files::read_bounded(std::io::stdin().lock(), interp.limits().max_source)
+        .map_err(|e| format!("cannot read standard input: {e}"))
 }
 
 fn run(cli: Cli) -> ExitCode {
@@ -159,7 +286,7 @@ fn run(cli: Cli) -> ExitCode {
     match (&cli.command, &cli.file, &cli.code) {
         (Some(Command::Check { file }), _, _) => {
             let result = if file.as_os_str() == "-" {
-                match read_stdin() {
+                match read_stdin(&interp) {
                     Ok(src) => interp.check("<stdin>", &src),
                     Err(e) => return usage_error(&e),
                 }
@@ -172,11 +299,11 @@ fn run(cli: Cli) -> ExitCode {
             }
         }
         (Some(Command::Repl), _, _) | (None, None, None) => {
-            stop_on_ctrl_c(&interp, true);
+            stop_on_signals(&interp, true);
             dq::repl::run(interp)
         }
         (None, _, Some(code)) => {
-            stop_on_ctrl_c(&interp, false);
+            stop_on_signals(&interp, false);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
             let status = StatusLine::start(&interp.progress(), "the script");
             let result = interp.run("<command line>", code);
@@ -189,9 +316,9 @@ fn run(cli: Cli) -> ExitCode {
             )
         }
         (None, Some(file), None) => {
-            stop_on_ctrl_c(&interp, false);
+            stop_on_signals(&interp, false);
             let (result, status, stem) = if file.as_os_str() == "-" {
-                match read_stdin() {
+                match read_stdin(&interp) {
                     Ok(src) => {
                         interp.set_default_output(default_output(
                             cli.output.as_deref(),
@@ -217,22 +344,28 @@ fn run(cli: Cli) -> ExitCode {
     }
 }
 
-/// Ctrl-C stops the running script with the error `interrupted`: no picture is written and
-/// the REPL keeps its state. A second Ctrl-C before the interpreter has noticed the first (it
-/// is inside one long built-in call) ends the process with status 130. Outside the REPL, so
-/// does a first Ctrl-C when no script is running to notice it (while checking, or while the
-/// picture is drawn after the run).
-fn stop_on_ctrl_c(interp: &Interpreter, in_repl: bool) {
+/// Ctrl-C (SIGINT) stops the running script with the error `interrupted`: no picture is
+/// written and the REPL keeps its state. A second Ctrl-C before the interpreter has noticed
+/// the first (it is inside one long built-in call) ends the process with status 130. Outside
+/// the REPL, so does a first Ctrl-C when no script is running to notice it (while checking,
+/// or while the picture is drawn after the run). SIGTERM and SIGHUP end the process at once
+/// (status 143, 129). Whatever ends it removes the temporary file of a picture being written.
+fn stop_on_signals(interp: &Interpreter, in_repl: bool) {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
     let handle = interp.interrupt_handle();
     let progress = interp.progress();
-    let _ = ctrlc::set_handler(move || {
-        let unnoticed = !in_repl && progress.stage() != Stage::Running;
-        if handle.is_pending() || unnoticed {
-            progress.clear();
-            dq::render::remove_partial_file();
-            std::process::exit(130);
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        for signal in signals.forever() {
+            let unnoticed = !in_repl && progress.stage() != Stage::Running;
+            if signal != SIGINT || handle.is_pending() || unnoticed {
+                progress.clear();
+                dq::render::exit_removing_partial_files(128 + signal);
+            }
+            handle.interrupt();
         }
-        handle.interrupt();
     });
 }
 
@@ -254,15 +387,21 @@ fn finish(
         drop(status);
         return report(interp, &d);
     }
+    if let Err(e) = dq::stdout::flush() {
+        drop(status);
+        return match dq::stdout::state() {
+            dq::stdout::State::Closed => ExitCode::from(STDOUT_CLOSED),
+            _ => usage_error(&e),
+        };
+    }
     if interp.machine().shipped {
         return ExitCode::SUCCESS;
     }
     let out = default_output(output, stem);
-    let picture = interp.picture();
-    if picture.is_empty() {
+    if interp.picture().is_empty() {
         return ExitCode::SUCCESS;
     }
-    let written = picture.write_file(&out);
+    let written = interp.write_picture(&out);
     drop(status);
     match written {
         Ok(()) => ExitCode::SUCCESS,

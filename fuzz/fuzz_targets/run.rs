@@ -28,6 +28,8 @@ fuzz_target!(|data: &[u8]| {
         max_output: 1 << 16,
         timeout: Some(Duration::from_secs(2)),
         max_memory: Some(256 << 20),
+        max_files: 4, // shipout renders, a few times a run
+        max_source: 1 << 20,
     });
     match dq.run("fuzz.dq", source) {
         Ok(()) => {

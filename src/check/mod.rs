@@ -64,6 +64,8 @@ pub struct Session {
     pub sources: SourceMap,
     file_paths: HashMap<u32, PathBuf>,
     imported: HashSet<PathBuf>,
+    /// The files read (shared with the evaluator, which writes no picture over them).
+    pub(crate) files: crate::files::SessionFiles,
     /// In the REPL a declaration may replace an earlier one of the same name.
     pub allow_redeclare: bool,
     /// The signatures of host functions, numbered after the built-ins.
@@ -124,6 +126,7 @@ impl Session {
             sources: SourceMap::default(),
             file_paths: HashMap::new(),
             imported: HashSet::new(),
+            files: crate::files::SessionFiles::default(),
             allow_redeclare: false,
             native_count: 0,
         }
@@ -916,7 +919,7 @@ impl<'s> Checker<'s> {
                 if self.session.imported.contains(&key) {
                     return;
                 }
-                let text = match std::fs::read_to_string(&full) {
+                let text = match self.session.files.read_source(&full) {
                     Ok(t) => t,
                     Err(e) => {
                         self.diags.push(err(

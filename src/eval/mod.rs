@@ -137,6 +137,10 @@ pub struct Limits {
     /// Bytes that `write` may print.
     pub max_output: usize,
     pub timeout: Option<Duration>,
+    /// Pictures `shipout` may write in one run.
+    pub max_files: usize,
+    /// Bytes of one script or import (which must be a regular file).
+    pub max_source: usize,
 }
 
 impl Default for Limits {
@@ -148,6 +152,8 @@ impl Default for Limits {
             max_array_len: 100_000_000,
             max_output: usize::MAX,
             timeout: None,
+            max_files: crate::files::DEFAULT_MAX_FILES,
+            max_source: crate::files::DEFAULT_MAX_SOURCE,
         }
     }
 }
@@ -207,6 +213,8 @@ pub struct Machine {
     pub projection_slot: Option<u32>,
     /// Where `shipout()` without a name writes.
     pub default_output: std::path::PathBuf,
+    /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
+    pub files: crate::files::SessionFiles,
     /// Host functions, numbered after the static built-ins.
     pub natives: Vec<NativeFn>,
     arg_pool: Vec<Vec<Value>>,
@@ -245,6 +253,7 @@ impl Machine {
             shipped: false,
             projection_slot: None,
             default_output: std::path::PathBuf::from("out.png"),
+            files: crate::files::SessionFiles::default(),
             natives: Vec::new(),
             arg_pool: Vec::new(),
             stack_floor: usize::MAX,
@@ -335,11 +344,10 @@ impl Machine {
         }
         match &mut self.output {
             Output::Stdout => {
-                use std::io::Write;
                 self.progress.before_output(text);
-                let mut out = std::io::stdout().lock();
-                // A closed pipe is not the script's error; stop quietly.
-                let _ = out.write_all(text.as_bytes());
+                // A closed pipe or a full disk stops the run; the `dq` command tells which
+                // (see `crate::stdout`).
+                crate::stdout::write(text).map_err(RtError::new)?;
             }
             Output::Buffer(b) => b.push_str(text),
         }

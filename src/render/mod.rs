@@ -24,6 +24,7 @@
 //! does). With `set_unitsize(u)` the scale is u pixels per unit and the image is as large
 //! as the content. 1 bp is drawn as 1 pixel. The background is white.
 
+mod output;
 pub mod path;
 pub mod pen;
 mod raster;
@@ -31,6 +32,7 @@ mod scene;
 mod svg;
 pub mod tex;
 
+pub use output::exit_removing_partial_files;
 pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
 pub use pen::{color_names, named_color, LineType, Pen, Rgb};
 pub use scene::{Projection, ProjectionKind, Surface};
@@ -326,13 +328,23 @@ impl Picture {
     }
 
     /// Write the picture to `path`, as SVG for a `.svg` name and PNG otherwise (a name without
-    /// an extension, or `.png`), whole or not at all: a temporary file in the same directory is
-    /// written and synced, then renamed over `path`; on any failure it is removed.
+    /// an extension, or `.png`), whole or not at all (see [`output`]: a regular file is
+    /// replaced atomically, a device or FIFO written in place).
     pub fn write_file(&self, path: &std::path::Path) -> Result<(), RenderError> {
-        let bytes = match path.extension().and_then(|e| e.to_str()) {
-            Some(ext) if ext.eq_ignore_ascii_case("svg") => self.to_svg()?.into_bytes(),
-            None => self.to_png()?,
-            Some(ext) if ext.eq_ignore_ascii_case("png") => self.to_png()?,
+        self.write_file_sparing(path, &crate::files::SessionFiles::default())
+    }
+
+    /// [`Picture::write_file`], refusing to write over any source that `sources` has read
+    /// (the script being run, its imports).
+    pub fn write_file_sparing(
+        &self,
+        path: &std::path::Path,
+        sources: &crate::files::SessionFiles,
+    ) -> Result<(), RenderError> {
+        let svg = match path.extension().and_then(|e| e.to_str()) {
+            Some(ext) if ext.eq_ignore_ascii_case("svg") => true,
+            None => false,
+            Some(ext) if ext.eq_ignore_ascii_case("png") => false,
             // Refuse another extension rather than write PNG bytes under it.
             Some(_) => {
                 return Err(RenderError::new(format!(
@@ -342,7 +354,14 @@ impl Picture {
                 )))
             }
         };
-        self.reporting(Stage::Writing, || write_atomic(path, &bytes))
+        // Opened first, so that a target that cannot be written fails before the drawing.
+        let file = output::OutputFile::open(path, sources)?;
+        let bytes = if svg {
+            self.to_svg()?.into_bytes()
+        } else {
+            self.to_png()?
+        };
+        self.reporting(Stage::Writing, || file.commit(&bytes))
     }
 
     /// Projected, depth-sorted 3-D primitives (far to near) and the 2-D ones in order.
@@ -706,71 +725,4 @@ fn surface_prims(
             }
         }
     }
-}
-
-/// Write `bytes` to `path` atomically (temporary file in the same directory, then rename).
-/// The temporary file [`write_atomic`] is writing now, if any.
-static WRITING: std::sync::Mutex<Option<std::path::PathBuf>> = std::sync::Mutex::new(None);
-
-/// Removes the temporary file of a write in progress: for a process about to exit in the
-/// middle of one (a second Ctrl-C), so that no half file is left behind.
-pub fn remove_partial_file() {
-    if let Ok(mut writing) = WRITING.lock() {
-        if let Some(tmp) = writing.take() {
-            let _ = std::fs::remove_file(tmp);
-        }
-    }
-}
-
-pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), RenderError> {
-    use std::io::Write;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    let fail = |what: &str, e: &dyn fmt::Display| {
-        RenderError::new(format!("cannot write '{}': {what}: {e}", path.display()))
-    };
-    let name = path.file_name().ok_or_else(|| {
-        RenderError::new(format!(
-            "cannot write '{}': not a file name",
-            path.display()
-        ))
-    })?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    if !dir.is_dir() {
-        return Err(RenderError::new(format!(
-            "cannot write '{}': directory '{}' does not exist",
-            path.display(),
-            dir.display()
-        )));
-    }
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}-{}",
-        name.to_string_lossy(),
-        std::process::id(),
-        COUNTER.fetch_add(1, Ordering::Relaxed)
-    ));
-    if let Ok(mut writing) = WRITING.lock() {
-        *writing = Some(tmp.clone());
-    }
-    let result = (|| {
-        let mut f = std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&tmp)
-            .map_err(|e| fail("cannot create temporary file", &e))?;
-        f.write_all(bytes).map_err(|e| fail("write failed", &e))?;
-        f.sync_all().map_err(|e| fail("sync failed", &e))?;
-        drop(f);
-        std::fs::rename(&tmp, path).map_err(|e| fail("rename failed", &e))
-    })();
-    if let Ok(mut writing) = WRITING.lock() {
-        *writing = None;
-    }
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }

@@ -198,8 +198,9 @@ fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
             p
         }
     };
+    m.files.count_picture(m.limits.max_files)?;
     m.picture
-        .write_file(&path)
+        .write_file_sparing(&path, &m.files)
         .map_err(|e| RtError::new(e.message))?;
     m.shipped = true;
     Ok(())
