@@ -135,7 +135,7 @@ struct Bytes(usize);
 impl std::fmt::Display for Bytes {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         for (suffix, shift) in [("T", 40), ("G", 30), ("M", 20), ("K", 10)] {
-            if self.0 != 0 && self.0 % (1usize << shift) == 0 {
+            if self.0 != 0 && self.0.is_multiple_of(1usize << shift) {
                 return write!(f, "{}{suffix}", self.0 >> shift);
             }
         }
@@ -166,8 +166,9 @@ fn parse_bytes(text: &str) -> Result<Bytes, String> {
         .parse()
         .map_err(|_| format!("`{text}` is not a size: write bytes, or 64K, 512M, 1G"))?;
     let bytes = (x * (1u64 << shift) as f64).round();
-    // usize::MAX as f64 rounds up to 2^64, which is already too large.
-    if !(bytes < usize::MAX as f64) {
+    // The number is digits and a point, so never NaN; usize::MAX as f64 rounds up to 2^64,
+    // which is already too large.
+    if bytes >= usize::MAX as f64 {
         return Err(format!("`{text}` is too large a size"));
     }
     Ok(Bytes(bytes as usize))
@@ -225,6 +226,7 @@ impl LimitArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    end_quietly_when_stdout_closes();
     // Deep (but legal) programs recurse deeply; give the interpreter room.
     let worker = std::thread::Builder::new()
         .stack_size(512 << 20)
@@ -240,6 +242,20 @@ fn main() -> ExitCode {
 
 /// Status 141 (128 + SIGPIPE): standard output was closed, as for a tool SIGPIPE ended.
 const STDOUT_CLOSED: u8 = 141;
+
+/// `print!` panics when standard output is gone (the REPL's answers, piped into `head`): that
+/// ends `dq` with status 141 and no report, as a closed stdout ends a script's run. Any other
+/// panic is reported as before.
+fn end_quietly_when_stdout_closes() {
+    let report = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let message = info.payload_as_str().unwrap_or_default();
+        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
+            std::process::exit(STDOUT_CLOSED.into());
+        }
+        report(info)
+    }));
+}
 
 fn report(interp: &Interpreter, d: &Diagnostics) -> ExitCode {
     // The reader of our output has gone (`dq … | head -1`): nothing to tell anyone.

@@ -354,6 +354,35 @@ fn a_closed_standard_output_ends_the_run_quietly() {
         .unwrap();
     assert_eq!(status.code(), Some(141), "{stderr}");
     assert_eq!(stderr, "", "no error spew");
+    // The same for the REPL's answers (`dq < inputs | head -2`).
+    let inputs: String = (0..5000).map(|i| format!("1 + {i}\n")).collect();
+    let mut child = spawn(&dir, &[], Stdio::piped(), Stdio::piped());
+    let mut stdin = child.stdin.take().unwrap();
+    let feeder = std::thread::spawn(move || {
+        let _ = stdin.write_all(inputs.as_bytes());
+    });
+    let mut out = BufReader::new(child.stdout.take().unwrap());
+    for _ in 0..2 {
+        line.clear();
+        out.read_line(&mut line).unwrap();
+    }
+    assert_eq!(line, "1\n", "the first answer");
+    drop(out);
+    let status = wait(
+        &mut child,
+        Duration::from_secs(20),
+        "the REPL, its stdout closed",
+    );
+    feeder.join().unwrap();
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    assert_eq!(status.code(), Some(141), "{stderr}");
+    assert_eq!(stderr, "", "no error spew");
     let _ = fs::remove_dir_all(&dir);
 }
 
@@ -527,12 +556,13 @@ fn limit_flags_hold_at_their_extremes() {
         r.stderr
     );
     // --max-memory takes sizes with suffixes and bounds the run.
-    let grow = "real[] a; for (int i = 0; i < 4000000; ++i) a.push(i); write(a.length);";
-    let r = dq(&dir, &["--max-memory", "16M", "-e", grow]);
+    // 300,000 reals hold more than 4 MiB.
+    let grow = "real[] a; for (int i = 0; i < 300000; ++i) a.push(i); write(a.length);";
+    let r = dq(&dir, &["--max-memory", "4M", "-e", grow]);
     assert_eq!(r.code(), 1, "{}", r.stderr);
     assert!(
         r.stderr
-            .contains("memory limit reached: the run would hold more than 16 MiB"),
+            .contains("memory limit reached: the run would hold more than 4 MiB"),
         "{}",
         r.stderr
     );
