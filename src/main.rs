@@ -229,7 +229,7 @@ fn main() -> ExitCode {
     end_quietly_when_stdout_closes();
     // Deep (but legal) programs recurse deeply; give the interpreter room.
     let worker = std::thread::Builder::new()
-        .stack_size(512 << 20)
+        .stack_size(64 << 20)
         .spawn(move || run(cli));
     match worker.map(|h| h.join()) {
         Ok(Ok(code)) => code,

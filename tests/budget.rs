@@ -231,3 +231,22 @@ fn the_text_of_a_huge_value_counts_against_the_budget() {
     );
     assert!(text.contains("memory limit reached"), "{text}");
 }
+
+/// The stack segments that deep recursion adds are mapped outside the heap; they count
+/// against the budget all the same, so recursion ends with the memory error.
+#[test]
+fn deep_recursion_counts_its_stack() {
+    let mut dq = Interpreter::new();
+    dq.set_limits(Limits {
+        max_call_depth: 1_000_000,
+        max_memory: Some(32 << 20),
+        ..Limits::default()
+    });
+    let err = dq
+        .run(
+            "deep.dq",
+            "int down(int n) { return n == 0 ? 0 : 1 + down(n - 1); } write(down(900000));",
+        )
+        .unwrap_err();
+    assert!(err.to_string().contains("memory limit reached"), "{err}");
+}

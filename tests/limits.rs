@@ -247,6 +247,9 @@ fn deep_evaluation_grows_the_stack_on_a_small_host_thread() {
             dq.capture_output();
             dq.set_limits(dq::Limits {
                 max_call_depth: 100_000,
+                // The stack segments count against the memory budget, and a debug build's
+                // frames take tens of KiB a level: this test is about the stack alone.
+                max_memory: None,
                 ..dq::Limits::default()
             });
             dq.run("deep.dq", &program)

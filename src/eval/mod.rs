@@ -223,6 +223,8 @@ pub struct Machine {
     /// against it costs a few instructions, where asking `stacker` on every node would cost
     /// a call; it is recomputed at each entry point and on each new segment.
     stack_floor: usize,
+    /// Bytes of the stack segments that deep evaluation has added (see [`Machine::grow`]).
+    stack_segments: usize,
     /// Steps so far and the stage, for a status line (see [`Progress`]).
     pub progress: Progress,
 }
@@ -258,6 +260,7 @@ impl Machine {
             natives: Vec::new(),
             arg_pool: Vec::new(),
             stack_floor: usize::MAX,
+            stack_segments: 0,
             progress,
         }
     }
@@ -314,16 +317,23 @@ impl Machine {
         stack_address() < self.stack_floor
     }
 
-    /// Runs `f` on a fresh stack segment (if the current one is nearly used up).
+    /// Runs `f` on a fresh stack segment (if the current one is nearly used up). The
+    /// segments are mapped outside the heap, so the allocator does not see them: they are
+    /// counted against the memory budget here.
     #[cold]
     #[inline(never)]
-    fn grow<R>(&mut self, f: impl FnOnce(&mut Self) -> R) -> R {
-        stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || {
+    fn grow<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, RtError>) -> Result<T, RtError> {
+        let segments = self.stack_segments.saturating_add(STACK_GROWTH);
+        self.reserve(segments)?;
+        self.stack_segments = segments;
+        let result = stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || {
             let saved = std::mem::replace(&mut self.stack_floor, stack_floor());
             let result = f(self);
             self.stack_floor = saved;
             result
-        })
+        });
+        self.stack_segments -= STACK_GROWTH;
+        result
     }
 
     /// Brings the picture up to date with the globals it depends on (`currentprojection`).
