@@ -401,9 +401,14 @@ impl Interpreter {
         &self.machine.limits
     }
 
-    /// The current picture, up to date with `currentprojection`.
+    /// The current picture, up to date with `currentprojection`. Rendering it is bounded by
+    /// the limits of the last run, its deadline included (as `dq` writes the picture within
+    /// the run's `--timeout`); [`Interpreter::png`] and [`Interpreter::write_picture`] start
+    /// the limits afresh.
     pub fn picture(&mut self) -> &crate::render::Picture {
         self.machine.sync_picture();
+        let guard = self.machine.guard().clone();
+        self.machine.picture.set_guard(guard);
         &self.machine.picture
     }
 
@@ -415,8 +420,19 @@ impl Interpreter {
     /// let png = dq.png().unwrap();
     /// assert_eq!(&png[1..4], b"PNG");
     /// ```
+    ///
+    /// Rendering and encoding are bounded by the limits as a run is ([`Limits::timeout`]
+    /// counted from this call, [`Limits::max_memory`]) and stop on an interrupt.
     pub fn png(&mut self) -> Result<Vec<u8>, crate::render::RenderError> {
+        self.machine.start_guard();
         self.picture().to_png()
+    }
+
+    /// Writes the picture to `path` (`.svg` as SVG, otherwise PNG) within the limits, counted
+    /// from this call as for [`Interpreter::png`].
+    pub fn write_picture(&mut self, path: &Path) -> Result<(), crate::render::RenderError> {
+        self.machine.start_guard();
+        self.picture().write_file(path)
     }
 
     /// Where `shipout()` without a name writes.

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use dq::progress::{Stage, StatusLine};
 use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
+use dq::render::Failure;
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -267,7 +268,12 @@ fn finish(
     match written {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let d = Diagnostics::from(vec![Diagnostic::unplaced(Phase::Io, e.message)]);
+            // The picture's own faults (and the run's limits) are the script's: status 1.
+            let phase = match e.failure {
+                Failure::Picture => Phase::Runtime,
+                Failure::Output => Phase::Io,
+            };
+            let d = Diagnostics::from(vec![Diagnostic::unplaced(phase, e.message)]);
             report(interp, &d)
         }
     }

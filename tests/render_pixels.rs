@@ -381,47 +381,97 @@ fn transparent_surface_lets_the_back_show_through() {
 }
 
 #[test]
-fn degenerate_input_does_not_panic() {
+fn degenerate_input_is_an_error_naming_the_item_not_a_panic() {
     let mut pic = Picture::new();
     assert!(pic.is_empty());
+    // An empty picture renders (to one pixel).
     let pm = pic.render().unwrap();
     assert!(pm.width() >= 1);
     let nan = f64::NAN;
-    pic.draw_path3(
-        &Path3::from_nodes(
-            vec![
-                Vec3::new(nan, 0.0, 0.0),
-                Vec3::X,
-                Vec3::new(f64::INFINITY, 1.0, 0.0),
-                Vec3::Y,
-            ],
-            Join::Smooth,
-        ),
-        &Pen::default(),
-        ArrowSpec::both(),
-    );
-    pic.draw_path2(
-        &Path2::from_nodes(vec![Vec2::new(nan, nan)], Join::Straight),
-        &Pen::default(),
-        ArrowSpec::end(),
-    );
-    pic.dot3(Vec3::new(nan, 1.0, 1.0), &Pen::default());
-    pic.label3(
-        "x",
-        Vec3::new(1.0, nan, 0.0),
-        Vec2::new(nan, 0.0),
-        &Pen::default(),
-    );
-    pic.draw_surface(
-        &Surface {
-            nu: 3,
-            nv: 3,
-            points: vec![Vec3::ZERO; 5],
+    // Each fault alone, after a good item, is refused with its item and its place.
+    let good = |pic: &mut Picture| {
+        pic.draw_path3(
+            &Path3::from_nodes(vec![Vec3::ZERO, Vec3::X], Join::Straight),
+            &Pen::default(),
+            ArrowSpec::NONE,
+        )
+    };
+    let refused = |add: &dyn Fn(&mut Picture), words: &[&str]| {
+        let mut pic = Picture::new();
+        good(&mut pic);
+        add(&mut pic);
+        let err = pic.render().expect_err(words[0]);
+        let svg = pic.to_svg().expect_err(words[0]);
+        assert_eq!(err, svg);
+        assert_eq!(err.failure, Failure::Picture);
+        for w in words {
+            assert!(err.message.contains(w), "{:?} lacks {w:?}", err.message);
+        }
+    };
+    refused(
+        &|p| {
+            p.draw_path3(
+                &Path3::from_nodes(
+                    vec![Vec3::X, Vec3::Y, Vec3::new(f64::INFINITY, 1.0, 0.0)],
+                    Join::Smooth,
+                ),
+                &Pen::default(),
+                ArrowSpec::both(),
+            )
         },
-        &Pen::default(),
-        None,
-        true,
+        &["2nd 3-D item drawn (a path)", "point 3 of the path's 3 is infinite"],
     );
+    refused(
+        &|p| {
+            p.draw_path2(
+                &Path2::from_nodes(vec![Vec2::new(nan, nan)], Join::Straight),
+                &Pen::default(),
+                ArrowSpec::end(),
+            )
+        },
+        &["1st 2-D item drawn (a path)", "is NaN: (NaN, NaN)"],
+    );
+    refused(
+        &|p| p.dot3(Vec3::new(nan, 1.0, 1.0), &Pen::default()),
+        &["(a dot)", "(NaN, 1, 1) is NaN"],
+    );
+    refused(
+        &|p| p.label3("x", Vec3::new(1e300, 0.0, 0.0), Vec2::ZERO, &Pen::default()),
+        &["(a label)", "too far out"],
+    );
+    refused(
+        &|p| {
+            p.draw_surface(
+                &Surface {
+                    nu: 3,
+                    nv: 3,
+                    points: vec![Vec3::ZERO; 5],
+                },
+                &Pen::default(),
+                None,
+                true,
+            )
+        },
+        &["(a surface)", "5 points for a grid of 4 × 4"],
+    );
+    refused(
+        &|p| p.dot2(Vec2::ZERO, &Pen::width(1e9)),
+        &["(a dot)", "line width of 1e9 bp"],
+    );
+    refused(
+        &|p| p.label2("x", Vec2::ZERO, Vec2::ZERO, &Pen::font_size(-3.0)),
+        &["(a label)", "font size of -3 bp"],
+    );
+    // A projection with a NaN camera.
+    refused(
+        &|p| p.projection = Projection::perspective(Vec3::new(nan, 1.0, 1.0)),
+        &["projection's camera (NaN, 1, 1) is NaN"],
+    );
+    // Sizes outside 8 to 10,000 pixels.
+    for (w, h) in [(0.0, -5.0), (nan, 1e12), (400.0, 10_001.0)] {
+        refused(&|p| p.set_size(w, h), &["cannot fit a picture", "from 8 to 10000"]);
+    }
+    // Degenerate but drawable: a one-point path, coincident smooth nodes, a zero width.
     pic.draw_path3(
         &Path3::point(Vec3::ZERO),
         &Pen::width(0.0),
@@ -433,7 +483,7 @@ fn degenerate_input_does_not_panic() {
         ArrowSpec::end(),
     );
     let _ = pic.render().unwrap();
-    // Points behind a perspective camera are skipped.
+    // Points behind a perspective camera are skipped while some are in front...
     pic.draw_path3(
         &Path3::from_nodes(
             vec![Vec3::new(10.0, 8.0, 4.0), Vec3::new(20.0, 16.0, 8.0)],
@@ -443,10 +493,22 @@ fn degenerate_input_does_not_panic() {
         ArrowSpec::NONE,
     );
     let _ = pic.render().unwrap();
-    pic.set_size(0.0, -5.0);
-    let _ = pic.render().unwrap();
-    pic.set_size(f64::NAN, 1e12);
-    let _ = pic.render().unwrap();
+    // ... and when none is, that is the error.
+    let mut behind = Picture::new();
+    behind.draw_path3(
+        &Path3::from_nodes(
+            vec![Vec3::new(10.0, 8.0, 4.0), Vec3::new(20.0, 16.0, 8.0)],
+            Join::Straight,
+        ),
+        &Pen::default(),
+        ArrowSpec::NONE,
+    );
+    behind.dot3(Vec3::new(5.0, 4.0, 2.0), &Pen::default());
+    let err = behind.render().unwrap_err();
+    assert!(err.message.contains("behind the camera at (5, 4, 2)"), "{err}");
+    // Seen orthographically, the same points are in front.
+    behind.projection = Projection::orthographic(Vec3::new(5.0, 4.0, 2.0));
+    let _ = behind.render().unwrap();
     pic.draw_path2(
         &Path2::from_nodes(vec![Vec2::ZERO, Vec2::new(1.0, 1.0)], Join::Straight),
         &Pen::default(),

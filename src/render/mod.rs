@@ -24,6 +24,8 @@
 //! does). With `set_unitsize(u)` the scale is u pixels per unit and the image is as large
 //! as the content. 1 bp is drawn as 1 pixel. The background is white.
 
+pub mod bounds;
+mod encode;
 pub mod path;
 pub mod pen;
 mod raster;
@@ -35,7 +37,10 @@ pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
 pub use pen::{color_names, named_color, LineType, Pen, Rgb};
 pub use scene::{Projection, ProjectionKind, Surface};
 
+pub use bounds::MAX_SIDE;
+
 use crate::algebra::{Vec2, Vec3};
+use crate::guard::{Guard, Stop};
 use crate::progress::{Progress, Stage};
 use scene::{Head, Prim, Rgba, StrokeStyle};
 use std::fmt;
@@ -44,12 +49,32 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RenderError {
     pub message: String,
+    pub failure: Failure,
+}
+
+/// Which side failed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// The picture: nothing of it can be seen, it cannot fit, it is too large, or the run's
+    /// limits stopped it (a fault of the script).
+    Picture,
+    /// Writing it out: the file name or the file system.
+    Output,
 }
 
 impl RenderError {
+    /// A failure to write the picture out.
     pub fn new(message: impl Into<String>) -> Self {
         RenderError {
             message: message.into(),
+            failure: Failure::Output,
+        }
+    }
+    /// A fault of the picture itself.
+    pub fn picture(message: impl Into<String>) -> Self {
+        RenderError {
+            message: message.into(),
+            failure: Failure::Picture,
         }
     }
 }
@@ -61,6 +86,13 @@ impl fmt::Display for RenderError {
 }
 
 impl std::error::Error for RenderError {}
+
+/// Rendering stopped by the run's guard says why in the guard's words.
+impl From<Stop> for RenderError {
+    fn from(stop: Stop) -> Self {
+        RenderError::picture(stop.to_string())
+    }
+}
 
 /// Where arrow heads go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -101,7 +133,7 @@ impl ArrowSpec {
     /// The head size in bp drawn with `pen`.
     pub fn head_size(&self, pen: &Pen) -> f64 {
         if self.size.is_finite() && self.size > 0.0 {
-            self.size.min(500.0)
+            self.size.min(bounds::MAX_PEN_SIZE)
         } else {
             (15.0 * pen.line_width()).clamp(6.0, 100.0)
         }
@@ -150,6 +182,8 @@ pub struct Picture {
     pub projection: Projection,
     /// Where rendering reports how far it has got.
     progress: Progress,
+    /// What stops rendering early (the run's interrupt, deadline and memory budget).
+    guard: Guard,
 }
 
 impl Default for Picture {
@@ -158,8 +192,6 @@ impl Default for Picture {
     }
 }
 
-/// Largest image side accepted (pixels).
-pub const MAX_SIDE: u32 = 16384;
 /// Fitting margin in pixels.
 pub const MARGIN: f64 = 2.0;
 
@@ -172,11 +204,18 @@ impl Picture {
             unitsize: None,
             projection: Projection::default(),
             progress: Progress::default(),
+            guard: Guard::default(),
         }
     }
     /// Report rendering progress (primitives painted) to `progress` from now on.
     pub fn report_to(&mut self, progress: Progress) {
         self.progress = progress;
+    }
+    /// Let `guard` stop rendering, projecting and encoding from now on: when it says stop
+    /// (an interrupt, the deadline, the memory budget), output fails with its message.
+    /// Without one, only the largest image ([`MAX_SIDE`]) bounds the work.
+    pub fn set_guard(&mut self, guard: Guard) {
+        self.guard = guard;
     }
     /// Fit the picture into w × h pixels keeping its aspect ratio (`size(w, h)`).
     /// Clears any unit size.
@@ -293,25 +332,33 @@ impl Picture {
     /// Rasterise the picture.
     pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
         self.reporting(Stage::Preparing, || {
-            let (prims3, prims2) = self.primitives();
-            raster::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
+            let (prims3, prims2) = self.primitives()?;
+            let out = raster::Output {
+                size: self.size,
+                unitsize: self.unitsize,
+                progress: &self.progress,
+                guard: &self.guard,
+            };
+            raster::render(&prims3, &prims2, &out)
         })
     }
     /// The rendered picture as PNG bytes.
     pub fn to_png(&self) -> Result<Vec<u8>, RenderError> {
         let pixmap = self.render()?;
-        self.reporting(Stage::Writing, || {
-            pixmap
-                .encode_png()
-                .map_err(|e| RenderError::new(format!("cannot encode PNG: {e}")))
-        })
+        self.reporting(Stage::Writing, || encode::png(&pixmap, &self.guard))
     }
     /// The picture as an SVG document: the same elements, fitted the same way, as vectors
     /// (labels as glyph outlines, so no font is needed to view it).
     pub fn to_svg(&self) -> Result<String, RenderError> {
         self.reporting(Stage::Preparing, || {
-            let (prims3, prims2) = self.primitives();
-            svg::render(&prims3, &prims2, self.size, self.unitsize, &self.progress)
+            let (prims3, prims2) = self.primitives()?;
+            let out = raster::Output {
+                size: self.size,
+                unitsize: self.unitsize,
+                progress: &self.progress,
+                guard: &self.guard,
+            };
+            svg::render(&prims3, &prims2, &out)
         })
     }
 
@@ -345,43 +392,109 @@ impl Picture {
         self.reporting(Stage::Writing, || write_atomic(path, &bytes))
     }
 
+    /// Everything drawn, checked again at output as the library checks it on entry (a
+    /// picture built through the Rust API has not been): the first fault, naming its item.
+    fn check_items(&self) -> Result<(), RenderError> {
+        bounds::projection(&self.projection).map_err(RenderError::picture)?;
+        let named = |k: usize, space: &str, what: &str, e: String| {
+            RenderError::picture(format!(
+                "the {} {space} item drawn ({what}): {e}",
+                ordinal(k + 1)
+            ))
+        };
+        for (k, item) in self.items3.iter().enumerate() {
+            let (what, checked) = match item {
+                Item3::Path(path, pen, _) => ("a path", bounds::path3(path).and(bounds::pen(pen))),
+                Item3::Dot(at, pen) => ("a dot", bounds::point3(*at).and(bounds::pen(pen))),
+                Item3::Label(_, at, _, pen) => {
+                    ("a label", bounds::point3(*at).and(bounds::pen(pen)))
+                }
+                Item3::Surface(s, pen, mesh, _) => (
+                    "a surface",
+                    bounds::surface(s)
+                        .and(bounds::pen(pen))
+                        .and(mesh.as_ref().map_or(Ok(()), bounds::pen)),
+                ),
+            };
+            checked.map_err(|e| named(k, "3-D", what, e))?;
+        }
+        for (k, item) in self.items2.iter().enumerate() {
+            let (what, checked) = match item {
+                Item2::Path(path, pen, _) => ("a path", bounds::path2(path).and(bounds::pen(pen))),
+                Item2::Dot(at, pen) => ("a dot", bounds::point2(*at).and(bounds::pen(pen))),
+                Item2::Label(_, at, _, pen) => {
+                    ("a label", bounds::point2(*at).and(bounds::pen(pen)))
+                }
+            };
+            checked.map_err(|e| named(k, "2-D", what, e))?;
+        }
+        Ok(())
+    }
+
     /// Projected, depth-sorted 3-D primitives (far to near) and the 2-D ones in order.
-    fn primitives(&self) -> (Vec<Prim>, Vec<Prim>) {
+    fn primitives(&self) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
+        self.check_items()?;
+        let guard = &self.guard;
         let frame = self.projection.frame();
         let diag = scene_diagonal(&self.items3);
         let bias = diag * 0.004;
         let mut p3: Vec<(f64, Prim)> = Vec::new();
         let mut labels3: Vec<(f64, Prim)> = Vec::new();
-        for item in &self.items3 {
+        // Whether any point drawn in 3-D is in front of the camera.
+        let mut seen = false;
+        for (k, item) in self.items3.iter().enumerate() {
+            if k % ITEMS_PER_CHECK == 0 {
+                guard.check()?;
+            }
             match item {
                 Item3::Path(path, pen, arrow) => {
-                    let pts: Vec<Vec3> = flatten3(path, diag);
+                    let pts: Vec<Vec3> = flatten3(path, diag, guard)?;
                     let proj: Vec<Option<(Vec2, f64)>> =
                         pts.iter().map(|&p| frame.project(p)).collect();
+                    seen |= proj.iter().any(Option::is_some);
                     line_prims(&proj, path.cyclic, pen, arrow, bias, &mut p3);
                 }
                 Item3::Dot(at, pen) => {
                     if let Some((q, z)) = frame.project(*at) {
+                        seen = true;
                         p3.push((z - bias, dot_prim(q, pen)));
                     }
                 }
                 Item3::Label(s, at, align, pen) => {
                     if let Some((q, z)) = frame.project(*at) {
+                        seen = true;
                         labels3.push((z, label_prim(s, q, *align, pen)));
                     }
                 }
                 Item3::Surface(s, pen, mesh, lit) => {
-                    surface_prims(s, pen, mesh.as_ref(), *lit, &frame, bias, &mut p3)
+                    let faces = SurfaceStyle {
+                        pen,
+                        mesh: mesh.as_ref(),
+                        lit: *lit,
+                    };
+                    seen |= surface_prims(s, &faces, &frame, bias, guard, &mut p3)?;
                 }
             }
         }
-        let mut prims3 = far_to_near(p3);
-        prims3.extend(far_to_near(labels3));
+        if !self.items3.is_empty() && !seen {
+            let p = &self.projection;
+            return Err(RenderError::picture(format!(
+                "nothing drawn in 3-D can be seen: every point of it is behind the camera at \
+                 {} (looking toward {}); move the camera or the target",
+                bounds::show3(p.camera),
+                bounds::show3(p.target)
+            )));
+        }
+        let mut prims3 = far_to_near(p3, guard)?;
+        prims3.extend(far_to_near(labels3, guard)?);
         let mut prims2 = Vec::new();
-        for item in &self.items2 {
+        for (k, item) in self.items2.iter().enumerate() {
+            if k % ITEMS_PER_CHECK == 0 {
+                guard.check()?;
+            }
             match item {
                 Item2::Path(path, pen, arrow) => {
-                    let pts = flatten2(path);
+                    let pts = flatten2(path, guard)?;
                     let proj: Vec<Option<(Vec2, f64)>> = pts
                         .iter()
                         .map(|&p| (p.x.is_finite() && p.y.is_finite()).then_some((p, 0.0)))
@@ -402,17 +515,39 @@ impl Picture {
                 }
             }
         }
-        (prims3, prims2)
+        Ok((prims3, prims2))
     }
+}
+
+/// Items projected, or cubic segments flattened, between two questions to the guard.
+const ITEMS_PER_CHECK: usize = 256;
+const SEGMENTS_PER_CHECK: usize = 1024;
+
+/// `1st`, `2nd`, `3rd`, `4th`, …, `11th`, `12th`, `13th`, `21st`.
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
 }
 
 /// The primitives far (large depth) to near, equal depths in drawing order. Sorts small
 /// (depth, index) keys and then moves each primitive once: a surface has a million faces.
-fn far_to_near(prims: Vec<(f64, Prim)>) -> Vec<Prim> {
+fn far_to_near(prims: Vec<(f64, Prim)>, guard: &Guard) -> Result<Vec<Prim>, RenderError> {
+    // The keys, the slots and the result, beside the primitives themselves.
+    let n = prims.len();
+    guard.reserve(n.saturating_mul(
+        std::mem::size_of::<(f64, usize)>() + 2 * std::mem::size_of::<Option<Prim>>(),
+    ))?;
     let mut order: Vec<(f64, usize)> = prims.iter().map(|(z, _)| *z).zip(0..).collect();
     order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    guard.check()?;
     let mut slots: Vec<Option<Prim>> = prims.into_iter().map(|(_, p)| Some(p)).collect();
-    order.iter().filter_map(|&(_, i)| slots[i].take()).collect()
+    Ok(order.iter().filter_map(|&(_, i)| slots[i].take()).collect())
 }
 
 fn rgba(pen: &Pen) -> Rgba {
@@ -469,12 +604,15 @@ fn scene_diagonal(items: &[Item3]) -> f64 {
 }
 
 /// Sample a 3-D path finely enough for depth sorting.
-fn flatten3(path: &Path3, diag: f64) -> Vec<Vec3> {
+fn flatten3(path: &Path3, diag: f64, guard: &Guard) -> Result<Vec<Vec3>, Stop> {
     if path.nodes.len() == 1 {
-        return path.nodes.clone();
+        return Ok(path.nodes.clone());
     }
     let mut out = Vec::new();
-    for c in path.to_cubics() {
+    for (k, c) in path.to_cubics().into_iter().enumerate() {
+        if k % SEGMENTS_PER_CHECK == 0 {
+            guard.check()?;
+        }
         if !c.iter().all(|&p| finite3(p)) {
             // Keep the break: a NaN point splits the polyline.
             out.push(Vec3::new(f64::NAN, f64::NAN, f64::NAN));
@@ -495,15 +633,18 @@ fn flatten3(path: &Path3, diag: f64) -> Vec<Vec3> {
             out.push(path::bezier3(&c, i as f64 / n as f64));
         }
     }
-    out
+    Ok(out)
 }
 
-fn flatten2(path: &Path2) -> Vec<Vec2> {
+fn flatten2(path: &Path2, guard: &Guard) -> Result<Vec<Vec2>, Stop> {
     if path.nodes.len() == 1 {
-        return path.nodes.clone();
+        return Ok(path.nodes.clone());
     }
     let mut out = Vec::new();
-    for c in path.to_cubics() {
+    for (k, c) in path.to_cubics().into_iter().enumerate() {
+        if k % SEGMENTS_PER_CHECK == 0 {
+            guard.check()?;
+        }
         let c3 = c.map(|v| Vec3::new(v.x, v.y, 0.0));
         let straight = (c[1] - c[0]).cross(c[3] - c[0]).abs() < 1e-12
             && (c[2] - c[0]).cross(c[3] - c[0]).abs() < 1e-12;
@@ -516,7 +657,7 @@ fn flatten2(path: &Path2) -> Vec<Vec2> {
             out.push(Vec2::new(p.x, p.y));
         }
     }
-    out
+    Ok(out)
 }
 
 /// Direction of travel at the end of `pts` (the last non-degenerate piece).
@@ -629,18 +770,27 @@ fn line_prims(
     }
 }
 
+/// How a surface is drawn: its faces' pen, its mesh pen, whether it is lit.
+struct SurfaceStyle<'a> {
+    pen: &'a Pen,
+    mesh: Option<&'a Pen>,
+    lit: bool,
+}
+
+/// The faces and mesh lines of a surface; whether any of its points is in front of the
+/// camera.
 fn surface_prims(
     s: &Surface,
-    pen: &Pen,
-    mesh: Option<&Pen>,
-    lit: bool,
+    style: &SurfaceStyle,
     frame: &scene::Frame,
     bias: f64,
+    guard: &Guard,
     out: &mut Vec<(f64, Prim)>,
-) {
+) -> Result<bool, Stop> {
     if s.points.len() < (s.nu + 1) * (s.nv + 1) {
-        return;
+        return Ok(false);
     }
+    let pen = style.pen;
     let base = pen.color.unwrap_or(Rgb::gray(0.9)).clamped();
     let alpha = pen.alpha();
     let light = frame.light();
@@ -649,9 +799,11 @@ fn surface_prims(
         .iter()
         .map(|&p| if finite3(p) { frame.project(p) } else { None })
         .collect();
+    let seen = proj.iter().any(Option::is_some);
     let idx = |i: usize, j: usize| i * (s.nv + 1) + j;
     if pen.visible() {
         for i in 0..s.nu {
+            guard.check()?;
             for j in 0..s.nv {
                 let ids = [idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)];
                 let Some(q): Option<Vec<(Vec2, f64)>> = ids.iter().map(|&k| proj[k]).collect()
@@ -659,7 +811,7 @@ fn surface_prims(
                     continue;
                 };
                 let w: Vec<Vec3> = ids.iter().map(|&k| s.points[k]).collect();
-                let c = if lit {
+                let c = if style.lit {
                     let n = (w[2] - w[0]).cross(w[3] - w[1]);
                     let k = match n.try_unit() {
                         Some(n) => n.dot(light).abs(),
@@ -680,15 +832,15 @@ fn surface_prims(
             }
         }
     }
-    if let Some(m) = mesh {
-        let style = StrokeStyle::from_pen(m);
+    if let Some(m) = style.mesh {
+        let line = StrokeStyle::from_pen(m);
         let mut edge = |a: usize, b: usize| {
             if let (Some(p), Some(q)) = (proj[a], proj[b]) {
                 out.push((
                     (p.1 + q.1) / 2.0 - bias,
                     Prim::Line {
                         pts: vec![p.0, q.0],
-                        style: style.clone(),
+                        style: line.clone(),
                         phase: 0.0,
                         trim: (0.0, 0.0),
                     },
@@ -696,6 +848,7 @@ fn surface_prims(
             }
         };
         for i in 0..=s.nu {
+            guard.check()?;
             for j in 0..=s.nv {
                 if i < s.nu {
                     edge(idx(i, j), idx(i + 1, j));
@@ -706,6 +859,7 @@ fn surface_prims(
             }
         }
     }
+    Ok(seen)
 }
 
 /// Write `bytes` to `path` atomically (temporary file in the same directory, then rename).

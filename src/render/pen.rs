@@ -1,5 +1,7 @@
 //! Pens: colour, line width, opacity, line type and font size, combined as Asymptote's `p + q`.
 
+use super::bounds::MAX_PEN_SIZE;
+
 /// An RGB colour, each channel in 0..1.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Rgb {
@@ -129,11 +131,13 @@ impl Pen {
     pub fn rgb(&self) -> Rgb {
         self.color.unwrap_or(Rgb::BLACK).clamped()
     }
-    /// The line width in bp (default 0.5; negative or non-finite widths count as 0).
+    /// The line width in bp (default 0.5). A width out of range is refused where it enters
+    /// a picture ([`super::bounds`]); should one get here, it is drawn as 0 (negative or
+    /// non-finite) or as the largest width.
     pub fn line_width(&self) -> f64 {
         let w = self.width.unwrap_or(DEFAULT_WIDTH);
         if w.is_finite() {
-            w.max(0.0)
+            w.clamp(0.0, MAX_PEN_SIZE)
         } else {
             0.0
         }
@@ -154,7 +158,7 @@ impl Pen {
     pub fn size(&self) -> f64 {
         let s = self.font_size.unwrap_or(DEFAULT_FONT_SIZE);
         if s.is_finite() && s > 0.0 {
-            s.min(1000.0)
+            s.min(MAX_PEN_SIZE)
         } else {
             DEFAULT_FONT_SIZE
         }

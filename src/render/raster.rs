@@ -2,14 +2,28 @@
 
 use super::scene::{label_box, Head, Prim, Rgba};
 use super::tex::{self, Layout};
-use super::{RenderError, MARGIN, MAX_SIDE};
+use super::bounds::{self, MAX_SIDE};
+use super::{RenderError, MARGIN};
 use crate::algebra::Vec2;
+use crate::guard::Guard;
 use crate::progress::Progress;
 use ab_glyph::{point, Font, PxScale};
 use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke,
     StrokeDash, Transform,
 };
+
+/// How the picture is output: the size asked for, the unit size if one is fixed, where the
+/// painting is reported and what stops it.
+pub(crate) struct Output<'a> {
+    pub size: (f64, f64),
+    pub unitsize: Option<f64>,
+    pub progress: &'a Progress,
+    pub guard: &'a Guard,
+}
+
+/// Primitives painted between two questions to the guard.
+const PRIMS_PER_CHECK: usize = 64;
 
 /// Map from user coordinates (y up) to pixels (y down).
 #[derive(Clone, Copy, Debug)]
@@ -49,14 +63,12 @@ fn fit(
     size: (f64, f64),
     unitsize: Option<f64>,
 ) -> Result<(u32, u32, Fit), RenderError> {
-    let sane = |v: f64| {
-        if v.is_finite() && v >= 1.0 {
-            v.min(MAX_SIDE as f64)
-        } else {
-            400.0
-        }
+    let side = |v: f64| {
+        bounds::picture_side(v)
+            .map(f64::round)
+            .map_err(|e| RenderError::picture(format!("cannot fit {e}")))
     };
-    let (w, h) = (sane(size.0).round(), sane(size.1).round());
+    let (w, h) = (side(size.0)?, side(size.1)?);
     let (aw, ah) = (w - 2.0 * MARGIN, h - 2.0 * MARGIN);
     let (mut xmin, mut xmax, mut ymin, mut ymax) = (
         f64::INFINITY,
@@ -74,6 +86,21 @@ fn fit(
     let s = match unitsize {
         Some(u) if u.is_finite() && u > 0.0 => u,
         _ => {
+            let ok = |s: f64| {
+                let r = ranges(ext, s);
+                r.1 - r.0 <= aw && r.3 - r.2 <= ah
+            };
+            if !ok(0.0) {
+                // Even drawn at no size, the widths, dots, heads and labels overflow.
+                let r = ranges(ext, 0.0);
+                return Err(RenderError::picture(format!(
+                    "the picture cannot fit in {w} × {h} pixels: its line widths, dots, \
+                     arrow heads and labels alone take {:.0} × {:.0} pixels; give a larger \
+                     size() or draw them smaller",
+                    (r.1 - r.0 + 2.0 * MARGIN).ceil(),
+                    (r.3 - r.2 + 2.0 * MARGIN).ceil()
+                )));
+            }
             let mut hi = f64::INFINITY;
             if xspan > 0.0 {
                 hi = hi.min(aw / xspan);
@@ -83,29 +110,23 @@ fn fit(
             }
             if !hi.is_finite() {
                 1.0
+            } else if ok(hi) {
+                hi
             } else {
-                let ok = |s: f64| {
-                    let r = ranges(ext, s);
-                    r.1 - r.0 <= aw && r.3 - r.2 <= ah
-                };
-                if ok(hi) {
-                    hi
-                } else {
-                    let mut lo = 0.0;
-                    let mut hi = hi;
-                    for _ in 0..60 {
-                        let mid = 0.5 * (lo + hi);
-                        if ok(mid) {
-                            lo = mid;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    if lo > 0.0 {
-                        lo
+                let mut lo = 0.0;
+                let mut hi = hi;
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if ok(mid) {
+                        lo = mid;
                     } else {
-                        hi * 1e-3
+                        hi = mid;
                     }
+                }
+                if lo > 0.0 {
+                    lo
+                } else {
+                    hi * 1e-3
                 }
             }
         }
@@ -115,8 +136,10 @@ fn fit(
     let (iw, ih) = if unitsize.is_some() {
         let (iw, ih) = (cw.ceil(), ch.ceil());
         if !(iw <= MAX_SIDE as f64 && ih <= MAX_SIDE as f64) {
-            return Err(RenderError::new(format!(
-                "picture too large: {iw} × {ih} pixels (at most {MAX_SIDE} a side); use a smaller unitsize"
+            return Err(RenderError::picture(format!(
+                "the picture is too large: {iw:.0} × {ih:.0} pixels at {} pixels per unit \
+                 (at most {MAX_SIDE} a side); use a smaller unitsize",
+                bounds::show(s)
             )));
         }
         (iw, ih)
@@ -152,8 +175,14 @@ fn paint(c: Rgba) -> Paint<'static> {
     p
 }
 
+/// The largest pixel coordinate handed to tiny-skia (or written to SVG). A fitted picture
+/// lies within its image; the bound keeps tiny-skia's fixed-point arithmetic, which panics
+/// on coordinates near 10⁸, far from overflow whatever reaches it.
+const MAX_PIXEL: f64 = (1 << 20) as f64;
+
+/// Whether a point in pixels may be drawn.
 pub(crate) fn ok(v: Vec2) -> bool {
-    v.x.is_finite() && v.y.is_finite() && v.x.abs() < 1e7 && v.y.abs() < 1e7
+    v.x.abs() <= MAX_PIXEL && v.y.abs() <= MAX_PIXEL
 }
 
 /// Cut `len` px off the start (or end) of a polyline.
@@ -174,36 +203,56 @@ fn trim_start(pts: &mut Vec<Vec2>, mut len: f64) {
 /// only the extreme ones can bound the ink, so each padding keeps two corners of its points'
 /// bounding box. (Faces all share one padding; this makes fitting a surface of a million faces
 /// a few passes over a short list instead of sixty over millions.)
-fn compact(ext: Vec<Ext>) -> Vec<Ext> {
-    let mut boxes: std::collections::HashMap<[u64; 4], (Vec2, Vec2)> =
-        std::collections::HashMap::new();
-    for (p, pad) in ext {
-        let b = boxes.entry(pad.map(f64::to_bits)).or_insert((p, p));
+#[derive(Default)]
+struct Boxes(std::collections::HashMap<[u64; 4], (Vec2, Vec2)>);
+
+impl Boxes {
+    /// Takes in one extent; a non-finite one (which the checks on entry make impossible) is
+    /// left out.
+    fn add(&mut self, (p, pad): Ext) {
+        if !(p.x.is_finite() && p.y.is_finite() && pad.iter().all(|v| v.is_finite())) {
+            return;
+        }
+        let b = self.0.entry(pad.map(f64::to_bits)).or_insert((p, p));
         b.0 = Vec2::new(b.0.x.min(p.x), b.0.y.min(p.y));
         b.1 = Vec2::new(b.1.x.max(p.x), b.1.y.max(p.y));
     }
-    boxes
-        .into_iter()
-        .flat_map(|(pad, (lo, hi))| {
-            let pad = pad.map(f64::from_bits);
-            [(lo, pad), (hi, pad)]
-        })
-        .collect()
+
+    fn extents(self) -> Vec<Ext> {
+        self.0
+            .into_iter()
+            .flat_map(|(pad, (lo, hi))| {
+                let pad = pad.map(f64::from_bits);
+                [(lo, pad), (hi, pad)]
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+fn compact(ext: Vec<Ext>) -> Vec<Ext> {
+    let mut boxes = Boxes::default();
+    ext.into_iter().for_each(|e| boxes.add(e));
+    boxes.extents()
 }
 
 /// The picture's size in pixels and the map onto it, fitted to `size` (or `unitsize`).
 pub(crate) fn fit_picture(
     prims3: &[Prim],
     prims2: &[Prim],
-    size: (f64, f64),
-    unitsize: Option<f64>,
+    out: &Output,
 ) -> Result<(u32, u32, Fit), RenderError> {
+    let mut boxes = Boxes::default();
     let mut ext = Vec::new();
-    for p in prims3.iter().chain(prims2) {
+    for (i, p) in prims3.iter().chain(prims2).enumerate() {
+        if i % 4096 == 0 {
+            out.guard.check()?;
+        }
         p.extents(&mut ext);
+        ext.drain(..).for_each(|e| boxes.add(e));
     }
-    ext.retain(|(p, pad)| ok(*p) && pad.iter().all(|v| v.is_finite()));
-    let ext = compact(ext);
+    let ext = boxes.extents();
+    let (size, unitsize) = (out.size, out.unitsize);
     let (w, h, f) = if ext.is_empty() {
         (
             1,
@@ -220,52 +269,76 @@ pub(crate) fn fit_picture(
     Ok((w, h, f))
 }
 
-pub(crate) fn render(
-    prims3: &[Prim],
-    prims2: &[Prim],
-    size: (f64, f64),
-    unitsize: Option<f64>,
-    progress: &Progress,
-) -> Result<Pixmap, RenderError> {
-    let (w, h, f) = fit_picture(prims3, prims2, size, unitsize)?;
+pub(crate) fn render(prims3: &[Prim], prims2: &[Prim], out: &Output) -> Result<Pixmap, RenderError> {
+    let (w, h, f) = fit_picture(prims3, prims2, out)?;
+    // Four bytes a pixel, asked of the budget before they are taken.
+    out.guard.reserve(w as usize * h as usize * 4)?;
     let mut pm = Pixmap::new(w, h)
-        .ok_or_else(|| RenderError::new(format!("cannot allocate a {w} × {h} image")))?;
+        .ok_or_else(|| RenderError::picture(format!("cannot allocate a {w} × {h} image")))?;
     pm.fill(Color::WHITE);
-    for_each_reported(prims3, prims2, progress, |p| draw(&mut pm, p, &f));
+    for_each_reported(prims3, prims2, out, |p| draw(&mut pm, p, &f, out.guard))?;
     Ok(pm)
 }
 
-/// Calls `paint` on every primitive, 3-D ones first, counting them into `progress`.
+/// Calls `paint` on every primitive, 3-D ones first, counting them into the output's
+/// progress and stopping when its guard says.
 pub(crate) fn for_each_reported(
     prims3: &[Prim],
     prims2: &[Prim],
-    progress: &Progress,
-    mut paint: impl FnMut(&Prim),
-) {
+    out: &Output,
+    mut paint: impl FnMut(&Prim) -> Result<(), RenderError>,
+) -> Result<(), RenderError> {
+    let progress = out.progress;
     progress.start_drawing(prims3.len() + prims2.len());
     for (i, p) in prims3.iter().chain(prims2).enumerate() {
-        if i.is_multiple_of(4096) {
-            progress.set_drawn(i);
+        if i.is_multiple_of(PRIMS_PER_CHECK) {
+            out.guard.check()?;
+            if i.is_multiple_of(4096) {
+                progress.set_drawn(i);
+            }
         }
-        paint(p);
+        paint(p)?;
     }
     progress.set_drawn(prims3.len() + prims2.len());
+    Ok(())
 }
 
-fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
+/// A tiny-skia path through pixel points, or `None` if a point is out of bounds (which the
+/// fitting makes impossible) or the path is empty.
+fn pixel_path(q: &[Vec2], close: bool) -> Option<tiny_skia::Path> {
+    let (first, rest) = q.split_first()?;
+    if !q.iter().all(|&p| ok(p)) {
+        return None;
+    }
+    let mut pb = PathBuilder::new();
+    pb.move_to(first.x as f32, first.y as f32);
+    for p in rest {
+        pb.line_to(p.x as f32, p.y as f32);
+    }
+    if close {
+        pb.close();
+    }
+    pb.finish()
+}
+
+/// A dash pattern tiny-skia can draw in a bounded number of pieces: entries finite and not
+/// negative, a period of at least a pixel (pens' patterns always are).
+fn dash(pattern: &[f64], offset: f64) -> Option<StrokeDash> {
+    let sane = pattern.iter().all(|v| v.is_finite() && *v >= 0.0);
+    if !sane || pattern.iter().sum::<f64>() < 1.0 || !offset.is_finite() {
+        return None;
+    }
+    StrokeDash::new(pattern.iter().map(|&v| v as f32).collect(), offset as f32)
+}
+
+/// The largest stroke width handed to tiny-skia, in pixels.
+const MAX_STROKE: f64 = bounds::MAX_PEN_SIZE;
+
+fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit, guard: &Guard) -> Result<(), RenderError> {
     match prim {
         Prim::Face { pts, fill } => {
             let q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
-            if !q.iter().all(|&p| ok(p)) {
-                return;
-            }
-            let mut pb = PathBuilder::new();
-            pb.move_to(q[0].x as f32, q[0].y as f32);
-            for p in &q[1..] {
-                pb.line_to(p.x as f32, p.y as f32);
-            }
-            pb.close();
-            if let Some(path) = pb.finish() {
+            if let Some(path) = pixel_path(&q, true) {
                 let paint = paint(*fill);
                 pm.fill_path(
                     &path,
@@ -292,20 +365,22 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
             trim,
         } => {
             let Some(q) = line_pixels(pts, *trim, f) else {
-                return;
+                return Ok(());
             };
-            let mut pb = PathBuilder::new();
-            pb.move_to(q[0].x as f32, q[0].y as f32);
-            for p in &q[1..] {
-                pb.line_to(p.x as f32, p.y as f32);
-            }
-            let Some(path) = pb.finish() else { return };
-            let dash = style.dash.as_ref().and_then(|d| {
-                let arr: Vec<f32> = d.iter().map(|&v| v as f32).collect();
-                StrokeDash::new(arr, dash_offset(d, *phase, f) as f32)
-            });
+            let Some(path) = pixel_path(&q, false) else {
+                return Ok(());
+            };
+            let dash = style
+                .dash
+                .as_ref()
+                .and_then(|d| dash(d, dash_offset(d, *phase, f)));
+            let width = if style.width.is_finite() {
+                style.width.clamp(0.0, MAX_STROKE)
+            } else {
+                0.0
+            };
             let st = Stroke {
-                width: style.width as f32,
+                width: width as f32,
                 line_cap: LineCap::Round,
                 line_join: LineJoin::Round,
                 dash,
@@ -314,16 +389,7 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
             pm.stroke_path(&path, &paint(style.color), &st, Transform::identity(), None);
         }
         Prim::Head { head, color } => {
-            let [tip, l, r] = head_triangle(head, f);
-            if ![tip, l, r].iter().all(|&p| ok(p)) {
-                return;
-            }
-            let mut pb = PathBuilder::new();
-            pb.move_to(tip.x as f32, tip.y as f32);
-            pb.line_to(l.x as f32, l.y as f32);
-            pb.line_to(r.x as f32, r.y as f32);
-            pb.close();
-            if let Some(path) = pb.finish() {
+            if let Some(path) = pixel_path(&head_triangle(head, f), true) {
                 pm.fill_path(
                     &path,
                     &paint(*color),
@@ -335,12 +401,16 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
         }
         Prim::Dot { at, radius, color } => {
             let c = f.px(*at);
-            if !ok(c) {
-                return;
-            }
-            if let Some(path) =
-                PathBuilder::from_circle(c.x as f32, c.y as f32, radius.max(0.3) as f32)
-            {
+            // A dot is at most 6 of the widest lines across.
+            let r = if radius.is_finite() {
+                radius.clamp(0.3, 3.0 * MAX_STROKE)
+            } else {
+                0.3
+            };
+            let circle = ok(c)
+                .then(|| PathBuilder::from_circle(c.x as f32, c.y as f32, r as f32))
+                .flatten();
+            if let Some(path) = circle {
                 pm.fill_path(
                     &path,
                     &paint(*color),
@@ -358,10 +428,11 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit) {
         } => {
             let c = f.px(*at);
             if ok(c) {
-                draw_label(pm, layout, c, *align, *color);
+                draw_label(pm, layout, c, *align, *color, guard)?;
             }
         }
     }
+    Ok(())
 }
 
 /// Blend one coverage sample into the pixmap (source-over).
@@ -437,16 +508,33 @@ pub(crate) fn glyph_scale(font: &ab_glyph::FontRef<'static>, size: f64) -> PxSca
     PxScale::from((size as f32) * font.height_unscaled() / upem)
 }
 
-/// Draw a laid-out label whose anchor is at pixel `c`.
-pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
-    let Some(fonts) = tex::fonts() else { return };
+/// Glyphs drawn between two questions to the guard.
+const GLYPHS_PER_CHECK: usize = 8;
+
+/// Draw a laid-out label whose anchor is at pixel `c`. Glyphs wholly outside the image are
+/// skipped (the rasteriser would otherwise cover every pixel of their boxes).
+fn draw_label(
+    pm: &mut Pixmap,
+    layout: &Layout,
+    c: Vec2,
+    align: Vec2,
+    color: Rgba,
+    guard: &Guard,
+) -> Result<(), RenderError> {
+    let Some(fonts) = tex::fonts() else {
+        return Ok(());
+    };
     let Vec2 { x: ox, y: oy } = label_origin(layout, c, align);
-    for g in &layout.glyphs {
+    let (w, h) = (pm.width() as f32, pm.height() as f32);
+    for (i, g) in layout.glyphs.iter().enumerate() {
+        if i % GLYPHS_PER_CHECK == 0 {
+            guard.check()?;
+        }
         let font = fonts.get(g.face);
         let scale = glyph_scale(font, g.size);
         let gx = (ox + g.x) as f32;
         let gy = (oy - g.y) as f32;
-        if !(gx.is_finite() && gy.is_finite()) {
+        if !(ok(Vec2::new(gx as f64, gy as f64))) {
             continue;
         }
         let glyph = font
@@ -454,6 +542,9 @@ pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2,
             .with_scale_and_position(scale, point(gx, gy));
         if let Some(og) = font.outline_glyph(glyph) {
             let b = og.px_bounds();
+            if b.max.x < 0.0 || b.max.y < 0.0 || b.min.x > w || b.min.y > h {
+                continue;
+            }
             og.draw(|x, y, cov| {
                 blend(
                     pm,
@@ -465,11 +556,106 @@ pub(crate) fn draw_label(pm: &mut Pixmap, layout: &Layout, c: Vec2, align: Vec2,
             });
         }
     }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::guard::InterruptHandle;
+    use crate::render::pen::Rgb;
+    use crate::render::scene::StrokeStyle;
+
+    /// Primitives no checked picture can make, painted straight onto a pixmap: huge, NaN and
+    /// infinite coordinates, widths and radii, dash patterns with zero, negative and NaN
+    /// entries. Each is drawn, clipped or skipped; none may panic (tiny-skia did, at 10⁸).
+    #[test]
+    fn hostile_primitives_reach_tiny_skia_harmlessly() {
+        let guard = Guard::unbounded(InterruptHandle::default());
+        let color = Rgba {
+            c: Rgb::new(0.2, 0.4, 0.6),
+            a: 1.0,
+        };
+        let far = [1e9, -6e8, 3e7, 1e300, f64::NAN, f64::INFINITY, -f64::INFINITY];
+        let near = [0.0, 10.0, 31.5, 64.0];
+        let mut coords: Vec<f64> = far.to_vec();
+        coords.extend(near);
+        let mut prims = Vec::new();
+        let big_text = tex::layout("$A_g^{\\alpha}$", 1000.0);
+        for &x in &coords {
+            for &y in &near {
+                let a = Vec2::new(x, y);
+                let b = Vec2::new(y, x);
+                prims.push(Prim::Label {
+                    at: a,
+                    align: Vec2::new(x, y),
+                    layout: big_text.clone(),
+                    color,
+                });
+                prims.push(Prim::Dot {
+                    at: a,
+                    radius: x,
+                    color,
+                });
+                prims.push(Prim::Face {
+                    pts: vec![a, b, Vec2::new(5.0, 5.0)],
+                    fill: color,
+                });
+                prims.push(Prim::Head {
+                    head: Head {
+                        tip: a,
+                        dir: Vec2::new(1.0, 0.0),
+                        size: x,
+                    },
+                    color,
+                });
+                for dash in [
+                    None,
+                    Some(vec![0.0, 0.0]),
+                    Some(vec![-1.0, 2.0]),
+                    Some(vec![f64::NAN, 1.0]),
+                    Some(vec![0.001, 1e-9]),
+                    Some(vec![1.0, 2.0, 3.0]),
+                ] {
+                    for width in [0.0, 1e9, f64::NAN, -3.0, 2.0] {
+                        prims.push(Prim::Line {
+                            pts: vec![a, b, Vec2::new(32.0, 0.0)],
+                            style: StrokeStyle {
+                                color,
+                                width,
+                                dash: dash.clone(),
+                            },
+                            phase: x,
+                            trim: (y, x),
+                        });
+                    }
+                }
+            }
+        }
+        let mut pm = Pixmap::new(64, 64).unwrap();
+        let fit = Fit {
+            s: 1.0,
+            ox: 0.0,
+            oy: 64.0,
+        };
+        for p in &prims {
+            draw(&mut pm, p, &fit, &guard).unwrap();
+        }
+        // The in-range ones left ink.
+        assert!(pm.pixels().iter().any(|p| p.red() != p.blue()));
+    }
+
+    #[test]
+    fn only_points_within_a_million_pixels_reach_tiny_skia() {
+        assert!(ok(Vec2::new(-1e6, 1e6)));
+        for v in [2e6, f64::NAN, f64::INFINITY] {
+            assert!(!ok(Vec2::new(0.0, v)) && !ok(Vec2::new(v, 0.0)), "{v}");
+        }
+        assert!(dash(&[8.0, 8.0], 3.0).is_some());
+        assert!(dash(&[0.001, 0.5], 0.0).is_none(), "a period under a pixel");
+        assert!(dash(&[f64::NAN, 8.0], 0.0).is_none());
+        assert!(dash(&[8.0, 8.0], f64::NAN).is_none());
+    }
 
     #[test]
     fn compacted_extents_give_the_same_ranges_at_every_scale() {

@@ -3,42 +3,41 @@
 
 use super::raster::{
     dash_offset, fit_picture, for_each_reported, glyph_scale, head_triangle, label_origin,
-    line_pixels, ok, Fit,
+    line_pixels, ok, Fit, Output,
 };
 use super::scene::{Prim, Rgba};
 use super::tex::{self, Layout};
 use super::RenderError;
 use crate::algebra::Vec2;
-use crate::progress::Progress;
+use crate::guard::Guard;
 use ab_glyph::{Font, OutlineCurve, ScaleFont};
 use std::fmt::Write;
 
 pub(crate) fn render(
     prims3: &[Prim],
     prims2: &[Prim],
-    size: (f64, f64),
-    unitsize: Option<f64>,
-    progress: &Progress,
+    output: &Output,
 ) -> Result<String, RenderError> {
-    let (w, h, f) = fit_picture(prims3, prims2, size, unitsize)?;
+    let (w, h, f) = fit_picture(prims3, prims2, output)?;
+    let guard = output.guard;
     let mut out = String::new();
-    // Writing into a String cannot fail.
+    // Writing into a String cannot fail; its growth is measured by the guard's checks.
     let _ = writeln!(
         out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
     );
     let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    for_each_reported(prims3, prims2, progress, |p| element(&mut out, p, &f));
+    for_each_reported(prims3, prims2, output, |p| element(&mut out, p, &f, guard))?;
     out.push_str("</svg>\n");
     Ok(out)
 }
 
-fn element(out: &mut String, prim: &Prim, f: &Fit) {
+fn element(out: &mut String, prim: &Prim, f: &Fit, guard: &Guard) -> Result<(), RenderError> {
     match prim {
         Prim::Face { pts, fill } => {
             let q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
             if q.is_empty() || !q.iter().all(|&p| ok(p)) {
-                return;
+                return Ok(());
             }
             // An opaque face also gets a thin edge of its colour, as in the PNG, so that
             // neighbouring faces show no anti-aliasing seams.
@@ -65,7 +64,7 @@ fn element(out: &mut String, prim: &Prim, f: &Fit) {
             trim,
         } => {
             let Some(q) = line_pixels(pts, *trim, f) else {
-                return;
+                return Ok(());
             };
             let dash = match &style.dash {
                 Some(d) if !d.is_empty() => {
@@ -91,7 +90,7 @@ fn element(out: &mut String, prim: &Prim, f: &Fit) {
         Prim::Head { head, color } => {
             let corners = head_triangle(head, f);
             if !corners.iter().all(|&p| ok(p)) {
-                return;
+                return Ok(());
             }
             let _ = writeln!(
                 out,
@@ -104,7 +103,7 @@ fn element(out: &mut String, prim: &Prim, f: &Fit) {
         Prim::Dot { at, radius, color } => {
             let c = f.px(*at);
             if !ok(c) {
-                return;
+                return Ok(());
             }
             let _ = writeln!(
                 out,
@@ -124,18 +123,31 @@ fn element(out: &mut String, prim: &Prim, f: &Fit) {
         } => {
             let c = f.px(*at);
             if ok(c) {
-                label(out, layout, c, *align, *color);
+                label(out, layout, c, *align, *color, guard)?;
             }
         }
     }
+    Ok(())
 }
 
 /// A label as one path of glyph outlines, placed exactly as the PNG places the glyphs.
-fn label(out: &mut String, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
-    let Some(fonts) = tex::fonts() else { return };
+fn label(
+    out: &mut String,
+    layout: &Layout,
+    c: Vec2,
+    align: Vec2,
+    color: Rgba,
+    guard: &Guard,
+) -> Result<(), RenderError> {
+    let Some(fonts) = tex::fonts() else {
+        return Ok(());
+    };
     let origin = label_origin(layout, c, align);
     let mut d = String::new();
-    for g in &layout.glyphs {
+    for (i, g) in layout.glyphs.iter().enumerate() {
+        if i % 256 == 0 {
+            guard.check()?;
+        }
         let font = fonts.get(g.face);
         let scaled = font.as_scaled(glyph_scale(font, g.size));
         let (hs, vs) = (
@@ -143,7 +155,7 @@ fn label(out: &mut String, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
             scaled.v_scale_factor() as f64,
         );
         let (gx, gy) = (origin.x + g.x, origin.y - g.y);
-        if !(gx.is_finite() && gy.is_finite()) {
+        if !ok(Vec2::new(gx, gy)) {
             continue;
         }
         let Some(outline) = font.outline(font.glyph_id(g.ch)) else {
@@ -207,6 +219,7 @@ fn label(out: &mut String, layout: &Layout, c: Vec2, align: Vec2, color: Rgba) {
             opacity("fill-opacity", color)
         );
     }
+    Ok(())
 }
 
 fn polyline(q: &[Vec2]) -> String {

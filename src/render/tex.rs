@@ -230,7 +230,14 @@ enum Node {
 
 struct Parser<'a> {
     chars: std::iter::Peekable<std::str::Chars<'a>>,
+    /// How many groups and command arguments enclose the current position.
+    depth: u32,
 }
+
+/// Groups and command arguments nested deeper than this are read flat (a `{` is dropped, a
+/// `\mathbf` takes no argument): TeX input never needs so many, and parsing, laying out
+/// and dropping the nodes recurse once a level, so a label cannot overflow the stack.
+const MAX_NESTING: u32 = 64;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Style {
@@ -280,12 +287,30 @@ impl Parser<'_> {
             let c = self.chars.next()?;
             return Some(match c {
                 ' ' | '\t' | '\n' => continue,
-                '{' => Node::Group(self.list(style, true)),
+                '{' if self.depth >= MAX_NESTING => continue,
+                '{' => {
+                    self.depth += 1;
+                    let group = self.list(style, true);
+                    self.depth -= 1;
+                    Node::Group(group)
+                }
                 '}' => continue, // stray close brace outside a group
                 '\\' => self.command(style),
                 _ => char_node(c, style),
             });
         }
+    }
+
+    /// A command's argument: the next atom in `style` (an empty group past the nesting
+    /// limit, leaving the atom to be read as it stands).
+    fn argument(&mut self, style: Style) -> Node {
+        if self.depth >= MAX_NESTING {
+            return Node::Group(Vec::new());
+        }
+        self.depth += 1;
+        let arg = self.atom(style);
+        self.depth -= 1;
+        arg.unwrap_or(Node::Group(Vec::new()))
     }
 
     fn command(&mut self, style: Style) -> Node {
@@ -315,13 +340,11 @@ impl Parser<'_> {
             " " => return Node::Space(0.333),
             "quad" => return Node::Space(1.0),
             "qquad" => return Node::Space(2.0),
-            "mathbf" | "bf" | "boldsymbol" => {
-                return self.atom(Style::Bold).unwrap_or(Node::Group(Vec::new()))
-            }
+            "mathbf" | "bf" | "boldsymbol" => return self.argument(Style::Bold),
             "mathrm" | "rm" | "text" | "textrm" | "operatorname" => {
-                return self.atom(Style::Roman).unwrap_or(Node::Group(Vec::new()))
+                return self.argument(Style::Roman)
             }
-            "mathit" => return self.atom(Style::Math).unwrap_or(Node::Group(Vec::new())),
+            "mathit" => return self.argument(Style::Math),
             _ => {}
         }
         if let Some((ch, upper)) = greek(&name) {
@@ -403,8 +426,17 @@ fn attach(out: &mut Vec<Node>, sup: bool, arg: Node) {
             } else {
                 (Some(arg), None)
             };
+            // A second superscript (or subscript) on one base, which TeX refuses, goes on
+            // an empty base after it rather than around it: nesting would grow with the input.
+            let base = match other {
+                scripts @ Node::Scripts { .. } => {
+                    out.push(scripts);
+                    Node::Group(Vec::new())
+                }
+                other => other,
+            };
             Node::Scripts {
-                base: Box::new(other),
+                base: Box::new(base),
                 sub: sub.map(Box::new),
                 sup: supn.map(Box::new),
             }
@@ -532,6 +564,7 @@ pub fn layout(text: &str, size: f64) -> Layout {
         if math {
             let mut p = Parser {
                 chars: chunk.chars().peekable(),
+                depth: 0,
             };
             let nodes = p.list(Style::Math, false);
             s.math(&nodes, x, 0.0, size, 0);
@@ -671,5 +704,28 @@ mod tests {
             let _ = layout(s, 12.0);
         }
         assert!(layout("", 12.0).glyphs.is_empty());
+    }
+
+    #[test]
+    fn deep_nesting_is_read_flat_and_does_not_overflow_the_stack() {
+        // Each would recurse once a character without the limit: deeper than a test
+        // thread's stack allows.
+        let n = 200_000;
+        let cases = [
+            format!("${}x$", "{".repeat(n)),
+            format!("${}x$", "\\mathbf".repeat(n)),
+            format!("$x{}$", "^a".repeat(n)),
+            format!("$x{}$", "_{a^b}".repeat(n)),
+        ];
+        for text in &cases {
+            let l = layout(text, 12.0);
+            assert!(!l.glyphs.is_empty(), "{}", &text[..20]);
+        }
+        // Within the limit nesting still means what it says: a script of a script is smaller.
+        let nested = layout("$x^{y^{z}}$", 12.0);
+        assert!(nested.glyphs[2].size < nested.glyphs[1].size);
+        // A double superscript goes after the first, not around it: the same glyphs.
+        let chars: String = layout("$a^b^c$", 12.0).glyphs.iter().map(|g| g.ch).collect();
+        assert_eq!(chars, "abc");
     }
 }

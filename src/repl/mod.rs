@@ -244,7 +244,7 @@ impl Repl {
         if self.interp.picture().is_empty() {
             return eprintln!("nothing to save: the picture is empty (draw something first)");
         }
-        match self.working(|i| i.picture().write_file(&path)) {
+        match self.working(|i| i.write_picture(&path)) {
             Ok(()) => println!("wrote {}", path.display()),
             Err(e) => eprintln!("{}", e.message),
         }

@@ -7,8 +7,8 @@ use super::{Builtin, Constant};
 use crate::algebra::{Vec2, Vec3};
 use crate::eval::{Machine, RtError};
 use crate::render::{
-    self, Arrow, ArrowSpec, Axis, Join, LineType, Path2, Path3, Pen, Projection, ProjectionKind,
-    Rgb, Surface,
+    self, bounds, Arrow, ArrowSpec, Axis, Join, LineType, Path2, Path3, Pen, Projection,
+    ProjectionKind, Rgb, Surface,
 };
 use crate::syntax::ast::Span;
 use crate::value::{Array, Value};
@@ -72,15 +72,105 @@ fn unit_interval(name: &str, x: f64) -> Result<f64, RtError> {
     }
 }
 
-fn positive(name: &str, x: f64) -> Result<f64, RtError> {
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(RtError::new(format!(
-            "{name}: {} must be a positive number",
-            Value::Real(x)
-        )))
+/// A check of [`bounds`] as a runtime error of the built-in `name` (at its call).
+fn checked<T>(name: &str, r: Result<T, String>) -> Result<T, RtError> {
+    r.map_err(|e| RtError::new(format!("{name}: {e}")))
+}
+
+/// What a drawing call adds to the picture, asked of the memory budget first: `count` copies
+/// of `T` (the points of a path, the grid of a surface).
+fn reserve<T>(m: &Machine, count: usize) -> Result<(), RtError> {
+    m.reserve(count.saturating_mul(std::mem::size_of::<T>()))
+}
+
+/// `draw(path)`: the path's points and the pen checked, their room reserved, then drawn.
+fn draw_path2(m: &mut Machine, g: &Path2, p: &Pen, a: ArrowSpec) -> Result<(), RtError> {
+    checked("draw", bounds::path2(g).and(bounds::pen(p)))?;
+    reserve::<(Vec2, Join)>(m, g.nodes.len())?;
+    m.picture.draw_path2(g, p, a);
+    Ok(())
+}
+
+fn draw_path3(m: &mut Machine, g: &Path3, p: &Pen, a: ArrowSpec) -> Result<(), RtError> {
+    checked("draw", bounds::path3(g).and(bounds::pen(p)))?;
+    reserve::<(Vec3, Join)>(m, g.nodes.len())?;
+    m.picture.draw_path3(g, p, a);
+    Ok(())
+}
+
+fn draw_surface(
+    m: &mut Machine,
+    s: &Surface,
+    surface_pen: &Pen,
+    mesh: Option<&Pen>,
+    lit: bool,
+) -> Result<(), RtError> {
+    checked("draw", bounds::surface(s).and(bounds::pen(surface_pen)))?;
+    if let Some(mesh) = mesh {
+        checked("draw", bounds::pen(mesh).map_err(|e| format!("the mesh pen: {e}")))?;
     }
+    reserve::<Vec3>(m, s.points.len())?;
+    m.picture.draw_surface(s, surface_pen, mesh, lit);
+    Ok(())
+}
+
+fn dot2(m: &mut Machine, z: Vec2, p: &Pen) -> Result<(), RtError> {
+    checked("dot", bounds::point2(z).and(bounds::pen(p)))?;
+    m.picture.dot2(z, p);
+    Ok(())
+}
+
+fn dot3(m: &mut Machine, z: Vec3, p: &Pen) -> Result<(), RtError> {
+    checked("dot", bounds::point3(z).and(bounds::pen(p)))?;
+    m.picture.dot3(z, p);
+    Ok(())
+}
+
+/// A label's alignment: any finite pair (it is a direction, scaled by the font size).
+fn align(v: Vec2) -> Result<(), String> {
+    if v.x.is_finite() && v.y.is_finite() && v.x.abs() <= 1e6 && v.y.abs() <= 1e6 {
+        Ok(())
+    } else {
+        Err(format!(
+            "the alignment {} is not a direction (its components are at most 1e6)",
+            bounds::show2(v)
+        ))
+    }
+}
+
+fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
+    checked("label", bounds::point2(z).and(align(al)).and(bounds::pen(p)))?;
+    reserve::<u8>(m, s.len())?;
+    m.picture.label2(s, z, al, p);
+    Ok(())
+}
+
+fn label3(m: &mut Machine, s: &str, z: Vec3, al: Vec2, p: &Pen) -> Result<(), RtError> {
+    checked("label", bounds::point3(z).and(align(al)).and(bounds::pen(p)))?;
+    reserve::<u8>(m, s.len())?;
+    m.picture.label3(s, z, al, p);
+    Ok(())
+}
+
+/// `xaxis3` and the others: the ends and the pen checked, then drawn.
+fn axis3(
+    m: &mut Machine,
+    axis: Axis,
+    label: &str,
+    (min, max): (f64, f64),
+    p: &Pen,
+    ar: ArrowSpec,
+) -> Result<(), RtError> {
+    let name = match axis {
+        Axis::X => "xaxis3",
+        Axis::Y => "yaxis3",
+        Axis::Z => "zaxis3",
+    };
+    let ends = bounds::point3(Vec3::new(min, max, 0.0))
+        .map_err(|_| format!("the ends {} and {} are not both finite and in range", bounds::show(min), bounds::show(max)));
+    checked(name, ends.and(bounds::pen(p)))?;
+    m.picture.axis3(axis, label, min, max, p, ar);
+    Ok(())
 }
 
 fn projection(
@@ -89,6 +179,17 @@ fn projection(
     up: Vec3,
     target: Vec3,
 ) -> Result<Value, RtError> {
+    let p = Projection {
+        kind,
+        camera,
+        up,
+        target,
+    };
+    let name = match kind {
+        ProjectionKind::Orthographic => "orthographic",
+        ProjectionKind::Perspective => "perspective",
+    };
+    checked(name, bounds::projection(&p))?;
     if (camera - target).norm() == 0.0 {
         return Err(RtError::new(
             "the camera is at the target: move it away to see anything",
@@ -99,16 +200,17 @@ fn projection(
             "the up direction is parallel to the line of sight: choose another `up`",
         ));
     }
-    Ok(Value::Projection(Rc::new(Projection {
-        kind,
-        camera,
-        up,
-        target,
-    })))
+    Ok(Value::Projection(Rc::new(p)))
 }
 
 fn arrow(kind: Arrow, size: f64) -> Value {
     Value::Arrow(ArrowSpec { kind, size })
+}
+
+/// `Arrow(size)` and the others: a head of 0 < size ≤ 1000 bp.
+fn sized_arrow(name: &str, kind: Arrow, size: f64) -> Result<Value, RtError> {
+    let size = checked(name, bounds::pen_size("an arrow head", size))?;
+    Ok(arrow(kind, size))
 }
 
 fn sample_surface(
@@ -131,6 +233,7 @@ fn sample_surface(
     };
     let (nu, nv) = (check(nu, "nu")?, check(nv, "nv")?);
     m.check_array_len((nu + 1) * (nv + 1))?;
+    reserve::<Vec3>(m, (nu + 1) * (nv + 1))?;
     let s = Surface::from_fn(
         |uv| match m.call_value(f, &[Value::Pair(uv)], Span::default())? {
             Value::Triple(p) => Ok(p),
@@ -146,7 +249,8 @@ fn sample_surface(
     Ok(Value::Surface(Rc::new(s)))
 }
 
-fn graph(points: &Array) -> Result<Value, RtError> {
+fn graph(m: &Machine, points: &Array) -> Result<Value, RtError> {
+    reserve::<(Vec3, Join)>(m, points.borrow().len())?;
     let pts: Vec<Vec3> = points
         .borrow()
         .iter()
@@ -166,7 +270,8 @@ fn graph(points: &Array) -> Result<Value, RtError> {
     Ok(Value::Path3(Rc::new(path)))
 }
 
-fn graph2(points: &Array) -> Result<Value, RtError> {
+fn graph2(m: &Machine, points: &Array) -> Result<Value, RtError> {
+    reserve::<(Vec2, Join)>(m, points.borrow().len())?;
     let pts: Vec<Vec2> = points
         .borrow()
         .iter()
@@ -198,6 +303,8 @@ fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
             p
         }
     };
+    let guard = m.guard().clone();
+    m.picture.set_guard(guard);
     m.picture
         .write_file(&path)
         .map_err(|e| RtError::new(e.message))?;
@@ -213,11 +320,11 @@ fn table() -> Vec<Builtin> {
     vec![
         // ----- the picture -----
         builtin!("void size(real width, real height = width)", "Fit the picture into width × height pixels, keeping its aspect ratio.", m; |w: f64, h: f64| {
-            m.picture.set_size(positive("size", w)?, positive("size", h)?);
+            m.picture.set_size(checked("size", bounds::picture_side(w))?, checked("size", bounds::picture_side(h))?);
             Ok::<_, RtError>(())
         }),
         builtin!("void unitsize(real pixels)", "Draw one unit as this many pixels (instead of fitting a size).", m; |u: f64| {
-            m.picture.set_unitsize(positive("unitsize", u)?);
+            m.picture.set_unitsize(checked("unitsize", bounds::unitsize(u))?);
             Ok::<_, RtError>(())
         }),
         builtin!("void shipout(string name = \"\")", "Write the picture now: to NAME (.png added to a bare name; NAME.svg writes SVG), or to the script's picture file.", m; |name: Rc<str>| shipout(m, &name)),
@@ -256,34 +363,35 @@ fn table() -> Vec<Builtin> {
             )
         ),
         // ----- drawing -----
-        builtin!("void draw(path3 g, pen p = currentpen, arrowbar arrow = None)", "Draw a 3-D path.", m; |g: Path3, p: Pen, a: ArrowSpec| m.picture.draw_path3(&g, &p, a)),
-        builtin!("void draw(path g, pen p = currentpen, arrowbar arrow = None)", "Draw a 2-D path.", m; |g: Path2, p: Pen, a: ArrowSpec| m.picture.draw_path2(&g, &p, a)),
+        builtin!("void draw(path3 g, pen p = currentpen, arrowbar arrow = None)", "Draw a 3-D path.", m; |g: Path3, p: Pen, a: ArrowSpec| draw_path3(m, &g, &p, a)),
+        builtin!("void draw(path g, pen p = currentpen, arrowbar arrow = None)", "Draw a 2-D path.", m; |g: Path2, p: Pen, a: ArrowSpec| draw_path2(m, &g, &p, a)),
         builtin!("void draw(surface s, pen surfacepen = lightgray, pen meshpen = nullpen, light light = currentlight)", "Draw a surface, shaded by the light unless light = nolight.", m; |s: Surface, sp: Pen, mp: Pen, l: Light| {
             let mesh = (mp != Pen::null()).then_some(mp);
-            m.picture.draw_surface(&s, &sp, mesh.as_ref(), l.0)
+            draw_surface(m, &s, &sp, mesh.as_ref(), l.0)
         }),
-        builtin!("void dot(triple z, pen p = currentpen)", "Draw a dot at a 3-D point.", m; |z: Vec3, p: Pen| m.picture.dot3(z, &p)),
-        builtin!("void dot(pair z, pen p = currentpen)", "Draw a dot at a 2-D point.", m; |z: Vec2, p: Pen| m.picture.dot2(z, &p)),
-        builtin!("void label(string s, triple position, pair align = NoAlign, pen p = currentpen)", "Write s (with $…$ TeX) at a 3-D point, offset toward align (N, SE, 2S+W, …).", m; |s: Rc<str>, z: Vec3, al: Vec2, p: Pen| m.picture.label3(&s, z, al, &p)),
-        builtin!("void label(string s, pair position, pair align = NoAlign, pen p = currentpen)", "Write s (with $…$ TeX) at a 2-D point, offset toward align.", m; |s: Rc<str>, z: Vec2, al: Vec2, p: Pen| m.picture.label2(&s, z, al, &p)),
+        builtin!("void dot(triple z, pen p = currentpen)", "Draw a dot at a 3-D point.", m; |z: Vec3, p: Pen| dot3(m, z, &p)),
+        builtin!("void dot(pair z, pen p = currentpen)", "Draw a dot at a 2-D point.", m; |z: Vec2, p: Pen| dot2(m, z, &p)),
+        builtin!("void label(string s, triple position, pair align = NoAlign, pen p = currentpen)", "Write s (with $…$ TeX) at a 3-D point, offset toward align (N, SE, 2S+W, …).", m; |s: Rc<str>, z: Vec3, al: Vec2, p: Pen| label3(m, &s, z, al, &p)),
+        builtin!("void label(string s, pair position, pair align = NoAlign, pen p = currentpen)", "Write s (with $…$ TeX) at a 2-D point, offset toward align.", m; |s: Rc<str>, z: Vec2, al: Vec2, p: Pen| label2(m, &s, z, al, &p)),
         builtin!(
             "path3 graph(triple[] points)",
             "The points joined by straight segments.",
-            |p: Array| graph(&p)
+            m; |p: Array| graph(m, &p)
         ),
         builtin!(
             "path graph(pair[] points)",
             "The points joined by straight segments.",
-            |p: Array| graph2(&p)
+            m; |p: Array| graph2(m, &p)
         ),
         builtin!("surface surface(triple f(pair), pair a, pair b, int nu = 20, int nv = nu)", "The surface f(u, v) over the rectangle a..b, sampled nu × nv times.", m; |f: Value, a: Vec2, b: Vec2, nu: i64, nv: i64| sample_surface(m, &f, a, b, nu, nv)),
-        builtin!("void xaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the x axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| m.picture.axis3(Axis::X, &l, a, b, &p, ar)),
-        builtin!("void yaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the y axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| m.picture.axis3(Axis::Y, &l, a, b, &p, ar)),
-        builtin!("void zaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the z axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| m.picture.axis3(Axis::Z, &l, a, b, &p, ar)),
+        builtin!("void xaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the x axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| axis3(m, Axis::X, &l, (a, b), &p, ar)),
+        builtin!("void yaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the y axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| axis3(m, Axis::Y, &l, (a, b), &p, ar)),
+        builtin!("void zaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the z axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| axis3(m, Axis::Z, &l, (a, b), &p, ar)),
         builtin!("void axes3(string xlabel = \"$x$\", string ylabel = \"$y$\", string zlabel = \"$z$\", real length = 1, pen p = currentpen, arrowbar arrow = Arrow3)", "Draw the three axes from O to length, labelled.", m; |x: Rc<str>, y: Rc<str>, z: Rc<str>, len: f64, p: Pen, ar: ArrowSpec| {
             for (axis, l) in [(Axis::X, x), (Axis::Y, y), (Axis::Z, z)] {
-                m.picture.axis3(axis, &l, 0.0, len, &p, ar);
+                axis3(m, axis, &l, (0.0, len), &p, ar)?;
             }
+            Ok::<_, RtError>(())
         }),
         // ----- pens -----
         builtin!(
@@ -308,16 +416,7 @@ fn table() -> Vec<Builtin> {
         builtin!(
             "pen linewidth(real w)",
             "A pen of width w (in bp).",
-            |w: f64| {
-                if w >= 0.0 && w.is_finite() {
-                    Ok(pen(Pen::width(w)))
-                } else {
-                    Err(RtError::new(format!(
-                        "linewidth: {} must be ≥ 0",
-                        Value::Real(w)
-                    )))
-                }
-            }
+            |w: f64| Ok::<_, RtError>(pen(Pen::width(checked("linewidth", bounds::line_width(w))?)))
         ),
         builtin!(
             "pen opacity(real a)",
@@ -327,28 +426,28 @@ fn table() -> Vec<Builtin> {
         builtin!(
             "pen fontsize(real size)",
             "A pen whose labels are size bp tall.",
-            |s: f64| Ok::<_, RtError>(pen(Pen::font_size(positive("fontsize", s)?)))
+            |s: f64| Ok::<_, RtError>(pen(Pen::font_size(checked("fontsize", bounds::pen_size("a font size", s))?)))
         ),
         // ----- arrows -----
         builtin!(
             "arrowbar Arrow(real size)",
             "An arrow head of the given size (bp) at the end.",
-            |s: f64| arrow(Arrow::End, s)
+            |s: f64| sized_arrow("Arrow", Arrow::End, s)
         ),
         builtin!(
             "arrowbar Arrow3(real size)",
             "A 3-D arrow head of the given size (bp) at the end.",
-            |s: f64| arrow(Arrow::End, s)
+            |s: f64| sized_arrow("Arrow3", Arrow::End, s)
         ),
         builtin!(
             "arrowbar Arrows(real size)",
             "Arrow heads of the given size at both ends.",
-            |s: f64| arrow(Arrow::Both, s)
+            |s: f64| sized_arrow("Arrows", Arrow::Both, s)
         ),
         builtin!(
             "arrowbar BeginArrow(real size)",
             "An arrow head of the given size at the start.",
-            |s: f64| arrow(Arrow::Begin, s)
+            |s: f64| sized_arrow("BeginArrow", Arrow::Begin, s)
         ),
     ]
 }
