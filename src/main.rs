@@ -2,8 +2,8 @@
 
 use clap::{Parser, Subcommand};
 use dq::progress::{Stage, StatusLine};
-use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
 use dq::render::Failure;
+use dq::{Diagnostic, Diagnostics, Interpreter, Limits, Phase};
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

@@ -56,7 +56,11 @@ fn refused(name: &str, code: &str, at: &str, words: &str) {
         "{code}: not placed at {at}: {}",
         r.stderr
     );
-    assert!(r.stderr.contains(words), "{code}: {words:?} missing: {}", r.stderr);
+    assert!(
+        r.stderr.contains(words),
+        "{code}: {words:?} missing: {}",
+        r.stderr
+    );
 }
 
 #[test]
@@ -91,7 +95,12 @@ fn bad_pens_are_refused_by_every_route() {
         "1:22",
         "line width of NaN bp",
     );
-    refused("negative", "dot((0,0), blue + (-1));", "1:1", "line width of -1 bp");
+    refused(
+        "negative",
+        "dot((0,0), blue + (-1));",
+        "1:1",
+        "line width of -1 bp",
+    );
     refused(
         "default",
         "currentpen = currentpen + 5000;\ndraw((0,0)--(1,1));",
@@ -105,11 +114,36 @@ fn bad_pens_are_refused_by_every_route() {
         "2:1",
         "the mesh pen: the pen has a line width of 2000 bp",
     );
-    refused("negwidth", "pen p = linewidth(-0.5);", "1:9", "line width of -0.5 bp");
-    refused("font", "pen p = fontsize(1e9);", "1:9", "font size of 1e9 bp");
-    refused("fontzero", "pen p = fontsize(0);", "1:9", "font size of 0 bp");
-    refused("arrow", "draw((0,0)--(1,1), Arrow(1e9));", "1:20", "arrow head of 1e9 bp");
-    refused("arrowneg", "draw((0,0)--(1,1), Arrows(-2));", "1:20", "arrow head of -2 bp");
+    refused(
+        "negwidth",
+        "pen p = linewidth(-0.5);",
+        "1:9",
+        "line width of -0.5 bp",
+    );
+    refused(
+        "font",
+        "pen p = fontsize(1e9);",
+        "1:9",
+        "font size of 1e9 bp",
+    );
+    refused(
+        "fontzero",
+        "pen p = fontsize(0);",
+        "1:9",
+        "font size of 0 bp",
+    );
+    refused(
+        "arrow",
+        "draw((0,0)--(1,1), Arrow(1e9));",
+        "1:20",
+        "arrow head of 1e9 bp",
+    );
+    refused(
+        "arrowneg",
+        "draw((0,0)--(1,1), Arrows(-2));",
+        "1:20",
+        "arrow head of -2 bp",
+    );
 }
 
 #[test]
@@ -191,11 +225,17 @@ fn a_picture_with_nothing_to_show_says_why() {
     assert!(e.contains("cannot fit in 40 × 40 pixels"), "{e}");
     // An image too large for its unit size.
     let e = render_error("unitsize(1e6); draw((0,0)--(1,1));");
-    assert!(e.contains("too large") && e.contains("at most 10000 a side"), "{e}");
+    assert!(
+        e.contains("too large") && e.contains("at most 10000 a side"),
+        "{e}"
+    );
     // The same pictures, drawable, render.
     let mut dq = Interpreter::new();
-    dq.run("ok.dq", "draw((10,8,4)--(20,16,8)); dot((0,0,0)); size(400); unitsize(100); draw((0,0)--(1,1));")
-        .unwrap();
+    dq.run(
+        "ok.dq",
+        "draw((10,8,4)--(20,16,8)); dot((0,0,0)); size(400); unitsize(100); draw((0,0)--(1,1));",
+    )
+    .unwrap();
     assert!(dq.png().is_ok());
 }
 
@@ -226,10 +266,15 @@ fn rendering_stops_at_the_time_limit() {
     });
     dq.run("slow.dq", SLOW_PICTURE).unwrap();
     let start = Instant::now();
-    let err = dq.png().expect_err("the picture takes longer than the limit");
+    let err = dq
+        .png()
+        .expect_err("the picture takes longer than the limit");
     let took = start.elapsed();
     assert!(err.message.contains("time limit"), "{err}");
-    assert!(took >= limit && took < limit + Duration::from_secs(3), "took {took:?}");
+    assert!(
+        took >= limit && took < limit + Duration::from_secs(3),
+        "took {took:?}"
+    );
 }
 
 #[test]
@@ -245,7 +290,11 @@ fn an_interrupt_stops_rendering() {
     let err = dq.png().expect_err("interrupted");
     interrupter.join().unwrap();
     assert_eq!(err.message, "interrupted");
-    assert!(start.elapsed() < Duration::from_secs(3), "{:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(3),
+        "{:?}",
+        start.elapsed()
+    );
 }
 
 #[test]
@@ -267,5 +316,9 @@ fn many_long_paths_end_at_the_memory_limit() {
     let text = dq.render(&err, false);
     assert!(text.contains("memory limit reached"), "{text}");
     assert!(text.contains("paths.dq:3:"), "placed at the draw: {text}");
-    assert!(start.elapsed() < Duration::from_secs(10), "{:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
 }

@@ -419,7 +419,10 @@ fn degenerate_input_is_an_error_naming_the_item_not_a_panic() {
                 ArrowSpec::both(),
             )
         },
-        &["2nd 3-D item drawn (a path)", "point 3 of the path's 3 is infinite"],
+        &[
+            "2nd 3-D item drawn (a path)",
+            "point 3 of the path's 3 is infinite",
+        ],
     );
     refused(
         &|p| {
@@ -469,7 +472,10 @@ fn degenerate_input_is_an_error_naming_the_item_not_a_panic() {
     );
     // Sizes outside 8 to 10,000 pixels.
     for (w, h) in [(0.0, -5.0), (nan, 1e12), (400.0, 10_001.0)] {
-        refused(&|p| p.set_size(w, h), &["cannot fit a picture", "from 8 to 10000"]);
+        refused(
+            &|p| p.set_size(w, h),
+            &["cannot fit a picture", "from 8 to 10000"],
+        );
     }
     // Degenerate but drawable: a one-point path, coincident smooth nodes, a zero width.
     pic.draw_path3(
@@ -505,7 +511,10 @@ fn degenerate_input_is_an_error_naming_the_item_not_a_panic() {
     );
     behind.dot3(Vec3::new(5.0, 4.0, 2.0), &Pen::default());
     let err = behind.render().unwrap_err();
-    assert!(err.message.contains("behind the camera at (5, 4, 2)"), "{err}");
+    assert!(
+        err.message.contains("behind the camera at (5, 4, 2)"),
+        "{err}"
+    );
     // Seen orthographically, the same points are in front.
     behind.projection = Projection::orthographic(Vec3::new(5.0, 4.0, 2.0));
     let _ = behind.render().unwrap();

@@ -239,7 +239,9 @@ mod tests {
         for s in [0.0, -2.0, f64::NAN, 1e4] {
             assert!(pen(&Pen::font_size(s)).unwrap_err().contains("font size"));
         }
-        assert!(pen(&Pen::opacity(f64::NAN)).unwrap_err().contains("opacity"));
+        assert!(pen(&Pen::opacity(f64::NAN))
+            .unwrap_err()
+            .contains("opacity"));
         let e = pen(&Pen::color(Rgb::new(0.0, 2.0, 0.0))).unwrap_err();
         assert!(e.contains("(0, 2, 0)"), "{e}");
     }
@@ -247,7 +249,12 @@ mod tests {
     #[test]
     fn a_bad_point_is_named_by_its_place_in_the_path() {
         let mut p = Path2::from_nodes(
-            vec![Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(f64::NAN, 1.0), Vec2::new(0.0, 1.0)],
+            vec![
+                Vec2::ZERO,
+                Vec2::new(1.0, 0.0),
+                Vec2::new(f64::NAN, 1.0),
+                Vec2::new(0.0, 1.0),
+            ],
             Join::Straight,
         );
         assert_eq!(
@@ -265,13 +272,18 @@ mod tests {
             p.joins = vec![join; 3];
             let cubics = p.to_cubics();
             assert_eq!(cubics.len(), 3);
-            assert!(cubics.iter().flatten().all(|c| c.x.is_finite() && c.y.is_finite()));
+            assert!(cubics
+                .iter()
+                .flatten()
+                .all(|c| c.x.is_finite() && c.y.is_finite()));
         }
         let q = Path3::from_nodes(
             vec![Vec3::ZERO, Vec3::new(0.0, 0.0, f64::NAN)],
             Join::Smooth,
         );
-        assert!(path3(&q).unwrap_err().starts_with("point 2 of the path's 2"));
+        assert!(path3(&q)
+            .unwrap_err()
+            .starts_with("point 2 of the path's 2"));
     }
 
     #[test]
@@ -291,7 +303,9 @@ mod tests {
             "point (1, 2) of the surface's 3 × 4 grid is NaN: (0, NaN, 0)"
         );
         s.points.pop();
-        assert!(surface(&s).unwrap_err().contains("11 points for a grid of 3 × 4"));
+        assert!(surface(&s)
+            .unwrap_err()
+            .contains("11 points for a grid of 3 × 4"));
     }
 
     #[test]

@@ -50,7 +50,13 @@ mod tests {
         let mut paint = Paint::default();
         paint.set_color(Color::from_rgba8(10, 200, 90, 128));
         let circle = PathBuilder::from_circle(18.0, 10.0, 9.0).unwrap();
-        pm.fill_path(&circle, &paint, tiny_skia::FillRule::Winding, Transform::identity(), None);
+        pm.fill_path(
+            &circle,
+            &paint,
+            tiny_skia::FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
         let ours = png(&pm, &Guard::unbounded(InterruptHandle::default())).unwrap();
         let theirs = pm.encode_png().unwrap();
         let decode = |bytes: &[u8]| Pixmap::decode_png(bytes).unwrap().data().to_vec();

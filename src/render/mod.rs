@@ -463,7 +463,7 @@ impl Picture {
                 Item3::Label(s, at, align, pen) => {
                     if let Some((q, z)) = frame.project(*at) {
                         seen = true;
-                        labels3.push((z, label_prim(s, q, *align, pen)));
+                        labels3.push((z, label_prim(s, q, *align, pen, guard)?));
                     }
                 }
                 Item3::Surface(s, pen, mesh, lit) => {
@@ -510,7 +510,7 @@ impl Picture {
                 }
                 Item2::Label(s, at, align, pen) => {
                     if at.x.is_finite() && at.y.is_finite() {
-                        prims2.push(label_prim(s, *at, *align, pen));
+                        prims2.push(label_prim(s, *at, *align, pen, guard)?);
                     }
                 }
             }
@@ -565,13 +565,18 @@ fn dot_prim(at: Vec2, pen: &Pen) -> Prim {
     }
 }
 
-fn label_prim(s: &str, at: Vec2, align: Vec2, pen: &Pen) -> Prim {
-    Prim::Label {
+/// A label laid out, its glyphs (at most one a character) asked of the memory budget first.
+fn label_prim(s: &str, at: Vec2, align: Vec2, pen: &Pen, guard: &Guard) -> Result<Prim, Stop> {
+    guard.reserve(
+        s.len()
+            .saturating_mul(std::mem::size_of::<tex::PlacedGlyph>()),
+    )?;
+    Ok(Prim::Label {
         at,
         align,
         layout: tex::layout(s, pen.size()),
         color: rgba(pen),
-    }
+    })
 }
 
 fn finite3(p: Vec3) -> bool {

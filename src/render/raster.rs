@@ -1,8 +1,8 @@
 //! Fitting and painting projected primitives with tiny-skia (and ab_glyph for text).
 
+use super::bounds::{self, MAX_SIDE};
 use super::scene::{label_box, Head, Prim, Rgba};
 use super::tex::{self, Layout};
-use super::bounds::{self, MAX_SIDE};
 use super::{RenderError, MARGIN};
 use crate::algebra::Vec2;
 use crate::guard::Guard;
@@ -269,7 +269,11 @@ pub(crate) fn fit_picture(
     Ok((w, h, f))
 }
 
-pub(crate) fn render(prims3: &[Prim], prims2: &[Prim], out: &Output) -> Result<Pixmap, RenderError> {
+pub(crate) fn render(
+    prims3: &[Prim],
+    prims2: &[Prim],
+    out: &Output,
+) -> Result<Pixmap, RenderError> {
     let (w, h, f) = fit_picture(prims3, prims2, out)?;
     // Four bytes a pixel, asked of the budget before they are taken.
     out.guard.reserve(w as usize * h as usize * 4)?;
@@ -576,7 +580,15 @@ mod tests {
             c: Rgb::new(0.2, 0.4, 0.6),
             a: 1.0,
         };
-        let far = [1e9, -6e8, 3e7, 1e300, f64::NAN, f64::INFINITY, -f64::INFINITY];
+        let far = [
+            1e9,
+            -6e8,
+            3e7,
+            1e300,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+        ];
         let near = [0.0, 10.0, 31.5, 64.0];
         let mut coords: Vec<f64> = far.to_vec();
         coords.extend(near);

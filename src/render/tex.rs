@@ -725,7 +725,11 @@ mod tests {
         let nested = layout("$x^{y^{z}}$", 12.0);
         assert!(nested.glyphs[2].size < nested.glyphs[1].size);
         // A double superscript goes after the first, not around it: the same glyphs.
-        let chars: String = layout("$a^b^c$", 12.0).glyphs.iter().map(|g| g.ch).collect();
+        let chars: String = layout("$a^b^c$", 12.0)
+            .glyphs
+            .iter()
+            .map(|g| g.ch)
+            .collect();
         assert_eq!(chars, "abc");
     }
 }

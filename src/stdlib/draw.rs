@@ -107,7 +107,10 @@ fn draw_surface(
 ) -> Result<(), RtError> {
     checked("draw", bounds::surface(s).and(bounds::pen(surface_pen)))?;
     if let Some(mesh) = mesh {
-        checked("draw", bounds::pen(mesh).map_err(|e| format!("the mesh pen: {e}")))?;
+        checked(
+            "draw",
+            bounds::pen(mesh).map_err(|e| format!("the mesh pen: {e}")),
+        )?;
     }
     reserve::<Vec3>(m, s.points.len())?;
     m.picture.draw_surface(s, surface_pen, mesh, lit);
@@ -139,14 +142,20 @@ fn align(v: Vec2) -> Result<(), String> {
 }
 
 fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
-    checked("label", bounds::point2(z).and(align(al)).and(bounds::pen(p)))?;
+    checked(
+        "label",
+        bounds::point2(z).and(align(al)).and(bounds::pen(p)),
+    )?;
     reserve::<u8>(m, s.len())?;
     m.picture.label2(s, z, al, p);
     Ok(())
 }
 
 fn label3(m: &mut Machine, s: &str, z: Vec3, al: Vec2, p: &Pen) -> Result<(), RtError> {
-    checked("label", bounds::point3(z).and(align(al)).and(bounds::pen(p)))?;
+    checked(
+        "label",
+        bounds::point3(z).and(align(al)).and(bounds::pen(p)),
+    )?;
     reserve::<u8>(m, s.len())?;
     m.picture.label3(s, z, al, p);
     Ok(())
@@ -166,8 +175,13 @@ fn axis3(
         Axis::Y => "yaxis3",
         Axis::Z => "zaxis3",
     };
-    let ends = bounds::point3(Vec3::new(min, max, 0.0))
-        .map_err(|_| format!("the ends {} and {} are not both finite and in range", bounds::show(min), bounds::show(max)));
+    let ends = bounds::point3(Vec3::new(min, max, 0.0)).map_err(|_| {
+        format!(
+            "the ends {} and {} are not both finite and in range",
+            bounds::show(min),
+            bounds::show(max)
+        )
+    });
     checked(name, ends.and(bounds::pen(p)))?;
     m.picture.axis3(axis, label, min, max, p, ar);
     Ok(())
@@ -416,7 +430,10 @@ fn table() -> Vec<Builtin> {
         builtin!(
             "pen linewidth(real w)",
             "A pen of width w (in bp).",
-            |w: f64| Ok::<_, RtError>(pen(Pen::width(checked("linewidth", bounds::line_width(w))?)))
+            |w: f64| Ok::<_, RtError>(pen(Pen::width(checked(
+                "linewidth",
+                bounds::line_width(w)
+            )?)))
         ),
         builtin!(
             "pen opacity(real a)",
@@ -426,7 +443,10 @@ fn table() -> Vec<Builtin> {
         builtin!(
             "pen fontsize(real size)",
             "A pen whose labels are size bp tall.",
-            |s: f64| Ok::<_, RtError>(pen(Pen::font_size(checked("fontsize", bounds::pen_size("a font size", s))?)))
+            |s: f64| Ok::<_, RtError>(pen(Pen::font_size(checked(
+                "fontsize",
+                bounds::pen_size("a font size", s)
+            )?)))
         ),
         // ----- arrows -----
         builtin!(
