@@ -275,6 +275,14 @@ fn rendering_stops_at_the_time_limit() {
         took >= limit && took < limit + Duration::from_secs(3),
         "took {took:?}"
     );
+    // Written as SVG, the same, and no file is left.
+    let d = scratch("svg");
+    let start = Instant::now();
+    let err = dq.write_picture(&d.join("slow.svg")).unwrap_err();
+    assert!(err.message.contains("time limit"), "{err}");
+    assert!(start.elapsed() < limit + Duration::from_secs(3));
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
+    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
