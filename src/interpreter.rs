@@ -408,9 +408,14 @@ impl Interpreter {
         &self.machine.limits
     }
 
-    /// The current picture, up to date with `currentprojection`.
+    /// The current picture, up to date with `currentprojection`. Rendering it is bounded by
+    /// the limits of the last run, its deadline included (as `dq` writes the picture within
+    /// the run's `--timeout`); [`Interpreter::png`] starts the limits afresh, and so does
+    /// [`Interpreter::start_limits`].
     pub fn picture(&mut self) -> &crate::render::Picture {
         self.machine.sync_picture();
+        let guard = self.machine.guard().clone();
+        self.machine.picture.set_guard(guard);
         &self.machine.picture
     }
 
@@ -422,14 +427,26 @@ impl Interpreter {
     /// let png = dq.png().unwrap();
     /// assert_eq!(&png[1..4], b"PNG");
     /// ```
+    ///
+    /// Rendering and encoding are bounded by the limits as a run is ([`Limits::timeout`]
+    /// counted from this call, [`Limits::max_memory`]) and stop on an interrupt.
     pub fn png(&mut self) -> Result<Vec<u8>, crate::render::RenderError> {
+        self.start_limits();
         self.picture().to_png()
     }
 
+    /// Starts the limits afresh (the clock, the memory count), as each run and eval does:
+    /// for work a host asks for after a run, such as writing its picture.
+    pub fn start_limits(&mut self) {
+        self.machine.start_guard();
+    }
+
     /// Writes the picture to `path` (PNG, or SVG for a `.svg` name) as the `dq` command does
-    /// after a run, refusing to write over a script or import this session has read.
+    /// after a run: within the run's limits (its `--timeout` covers writing too; call
+    /// [`Interpreter::start_limits`] first for a budget of its own), and refusing to write over
+    /// a script or import this session has read.
     pub fn write_picture(&mut self, path: &Path) -> Result<(), crate::render::RenderError> {
-        self.machine.sync_picture();
+        self.picture();
         self.machine
             .picture
             .write_file_sparing(path, &self.machine.files)

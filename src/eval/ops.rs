@@ -271,7 +271,10 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
         BinOp::PenWidth { real_first } => {
             let (p, w) = if real_first { (b, a) } else { (a, b) };
             match (p, w) {
-                (Pen(p), Real(w)) => Ok(Pen(Rc::new(p.combine(&crate::render::Pen::width(w))))),
+                (Pen(p), Real(w)) => {
+                    crate::render::bounds::line_width(w).map_err(|e| format!("+: {e}"))?;
+                    Ok(Pen(Rc::new(p.combine(&crate::render::Pen::width(w)))))
+                }
                 (p, w) => Err(mismatch("+", &p, &w)),
             }
         }

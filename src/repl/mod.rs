@@ -244,7 +244,11 @@ impl Repl {
         if self.interp.picture().is_empty() {
             return eprintln!("nothing to save: the picture is empty (draw something first)");
         }
-        match self.working(|i| i.write_picture(&path)) {
+        match self.working(|i| {
+            // `:save` is an input of its own, with the limits of one.
+            i.start_limits();
+            i.write_picture(&path)
+        }) {
             Ok(()) => println!("wrote {}", path.display()),
             Err(e) => eprintln!("{}", e.message),
         }
