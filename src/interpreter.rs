@@ -172,12 +172,14 @@ impl Interpreter {
         let (program, mut diags) = syntax::parse_program(source, file);
         // With syntax errors the type errors are still worth reporting, but nothing of the
         // program may stay declared: it will not run.
-        let before = (!diags.is_empty()).then(|| self.session.clone());
-        let checked = Checker::new(&mut self.session).check_program(&program);
-        if let Some(before) = before {
-            let sources = std::mem::take(&mut self.session.sources);
-            self.session = before;
-            self.session.sources = sources;
+        let mark = self.session.mark();
+        let checked = Checker::new(&mut self.session)
+            .with_guard(self.machine.guard().clone())
+            .check_program(&program);
+        if diags.is_empty() {
+            self.session.commit(mark);
+        } else {
+            self.session.rollback(mark);
         }
         match checked {
             Ok(c) if diags.is_empty() => Ok(c),
@@ -204,11 +206,9 @@ impl Interpreter {
     }
 
     fn check_only(&mut self, file: FileId, source: &str) -> Result<(), Diagnostics> {
-        let saved = self.session.clone();
+        let mark = self.session.mark();
         let result = self.check_file(file, source).map(|_| ());
-        let sources = std::mem::take(&mut self.session.sources);
-        self.session = saved;
-        self.session.sources = sources;
+        self.session.rollback(mark);
         result
     }
 
@@ -237,6 +237,7 @@ impl Interpreter {
         let file = self.session.sources.add("<expression>", expr);
         let e = syntax::parse_expression(expr, file).map_err(Diagnostics::from)?;
         Checker::new(&mut self.session)
+            .with_guard(self.machine.guard().clone())
             .check_expression(&e)
             .map_err(Diagnostics::from)
     }

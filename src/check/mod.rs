@@ -6,6 +6,7 @@ pub mod ir;
 mod scan;
 
 use crate::diagnostic::{Diagnostic, Phase, SourceMap};
+use crate::guard::Guard;
 use crate::stdlib::{self, DefaultArg, ParamSig, Signature};
 use crate::syntax::ast::{
     self, BinaryOp, Expr, ExprKind, Span, Stmt, StmtKind, TypeExpr, TypeExprKind, UnaryOp,
@@ -54,20 +55,73 @@ struct Scope {
 
 /// The checker's state that persists between runs of one interpreter (the REPL's session):
 /// the global scopes, the global slots and the imported files.
+///
+/// A check that fails leaves the session as it found it. Nothing is copied for that: while a
+/// [`Mark`] is open the session logs what checking adds to or takes from the global scope,
+/// and [`Session::rollback`] undoes it, so a check costs what its input costs, however long
+/// the session. The sources read stay (the diagnostics point into them); they are only ever
+/// appended to and never copied.
 #[derive(Clone, Debug)]
 pub struct Session {
     scopes: Vec<Scope>,
     /// The type of each global slot.
     pub global_types: Vec<Type>,
-    /// Names the user declared at top level, in order, for `:vars`.
-    pub user_globals: Vec<(Rc<str>, u32)>,
     pub sources: SourceMap,
     file_paths: HashMap<u32, PathBuf>,
-    imported: HashSet<PathBuf>,
+    imported: Imported,
     /// In the REPL a declaration may replace an earlier one of the same name.
     pub allow_redeclare: bool,
     /// The signatures of host functions, numbered after the built-ins.
     native_count: u32,
+    /// The changes to the global scope since the oldest open mark, oldest first.
+    undo: Vec<Undo>,
+    open_marks: usize,
+}
+
+/// A change to the global scope, as the undo log records it.
+#[derive(Clone, Debug)]
+enum Undo {
+    /// A binding was pushed onto the list of this name.
+    Bound(Rc<str>),
+    /// The list of this name was changed otherwise (a REPL redeclaration); what it held.
+    Replaced(Rc<str>, Vec<Binding>),
+}
+
+/// Where a session stood when a check began: [`Session::rollback`] returns to it and
+/// [`Session::commit`] keeps what came after.
+#[must_use]
+#[derive(Debug)]
+pub struct Mark {
+    undo: usize,
+    global_types: usize,
+    imported: usize,
+    scopes: usize,
+}
+
+/// The files imported so far, in order (so that a failed check can forget its own).
+#[derive(Clone, Debug, Default)]
+struct Imported {
+    set: HashSet<PathBuf>,
+    /// The files added since the oldest open mark, oldest first.
+    order: Vec<PathBuf>,
+}
+
+impl Imported {
+    fn contains(&self, path: &PathBuf) -> bool {
+        self.set.contains(path)
+    }
+    fn insert(&mut self, path: PathBuf) -> bool {
+        let new = self.set.insert(path.clone());
+        if new {
+            self.order.push(path);
+        }
+        new
+    }
+    fn truncate(&mut self, len: usize) {
+        for p in self.order.drain(len.min(self.order.len())..) {
+            self.set.remove(&p);
+        }
+    }
 }
 
 /// The slots the prelude gives to well-known globals the library reads.
@@ -120,12 +174,13 @@ impl Session {
         Session {
             scopes: vec![prelude, Scope::default()],
             global_types,
-            user_globals: Vec::new(),
             sources: SourceMap::default(),
             file_paths: HashMap::new(),
-            imported: HashSet::new(),
+            imported: Imported::default(),
             allow_redeclare: false,
             native_count: 0,
+            undo: Vec::new(),
+            open_marks: 0,
         }
     }
 
@@ -173,7 +228,7 @@ impl Session {
         self.global_types.push(ty.clone());
         let name: Rc<str> = name.into();
         let scope = &mut self.scopes[1];
-        let list = scope.names.entry(name.clone()).or_default();
+        let list = scope.names.entry(name).or_default();
         list.retain(|b| !matches!(b.meaning, Meaning::Var { .. }));
         list.push(Binding {
             meaning: Meaning::Var {
@@ -183,9 +238,89 @@ impl Session {
             },
             ty,
         });
-        self.user_globals.retain(|(n, _)| *n != name);
-        self.user_globals.push((name, slot));
         slot
+    }
+
+    /// The variables the user (or host) declared at top level, in the order of their
+    /// (latest) declaration, for `:vars`.
+    pub fn user_globals(&self) -> Vec<(Rc<str>, u32)> {
+        let mut vars: Vec<(Rc<str>, u32)> = self.scopes[1]
+            .names
+            .iter()
+            .filter_map(|(name, list)| {
+                let slot = list
+                    .iter()
+                    .filter_map(|b| match b.meaning {
+                        Meaning::Var { slot, .. } => Some(slot),
+                        _ => None,
+                    })
+                    .max()?;
+                Some((name.clone(), slot))
+            })
+            .collect();
+        vars.sort_by_key(|&(_, slot)| slot);
+        vars
+    }
+
+    /// Opens a mark: from now until it is committed or rolled back, changes to the global
+    /// scope are logged. Marks nest.
+    pub fn mark(&mut self) -> Mark {
+        self.open_marks += 1;
+        Mark {
+            undo: self.undo.len(),
+            global_types: self.global_types.len(),
+            imported: self.imported.order.len(),
+            scopes: self.scopes.len(),
+        }
+    }
+
+    /// Keeps what was declared since the mark.
+    pub fn commit(&mut self, mark: Mark) {
+        let _ = mark;
+        self.close_mark();
+    }
+
+    /// Undoes every declaration, import and global slot since the mark (newest first).
+    pub fn rollback(&mut self, mark: Mark) {
+        self.scopes.truncate(mark.scopes.max(2));
+        while self.undo.len() > mark.undo {
+            let Some(change) = self.undo.pop() else { break };
+            let names = &mut self.scopes[1].names;
+            match change {
+                Undo::Bound(name) => {
+                    if let Some(list) = names.get_mut(&name) {
+                        list.pop();
+                        if list.is_empty() {
+                            names.remove(&name);
+                        }
+                    }
+                }
+                Undo::Replaced(name, old) => {
+                    if old.is_empty() {
+                        names.remove(&name);
+                    } else {
+                        names.insert(name, old);
+                    }
+                }
+            }
+        }
+        self.global_types.truncate(mark.global_types);
+        self.imported.truncate(mark.imported);
+        self.close_mark();
+    }
+
+    fn close_mark(&mut self) {
+        self.open_marks = self.open_marks.saturating_sub(1);
+        if self.open_marks == 0 {
+            // No one can roll back any more: the log would only grow.
+            self.undo.clear();
+            self.imported.order.clear();
+        }
+    }
+
+    /// Whether changes to the global scope must be logged now.
+    fn logging(&self) -> bool {
+        self.open_marks > 0 && self.scopes.len() == 2
     }
 
     /// The type and slot of a global variable the user (or host) declared.
@@ -268,7 +403,22 @@ pub struct Checker<'s> {
     too_deep: bool,
     /// Top-level declarations of the program, for "declared later" hints.
     declared: HashMap<Rc<str>, Span>,
+    /// The run's bounds (`--timeout`, an interrupt), asked every [`GUARD_EVERY`] steps.
+    guard: Option<Guard>,
+    /// Statements and expressions checked so far.
+    work: u32,
+    /// The guard said stop: one diagnostic says why, and checking ends.
+    stopped: bool,
+    /// Unknown names reported so far: only the first few get a "did you mean" (finding one
+    /// looks at every visible name; the renderer shows only the first errors anyway).
+    suggested: usize,
 }
+
+/// How many statements and expressions are checked between two questions to the guard.
+const GUARD_EVERY: u32 = 256;
+
+/// How many unknown names get a suggestion, at most, in one check.
+const MAX_SUGGESTIONS: usize = 100;
 
 const MAX_EXPR_DEPTH: usize = 5_000;
 
@@ -337,12 +487,41 @@ impl<'s> Checker<'s> {
             depth: 0,
             too_deep: false,
             declared: HashMap::new(),
+            guard: None,
+            work: 0,
+            stopped: false,
+            suggested: 0,
         }
+    }
+
+    /// Checking asks `guard` as it goes and ends with its message (a time limit, an
+    /// interrupt) when it says stop.
+    pub fn with_guard(mut self, guard: Guard) -> Self {
+        self.guard = Some(guard);
+        self
+    }
+
+    /// Counts a unit of work; every [`GUARD_EVERY`] units asks the guard. True once checking
+    /// must stop.
+    fn tick(&mut self, span: Span) -> bool {
+        if self.stopped {
+            return true;
+        }
+        self.work = self.work.wrapping_add(1);
+        if self.work % GUARD_EVERY != 0 {
+            return false;
+        }
+        if let Some(Err(stop)) = self.guard.as_ref().map(Guard::check) {
+            self.diags
+                .push(Diagnostic::new(Phase::Runtime, span, stop.to_string()));
+            self.stopped = true;
+        }
+        self.stopped
     }
 
     /// Checks a whole program at top level. On success the session keeps its declarations.
     pub fn check_program(mut self, program: &ast::Program) -> Result<Checked, Vec<Diagnostic>> {
-        let saved = self.session.clone();
+        let mark = self.session.mark();
         // The root file counts as being imported, so that importing it back is a cycle.
         let root = program
             .stmts
@@ -370,42 +549,40 @@ impl<'s> Checker<'s> {
             }
         }
         let body = self.top_level(&program.stmts);
-        self.finish(body, saved)
+        self.finish(body, mark)
     }
 
     /// Checks a single expression at top level (REPL echo, `:type`, embedding `eval`).
     pub fn check_expression(mut self, e: &Expr) -> Result<(Ex, Type), Vec<Diagnostic>> {
-        let saved = self.session.clone();
+        let mark = self.session.mark();
         let t = self.expr(e, None);
         let globals = self.fns[0].frame_size as usize;
         if self.diags.is_empty() {
             self.grow_globals(globals);
+            self.session.commit(mark);
             Ok(t)
         } else {
-            // Keep the sources read (imports), so that the diagnostics can show them.
-            let sources = std::mem::take(&mut self.session.sources);
-            *self.session = saved;
-            self.session.sources = sources;
+            // The sources read (imports) stay, so that the diagnostics can show them.
+            self.session.rollback(mark);
             Err(self.diags)
         }
     }
 
-    fn finish(self, body: Vec<St>, saved: Session) -> Result<Checked, Vec<Diagnostic>> {
+    fn finish(self, body: Vec<St>, mark: Mark) -> Result<Checked, Vec<Diagnostic>> {
         let globals = self.fns[0].frame_size as usize;
+        let session = self.session;
         if self.diags.is_empty() {
-            let session = self.session;
             while session.global_types.len() < globals {
                 session.global_types.push(Type::Void);
             }
+            session.commit(mark);
             Ok(Checked {
                 program: body,
                 globals,
             })
         } else {
-            // Keep the sources read (imports), so that the diagnostics can show them.
-            let sources = std::mem::take(&mut self.session.sources);
-            *self.session = saved;
-            self.session.sources = sources;
+            // The sources read (imports) stay, so that the diagnostics can show them.
+            session.rollback(mark);
             Err(self.diags)
         }
     }
@@ -472,14 +649,13 @@ impl<'s> Checker<'s> {
             ty,
         };
         self.bind(name, binding);
-        if level == 0 && self.session.scopes.len() == 2 {
-            self.session.user_globals.retain(|(n, _)| *n != name.name);
-            self.session.user_globals.push((name.name.clone(), slot));
-        }
         place_of(level, slot, boxed)
     }
 
     fn bind(&mut self, name: &ast::Ident, binding: Binding) {
+        if self.session.logging() {
+            self.session.undo.push(Undo::Bound(name.name.clone()));
+        }
         let scope = self.scopes().last_mut().expect("a scope is always open");
         scope
             .names
@@ -492,6 +668,7 @@ impl<'s> Checker<'s> {
     /// replaces the first, and function overloads with different parameter types).
     fn check_redeclaration(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
         let redeclare = self.session.allow_redeclare && self.session.scopes.len() == 2;
+        let logging = self.session.logging();
         let scope = self
             .session
             .scopes
@@ -501,12 +678,21 @@ impl<'s> Checker<'s> {
             return;
         };
         if redeclare {
-            list.retain(|b| match (&b.meaning, sig) {
+            let replaced = |b: &Binding| match (&b.meaning, sig) {
                 (Meaning::Function { sig: old, .. }, Some(new)) => {
-                    old.function_type() != new.function_type()
+                    old.function_type() == new.function_type()
                 }
-                _ => false,
-            });
+                _ => true,
+            };
+            if list.iter().any(replaced) {
+                if logging {
+                    let old = list.clone();
+                    self.session
+                        .undo
+                        .push(Undo::Replaced(name.name.clone(), old));
+                }
+                list.retain(|b| !replaced(b));
+            }
             return;
         }
         let clash = list.iter().any(|b| match (&b.meaning, sig) {
@@ -613,8 +799,11 @@ impl<'s> Checker<'s> {
                 ));
             }
             _ => {
-                if let Some(s) = self.suggest(&id.name) {
-                    d = d.with_note(format!("did you mean `{s}`?"));
+                self.suggested += 1;
+                if self.suggested <= MAX_SUGGESTIONS {
+                    if let Some(s) = self.suggest(&id.name) {
+                        d = d.with_note(format!("did you mean `{s}`?"));
+                    }
                 }
             }
         }
@@ -637,8 +826,11 @@ impl<'s> Checker<'s> {
                     }
                 }
                 let mut d = err(id.span, format!("unknown type `{}`", id.name));
-                if let Some(s) = self.suggest(&id.name) {
-                    d = d.with_note(format!("did you mean `{s}`?"));
+                self.suggested += 1;
+                if self.suggested <= MAX_SUGGESTIONS {
+                    if let Some(s) = self.suggest(&id.name) {
+                        d = d.with_note(format!("did you mean `{s}`?"));
+                    }
                 }
                 self.diags.push(d);
                 Type::Error
@@ -677,10 +869,15 @@ impl<'s> Checker<'s> {
     }
 
     fn cond(&mut self, e: &Expr) -> Ex {
-        let (x, t) = self.expr(e, Some(&Type::Bool));
+        let checked = self.expr(e, Some(&Type::Bool));
+        self.condition_of(checked, e.span)
+    }
+
+    /// A checked expression used as a condition: it must be a bool.
+    fn condition_of(&mut self, (x, t): (Ex, Type), span: Span) -> Ex {
         if t != Type::Bool && t != Type::Error {
             self.diags.push(err(
-                e.span,
+                span,
                 format!("a condition must be a bool, found {t}"),
             ));
         }
@@ -689,6 +886,9 @@ impl<'s> Checker<'s> {
 
     fn stmt(&mut self, s: &Stmt, out: &mut Vec<St>) {
         let span = s.span;
+        if self.tick(span) {
+            return;
+        }
         let st = |kind| St { kind, span };
         match &s.kind {
             StmtKind::Empty => {}
@@ -1128,6 +1328,9 @@ impl<'s> Checker<'s> {
     // ----- expressions -----
 
     fn expr(&mut self, e: &Expr, expected: Option<&Type>) -> (Ex, Type) {
+        if self.tick(e.span) {
+            return (ex(ExKind::Const(Value::Void), e.span), Type::Error);
+        }
         self.depth += 1;
         let r = if self.depth > MAX_EXPR_DEPTH {
             if !std::mem::replace(&mut self.too_deep, true) {
@@ -2109,6 +2312,10 @@ impl<'s> Checker<'s> {
         }
     }
 
+    /// A binary operation, and the chain of binary operations down its left operand: a
+    /// left-associative chain (`a + b + c + …`, a long `--` path) nests as deep as it is long,
+    /// so its left spine is walked in a loop, not by recursion, and is no nesting at all for
+    /// the depth limit. Only the right operands recurse.
     fn binary_expr(
         &mut self,
         op: BinaryOp,
@@ -2117,8 +2324,54 @@ impl<'s> Checker<'s> {
         span: Span,
         expected: Option<&Type>,
     ) -> (Ex, Type) {
+        // The operators of the spine, outermost first, each with its right operand, its span
+        // and the array type its operands are checked against (a hint for `{…}` literals).
+        let mut spine: Vec<(BinaryOp, &Expr, Span, Option<&Type>)> = Vec::new();
+        let mut hint = expected.filter(|t| matches!(t, Type::Array(_)));
+        let (mut op, mut left, mut right, mut at) = (op, a, b, span);
+        loop {
+            // The operands of `&&` and `||` are conditions, checked with no hint.
+            if matches!(op, BinaryOp::And | BinaryOp::Or) {
+                hint = None;
+            }
+            spine.push((op, right, at, hint));
+            match &left.kind {
+                ExprKind::Binary(inner, l, r) => {
+                    at = left.span;
+                    (op, left, right) = (*inner, l, r);
+                }
+                _ => break,
+            }
+            if self.tick(at) {
+                return (ex(ExKind::Const(Value::Void), span), Type::Error);
+            }
+        }
+        let leaf_is_condition = matches!(op, BinaryOp::And | BinaryOp::Or);
+        let mut acc = if leaf_is_condition {
+            self.expr(left, Some(&Type::Bool))
+        } else {
+            self.expr(left, hint)
+        };
+        let mut acc_span = left.span;
+        for (op, right, at, hint) in spine.into_iter().rev() {
+            acc = self.binary_step(op, acc, acc_span, right, at, hint);
+            acc_span = at;
+        }
+        acc
+    }
+
+    /// One operation of a chain whose left operand is already checked.
+    fn binary_step(
+        &mut self,
+        op: BinaryOp,
+        l: (Ex, Type),
+        lspan: Span,
+        b: &Expr,
+        span: Span,
+        hint: Option<&Type>,
+    ) -> (Ex, Type) {
         if matches!(op, BinaryOp::And | BinaryOp::Or) {
-            let x = self.cond(a);
+            let x = self.condition_of(l, lspan);
             let y = self.cond(b);
             let kind = if op == BinaryOp::And {
                 ExKind::And(Box::new(x), Box::new(y))
@@ -2127,10 +2380,8 @@ impl<'s> Checker<'s> {
             };
             return (ex(kind, span), Type::Bool);
         }
-        let hint = expected.filter(|t| matches!(t, Type::Array(_)));
-        let l = self.expr(a, hint);
         let r = self.expr(b, hint);
-        self.binary(op, l, r, span, a.span, b.span)
+        self.binary(op, l, r, span, lspan, b.span)
     }
 
     /// Types a binary operator on checked operands, inserting the widenings.

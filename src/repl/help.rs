@@ -70,7 +70,7 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
             .map_or("defined in this session", |e| e.doc);
         let _ = writeln!(out, "    {doc}");
     }
-    let user_var = session.user_globals.iter().any(|(n, _)| &**n == name);
+    let user_var = session.user_globals().iter().any(|(n, _)| &**n == name);
     if user_var {
         if let Some((_, ty)) = session.lookup_global(name) {
             let _ = writeln!(out, "{ty} {name}");
@@ -139,7 +139,7 @@ pub fn short(s: &str) -> String {
 pub fn vars(interp: &Interpreter) -> String {
     let session = interp.session();
     let mut out = String::new();
-    for (name, slot) in &session.user_globals {
+    for (name, slot) in &session.user_globals() {
         let ty = session
             .global_types
             .get(*slot as usize)
