@@ -2,9 +2,25 @@
 //! ariadne with byte spans.
 
 use crate::syntax::ast::{FileId, Span};
-use ariadne::{Config, IndexType, Label, Report, ReportKind};
+use ariadne::{Cache, Config, IndexType, Label, Report, ReportKind, Source};
+use std::borrow::Cow;
+use std::cell::OnceCell;
+use std::collections::HashMap;
 use std::fmt;
+use std::ops::Range;
 use std::rc::Rc;
+
+/// How many diagnostics one rendering shows; a last line counts the rest.
+pub const MAX_SHOWN: usize = 100;
+
+/// The line that counts the diagnostics not shown, if there are any.
+pub fn unshown_line(total: usize) -> Option<String> {
+    let rest = total.checked_sub(MAX_SHOWN).filter(|&n| n > 0)?;
+    let noun = if rest == 1 { "error" } else { "errors" };
+    Some(format!(
+        "… and {rest} more {noun} (only the first {MAX_SHOWN} are shown)"
+    ))
+}
 
 /// The stage that found an error; it decides the heading and the exit status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,7 +97,125 @@ impl Diagnostic {
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.phase.heading(), self.message)
+        write!(
+            f,
+            "{}: {}",
+            self.phase.heading(),
+            escape_controls(&self.message)
+        )
+    }
+}
+
+/// Whether a character of a source or a message is shown escaped: the control characters
+/// (but line feed and tab, and a carriage return before a line feed), which a terminal would
+/// act on, and the invisible ones that break or reorder a line.
+fn shown_escaped(c: char) -> bool {
+    (c.is_control() && c != '\n' && c != '\t')
+        || matches!(
+            c,
+            '\u{200E}' | '\u{200F}' | '\u{2028}' | '\u{2029}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}'
+        )
+}
+
+/// A text with its [`shown_escaped`] characters written out as `\u{1b}`, and how far each
+/// escape moved what follows it.
+struct Escaped {
+    text: String,
+    /// For each escaped character, the original offset just after it and the total growth
+    /// of the text up to there, in order.
+    shifts: Vec<(usize, usize)>,
+}
+
+/// `None` if nothing in `text` needs escaping (the common case: no copy is made).
+fn escape(text: &str) -> Option<Escaped> {
+    let needs = |(i, c): (usize, char)| {
+        shown_escaped(c) && !(c == '\r' && text[i + 1..].starts_with('\n'))
+    };
+    if !text.char_indices().any(needs) {
+        return None;
+    }
+    let mut out = Escaped {
+        text: String::with_capacity(text.len() + 16),
+        shifts: Vec::new(),
+    };
+    let mut growth = 0;
+    for (i, c) in text.char_indices() {
+        if needs((i, c)) {
+            let before = out.text.len();
+            out.text.extend(c.escape_unicode());
+            growth += out.text.len() - before - c.len_utf8();
+            out.shifts.push((i + c.len_utf8(), growth));
+        } else {
+            out.text.push(c);
+        }
+    }
+    Some(out)
+}
+
+/// Where an offset of the original text lands in its escaped form.
+fn shifted(shifts: &[(usize, usize)], offset: usize) -> usize {
+    let before = shifts.partition_point(|&(end, _)| end <= offset);
+    offset + before.checked_sub(1).map_or(0, |i| shifts[i].1)
+}
+
+/// `text` with control characters escaped (`\u{1b}`, `\u{0}`), so that printing it cannot
+/// drive the terminal: for messages, labels and notes, which may quote the source.
+pub fn escape_controls(text: &str) -> Cow<'_, str> {
+    match escape(text) {
+        None => Cow::Borrowed(text),
+        Some(e) => Cow::Owned(e.text),
+    }
+}
+
+/// The sources one rendering shows, each prepared for ariadne once (its lines indexed, its
+/// control characters escaped) however many diagnostics point into it, and only if one does.
+struct Excerpts<'m> {
+    map: &'m SourceMap,
+    prepared: HashMap<FileId, Prepared>,
+}
+
+struct Prepared {
+    source: Source<Rc<str>>,
+    shifts: Vec<(usize, usize)>,
+}
+
+impl Excerpts<'_> {
+    fn prepare(&mut self, id: FileId) -> &Prepared {
+        let map = self.map;
+        self.prepared.entry(id).or_insert_with(|| {
+            let text = map.get(id).map_or_else(|| Rc::from(""), |f| f.text.clone());
+            match escape(&text) {
+                None => Prepared {
+                    source: Source::from(text),
+                    shifts: Vec::new(),
+                },
+                Some(e) => Prepared {
+                    source: Source::from(Rc::from(e.text)),
+                    shifts: e.shifts,
+                },
+            }
+        })
+    }
+
+    /// A span of a source as a byte range of the text shown, within the text.
+    fn range(&mut self, s: Span) -> (FileId, Range<usize>) {
+        let len = self.map.get(s.file).map_or(0, |f| f.text.len());
+        let start = (s.start as usize).min(len);
+        let end = (s.end as usize).clamp(start, len);
+        let shifts = &self.prepare(s.file).shifts;
+        (s.file, shifted(shifts, start)..shifted(shifts, end))
+    }
+}
+
+impl Cache<FileId> for Excerpts<'_> {
+    type Storage = Rc<str>;
+
+    fn fetch(&mut self, id: &FileId) -> Result<&Source<Rc<str>>, impl fmt::Debug> {
+        Ok::<_, std::convert::Infallible>(&self.prepare(*id).source)
+    }
+
+    fn display<'a>(&self, id: &'a FileId) -> Option<impl fmt::Display + 'a> {
+        Some(escape_controls(self.map.name(*id)).into_owned())
     }
 }
 
@@ -92,24 +226,51 @@ impl std::error::Error for Diagnostic {}
 pub struct SourceFile {
     pub name: String,
     pub text: Rc<str>,
+    /// The byte offset of each line's start, made when first asked for.
+    line_starts: OnceCell<Vec<u32>>,
 }
 
-/// Every source the interpreter has read, indexed by [`FileId`].
+/// Every source the interpreter has read and may still show, by [`FileId`]. A source that
+/// nothing refers to any more can be forgotten; its id is not given out again.
 #[derive(Clone, Debug, Default)]
 pub struct SourceMap {
-    files: Vec<SourceFile>,
+    files: HashMap<FileId, SourceFile>,
+    next: FileId,
 }
 
 impl SourceMap {
     pub fn add(&mut self, name: impl Into<String>, text: impl Into<Rc<str>>) -> FileId {
-        self.files.push(SourceFile {
-            name: name.into(),
-            text: text.into(),
-        });
-        (self.files.len() - 1) as FileId
+        // Ids run out after 2^32 sources; then the oldest free one is taken.
+        let mut id = self.next;
+        while self.files.contains_key(&id) {
+            id = id.wrapping_add(1);
+        }
+        self.next = id.wrapping_add(1);
+        self.files.insert(
+            id,
+            SourceFile {
+                name: name.into(),
+                text: text.into(),
+                line_starts: OnceCell::new(),
+            },
+        );
+        id
     }
     pub fn get(&self, id: FileId) -> Option<&SourceFile> {
-        self.files.get(id as usize)
+        self.files.get(&id)
+    }
+    /// Drops a source that nothing refers to any more (an input that ran without error and
+    /// made no function, so that no code of it is left), so that a long session holds only
+    /// what it needs. A span into a forgotten source shows no excerpt, never another's.
+    pub fn forget(&mut self, id: FileId) {
+        self.files.remove(&id);
+    }
+    /// How many sources are held.
+    pub fn len(&self) -> usize {
+        self.files.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.files.is_empty()
     }
     pub fn name(&self, id: FileId) -> &str {
         self.get(id).map_or("<unknown>", |f| f.name.as_str())
@@ -120,9 +281,15 @@ impl SourceMap {
             return (0, 0);
         };
         let offset = (offset as usize).min(file.text.len());
-        let before = file.text.get(..offset).unwrap_or("");
-        let line = before.matches('\n').count() + 1;
-        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        let starts = file.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(file.text.match_indices('\n').map(|(i, _)| i as u32 + 1))
+                .collect()
+        });
+        // Lines starting at or before the offset: the offset's line, counted from 1.
+        let line = starts.partition_point(|&s| s as usize <= offset).max(1);
+        let start = starts.get(line - 1).map_or(0, |&s| s as usize);
+        let col = file.text.get(start..offset).map_or(0, |l| l.chars().count()) + 1;
         (line, col)
     }
 
@@ -152,81 +319,84 @@ impl SourceMap {
         let before: Vec<char> = file.text[line_start..start].chars().collect();
         let from = before.len().saturating_sub(AROUND);
         let lead: String = before[from..].iter().collect();
+        let lead = escape_controls(&lead);
         let tail: String = file.text[start..line_end].chars().take(AROUND).collect();
+        let tail = escape_controls(&tail);
         let mut text = format!(
             "Error: {}: {}\n  at {}:{row}:{col} (a line of {chars} characters; an excerpt)\n",
             d.phase.heading(),
-            d.message,
-            self.name(span.file)
+            escape_controls(&d.message),
+            escape_controls(self.name(span.file))
         );
         let dots = if from > 0 { "…" } else { "" };
         text.push_str(&format!("  | {dots}{lead}{tail}…\n"));
         let caret = dots.chars().count() + lead.chars().count();
-        let label = d.label.as_deref().unwrap_or("");
+        let label = escape_controls(d.label.as_deref().unwrap_or(""));
         text.push_str(&format!("  | {}^ {label}\n", " ".repeat(caret)));
         for note in &d.notes {
-            text.push_str(&format!("  note: {note}\n"));
+            text.push_str(&format!("  note: {}\n", escape_controls(note)));
         }
         out.extend_from_slice(text.as_bytes());
         true
     }
 
-    /// Renders diagnostics as ariadne reports; `color` adds ANSI colours.
+    /// Renders diagnostics as ariadne reports; `color` adds ANSI colours. The first
+    /// [`MAX_SHOWN`] are shown and the rest counted; every source they point into is prepared
+    /// once for all of them.
     pub fn render(&self, diagnostics: &[Diagnostic], color: bool) -> String {
         let mut out = Vec::new();
-        for d in diagnostics {
-            self.render_one(d, color, &mut out);
+        let mut excerpts = Excerpts {
+            map: self,
+            prepared: HashMap::new(),
+        };
+        for d in diagnostics.iter().take(MAX_SHOWN) {
+            self.render_one(d, color, &mut excerpts, &mut out);
+        }
+        if let Some(line) = unshown_line(diagnostics.len()) {
+            out.extend_from_slice(line.as_bytes());
+            out.push(b'\n');
         }
         String::from_utf8_lossy(&out).into_owned()
     }
 
-    fn render_one(&self, d: &Diagnostic, color: bool, out: &mut Vec<u8>) {
+    fn render_one(
+        &self,
+        d: &Diagnostic,
+        color: bool,
+        excerpts: &mut Excerpts<'_>,
+        out: &mut Vec<u8>,
+    ) {
+        let message = escape_controls(&d.message);
         let Some(span) = d.span.filter(|s| self.get(s.file).is_some()) else {
-            out.extend_from_slice(
-                format!("error: {}: {}\n", d.phase.heading(), d.message).as_bytes(),
-            );
+            out.extend_from_slice(format!("error: {}: {message}\n", d.phase.heading()).as_bytes());
             for note in &d.notes {
-                out.extend_from_slice(format!("  note: {note}\n").as_bytes());
+                out.extend_from_slice(format!("  note: {}\n", escape_controls(note)).as_bytes());
             }
             return;
         };
         if self.render_long_line(d, span, out) {
             return;
         }
-        let id = |s: Span| self.name(s.file).to_string();
-        let clamp = |s: Span| {
-            let len = self.get(s.file).map_or(0, |f| f.text.len());
-            let start = (s.start as usize).min(len);
-            let end = (s.end as usize).clamp(start, len);
-            (id(s), start..end)
-        };
         let config = Config::default()
             .with_index_type(IndexType::Byte)
             .with_color(color);
-        let mut report = Report::build(ReportKind::Error, clamp(span))
+        let label = escape_controls(d.label.as_deref().unwrap_or(&d.message));
+        let mut report = Report::build(ReportKind::Error, excerpts.range(span))
             .with_config(config)
-            .with_message(format!("{}: {}", d.phase.heading(), d.message))
-            .with_label(
-                Label::new(clamp(span))
-                    .with_message(d.label.clone().unwrap_or_else(|| d.message.clone())),
-            );
+            .with_message(format!("{}: {message}", d.phase.heading()))
+            .with_label(Label::new(excerpts.range(span)).with_message(label));
         for (i, (s, text)) in d.secondary.iter().enumerate() {
             report = report.with_label(
-                Label::new(clamp(*s))
-                    .with_message(text)
+                Label::new(excerpts.range(*s))
+                    .with_message(escape_controls(text))
                     .with_order(i as i32 + 1),
             );
         }
         for note in &d.notes {
-            report = report.with_note(note);
+            report = report.with_note(escape_controls(note));
         }
-        let cache = ariadne::sources(
-            self.files
-                .iter()
-                .map(|f| (f.name.clone(), f.text.to_string())),
-        );
         // Writing into a Vec cannot fail.
-        let _ = report.finish().write(cache, &mut *out);
+        let _ = report.finish().write(&mut *excerpts, &mut *out);
     }
 }
 

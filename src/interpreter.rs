@@ -64,6 +64,7 @@ use crate::progress::Progress;
 use crate::syntax::{self, ast::FileId};
 use crate::types::Type;
 use crate::value::Value;
+use std::collections::HashSet;
 use std::path::Path;
 use std::rc::Rc;
 
@@ -84,10 +85,15 @@ impl Diagnostics {
     }
 }
 
+/// One line for each diagnostic, the first [`MAX_SHOWN`](crate::diagnostic::MAX_SHOWN) of
+/// them, then a line that counts the rest (all are in [`Diagnostics::items`]).
 impl std::fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for d in &self.items {
+        for d in self.items.iter().take(crate::diagnostic::MAX_SHOWN) {
             writeln!(f, "{d}")?;
+        }
+        if let Some(line) = crate::diagnostic::unshown_line(self.items.len()) {
+            writeln!(f, "{line}")?;
         }
         Ok(())
     }
@@ -105,6 +111,8 @@ impl From<Vec<Diagnostic>> for Diagnostics {
 pub struct Interpreter {
     session: Session,
     machine: Machine,
+    /// The sources whose code lives on in functions (so that their errors can be shown).
+    pinned: HashSet<FileId>,
 }
 
 impl Default for Interpreter {
@@ -121,7 +129,11 @@ impl Interpreter {
         let mut machine = Machine::new();
         machine.globals = Session::prelude_values();
         machine.projection_slot = session.global_slot(crate::check::well_known::CURRENTPROJECTION);
-        Interpreter { session, machine }
+        Interpreter {
+            session,
+            machine,
+            pinned: HashSet::new(),
+        }
     }
 
     /// Parses, checks and runs `source`, which is called `name` in diagnostics. Nothing runs
@@ -129,7 +141,39 @@ impl Interpreter {
     pub fn run(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
         self.machine.start_guard();
         let file = self.session.sources.add(name, source);
-        self.run_file_id(file, source)
+        let result = self.run_file_id(file, source);
+        self.forget_if_unused(file, result.is_ok());
+        result
+    }
+
+    /// Forgets the source of an input that ran without error and made no function: nothing
+    /// refers to it any more (diagnostics of a failed input, and the code of functions, do).
+    fn forget_if_unused(&mut self, file: FileId, ok: bool) {
+        if ok && !self.pinned.contains(&file) {
+            self.session.sources.forget(file);
+        }
+    }
+
+    /// Keeps the source of an input whose check made functions: they may run, and fail, later.
+    fn pin_if_functions(&mut self, file: FileId) {
+        if self.session.made_functions {
+            self.pinned.insert(file);
+        }
+    }
+
+    /// Says that these diagnostics have been shown and will not be rendered again: the
+    /// sources of failed inputs they point into are forgotten, unless functions made by
+    /// those inputs live on. The REPL does this after each error, so that a long session
+    /// holds only the sources it needs.
+    pub fn release(&mut self, diagnostics: Diagnostics) {
+        for d in &diagnostics.items {
+            let spans = d.span.iter().chain(d.secondary.iter().map(|(s, _)| s));
+            for s in spans {
+                if !self.pinned.contains(&s.file) {
+                    self.session.sources.forget(s.file);
+                }
+            }
+        }
     }
 
     /// Runs a file from disk; its imports resolve relative to it.
@@ -157,6 +201,7 @@ impl Interpreter {
 
     fn run_file_id(&mut self, file: FileId, source: &str) -> Result<(), Diagnostics> {
         let checked = self.check_file(file, source)?;
+        self.pin_if_functions(file);
         self.machine
             .globals
             .resize(checked.globals.max(self.machine.globals.len()), Value::Void);
@@ -195,7 +240,12 @@ impl Interpreter {
     pub fn check(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
         self.machine.start_guard();
         let file = self.session.sources.add(name, source);
-        self.check_only(file, source)
+        let result = self.check_only(file, source);
+        if result.is_ok() {
+            // Checking keeps nothing of the code.
+            self.session.sources.forget(file);
+        }
+        result
     }
 
     /// Checks a file from disk (its imports resolve relative to it).
@@ -215,7 +265,8 @@ impl Interpreter {
     /// Evaluates one expression against the current globals.
     pub fn eval(&mut self, expr: &str) -> Result<Value, Diagnostics> {
         self.machine.start_guard();
-        let (x, _) = self.check_expr(expr)?;
+        let (file, (x, _)) = self.check_expr(expr)?;
+        self.pin_if_functions(file);
         self.machine.globals.resize(
             self.session
                 .global_types
@@ -223,22 +274,34 @@ impl Interpreter {
                 .max(self.machine.globals.len()),
             Value::Void,
         );
-        self.machine
+        let result = self
+            .machine
             .eval_top(&x)
-            .map_err(|e| Diagnostics::from(vec![runtime_diagnostic(e)]))
+            .map_err(|e| Diagnostics::from(vec![runtime_diagnostic(e)]));
+        drop(x);
+        self.forget_if_unused(file, result.is_ok());
+        result
     }
 
     /// The static type of an expression, without evaluating it.
     pub fn type_of(&mut self, expr: &str) -> Result<Type, Diagnostics> {
-        self.check_expr(expr).map(|(_, t)| t)
+        let (file, (_, t)) = self.check_expr(expr)?;
+        // Nothing of the expression is kept.
+        self.session.sources.forget(file);
+        Ok(t)
     }
 
-    fn check_expr(&mut self, expr: &str) -> Result<(crate::check::ir::Ex, Type), Diagnostics> {
+    #[allow(clippy::type_complexity)]
+    fn check_expr(
+        &mut self,
+        expr: &str,
+    ) -> Result<(FileId, (crate::check::ir::Ex, Type)), Diagnostics> {
         let file = self.session.sources.add("<expression>", expr);
         let e = syntax::parse_expression(expr, file).map_err(Diagnostics::from)?;
         Checker::new(&mut self.session)
             .with_guard(self.machine.guard().clone())
             .check_expression(&e)
+            .map(|checked| (file, checked))
             .map_err(Diagnostics::from)
     }
 

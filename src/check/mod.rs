@@ -76,6 +76,9 @@ pub struct Session {
     /// The changes to the global scope since the oldest open mark, oldest first.
     undo: Vec<Undo>,
     open_marks: usize,
+    /// Whether the last check made a function (a declaration or a lambda), whose code, and
+    /// so the spans into its source, may outlive the run.
+    pub(crate) made_functions: bool,
 }
 
 /// A change to the global scope, as the undo log records it.
@@ -181,6 +184,7 @@ impl Session {
             native_count: 0,
             undo: Vec::new(),
             open_marks: 0,
+            made_functions: false,
         }
     }
 
@@ -420,6 +424,12 @@ const GUARD_EVERY: u32 = 256;
 /// How many unknown names get a suggestion, at most, in one check.
 const MAX_SUGGESTIONS: usize = 100;
 
+/// How many overloads one error lists (then "… and N more").
+const MAX_LISTED_CANDIDATES: usize = 8;
+
+/// How many parameter types an ambiguity error names.
+const MAX_LISTED_TYPES: usize = 4;
+
 const MAX_EXPR_DEPTH: usize = 5_000;
 
 /// The result of checking one top-level program.
@@ -427,6 +437,16 @@ pub struct Checked {
     pub program: Vec<St>,
     /// The number of global slots the program needs.
     pub globals: usize,
+}
+
+/// A signature as an error lists it: cut short past a line's worth of parameters.
+fn listed(sig: &Signature) -> String {
+    const LONGEST: usize = 160;
+    let text = sig.to_string();
+    match text.char_indices().nth(LONGEST) {
+        Some((i, _)) => format!("{} …)", &text[..i]),
+        None => text,
+    }
 }
 
 fn err(span: Span, msg: impl Into<String>) -> Diagnostic {
@@ -471,6 +491,7 @@ fn unbox(e: Ex, operand: &Type) -> Ex {
 impl<'s> Checker<'s> {
     pub fn new(session: &'s mut Session) -> Self {
         let next = session.global_types.len() as u32;
+        session.made_functions = false;
         Checker {
             session,
             diags: Vec::new(),
@@ -1209,6 +1230,7 @@ impl<'s> Checker<'s> {
 
     /// Checks a function's body in a new frame; returns the expression that makes its closure.
     fn function_body(&mut self, def: &ast::FunctionDef, sig: &Signature) -> Ex {
+        self.session.made_functions = true;
         self.fns.push(FnCtx {
             next_slot: 0,
             frame_size: 0,
@@ -1948,14 +1970,24 @@ impl<'s> Checker<'s> {
                 _ => None,
             };
             let span = arg.or(args.first()).map_or(Span::default(), |a| a.2);
+            // The types the argument could go to: the first few (a script can tie thousands
+            // of overloads, and one error must stay short).
             let mut targets: Vec<String> = Vec::new();
+            let mut more_targets = false;
             for s in std::iter::once(sig).chain(&tied) {
                 if let Some(p) = telling.and_then(|i| s.params.get(i)) {
                     let t = format!("`{}`", p.ty);
                     if !targets.contains(&t) {
+                        if targets.len() == MAX_LISTED_TYPES {
+                            more_targets = true;
+                            break;
+                        }
                         targets.push(t);
                     }
                 }
+            }
+            if more_targets {
+                targets.push("others".to_string());
             }
             let mut d = err(
                 span,
@@ -1972,8 +2004,14 @@ impl<'s> Checker<'s> {
                 ),
                 None => "the arguments fit each candidate below equally well".to_string(),
             });
-            for s in std::iter::once(sig).chain(&tied) {
-                d = d.with_note(format!("candidate: {s}"));
+            for s in std::iter::once(sig).chain(&tied).take(MAX_LISTED_CANDIDATES) {
+                d = d.with_note(format!("candidate: {}", listed(s)));
+            }
+            if tied.len() + 1 > MAX_LISTED_CANDIDATES {
+                d = d.with_note(format!(
+                    "… and {} more",
+                    tied.len() + 1 - MAX_LISTED_CANDIDATES
+                ));
             }
             if let Some(i) = telling {
                 let ty = &sig.params[i].ty;
@@ -2122,22 +2160,21 @@ impl<'s> Checker<'s> {
                                 Self::arg_type_name(a)
                             ),
                         )
-                        .with_note(format!("`{name}` is declared as {sig}"));
+                        .with_note(format!("`{name}` is declared as {}", listed(sig)));
                         self.diags.push(d);
                         return;
                     }
                 }
             }
         }
-        let mut listed = 0;
-        for (_, sig) in cands {
-            if listed < 8 {
-                d = d.with_note(format!("candidate: {sig}"));
-            }
-            listed += 1;
+        for (_, sig) in cands.iter().take(MAX_LISTED_CANDIDATES) {
+            d = d.with_note(format!("candidate: {}", listed(sig)));
         }
-        if listed > 8 {
-            d = d.with_note(format!("… and {} more", listed - 8));
+        if cands.len() > MAX_LISTED_CANDIDATES {
+            d = d.with_note(format!(
+                "… and {} more",
+                cands.len() - MAX_LISTED_CANDIDATES
+            ));
         }
         self.diags.push(d);
     }

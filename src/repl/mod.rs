@@ -156,6 +156,29 @@ fn kind_of(input: &str) -> Kind {
     }
 }
 
+/// Runs one complete input of the REPL that is not a `:command`, as the REPL does: an
+/// expression is evaluated and its value given back to be echoed (unless it is `void` or the
+/// expression an assignment); anything else runs as a program in the same session.
+pub fn evaluate(interp: &mut Interpreter, input: &str) -> Result<Option<Value>, Diagnostics> {
+    let kind = kind_of(input);
+    if kind == Kind::Program {
+        return interp.run("<input>", input).map(|()| None);
+    }
+    match interp.eval(input) {
+        Ok(v) => Ok((kind == Kind::Echo && !matches!(v, Value::Void)).then_some(v)),
+        // `{ … }` reads as an array literal and as a block: if it is no array, it is a
+        // block (nothing ran, as checking failed).
+        Err(d)
+            if input.trim_start().starts_with('{')
+                && d.items.iter().all(|i| i.phase != Phase::Runtime) =>
+        {
+            interp.release(d);
+            interp.run("<input>", input).map(|()| None)
+        }
+        Err(d) => Err(d),
+    }
+}
+
 impl Repl {
     fn handle(&mut self, input: &str) -> Flow {
         match command::parse(input) {
@@ -171,12 +194,14 @@ impl Repl {
         }
     }
 
-    fn report(&self, d: &Diagnostics) {
-        let text = self.interp.render(d, self.color);
+    /// Shows diagnostics; then their sources are no longer needed.
+    fn report(&mut self, d: Diagnostics) {
+        let text = self.interp.render(&d, self.color);
         eprint!("{text}");
         if !text.ends_with('\n') {
             eprintln!();
         }
+        self.interp.release(d);
     }
 
     /// Runs `work` on the interpreter with a status line on the terminal should it take more
@@ -187,31 +212,10 @@ impl Repl {
     }
 
     fn evaluate(&mut self, input: &str) {
-        let kind = kind_of(input);
-        if kind == Kind::Program {
-            return self.run_program(input);
-        }
-        match self.working(|i| i.eval(input)) {
-            Ok(v) => {
-                if kind == Kind::Echo && !matches!(v, Value::Void) {
-                    println!("{v}");
-                }
-            }
-            // `{ … }` reads as an array literal and as a block: if it is no array, it is a
-            // block (nothing ran, as checking failed).
-            Err(d)
-                if input.trim_start().starts_with('{')
-                    && d.items.iter().all(|i| i.phase != Phase::Runtime) =>
-            {
-                self.run_program(input)
-            }
-            Err(d) => self.report(&d),
-        }
-    }
-
-    fn run_program(&mut self, input: &str) {
-        if let Err(d) = self.working(|i| i.run("<input>", input)) {
-            self.report(&d);
+        match self.working(|i| evaluate(i, input)) {
+            Ok(Some(v)) => println!("{v}"),
+            Ok(None) => {}
+            Err(d) => self.report(d),
         }
     }
 
@@ -221,7 +225,7 @@ impl Repl {
             Command::Help(Some(name)) => print!("{}", help::about(&self.interp, &name)),
             Command::Type(expr) => match self.interp.type_of(&expr) {
                 Ok(t) => println!("{t}"),
-                Err(d) => self.report(&d),
+                Err(d) => self.report(d),
             },
             Command::Vars => print!("{}", help::vars(&self.interp)),
             Command::Save(file) => self.save(&file),
@@ -231,7 +235,7 @@ impl Repl {
             }
             Command::Load(file) => {
                 if let Err(d) = self.working(|i| i.run_path(Path::new(&file))) {
-                    self.report(&d);
+                    self.report(d);
                 }
             }
             Command::Quit => return Flow::Quit,

@@ -95,11 +95,11 @@ pub fn parse_program(src: &str, file: FileId) -> (ast::Program, Vec<Diagnostic>)
         return (ast::Program { stmts: Vec::new() }, diags);
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let parsers = parser::parsers(file);
-    let (out, errs) = parsers
-        .program
-        .parse(parser::input(&toks, src.len()))
-        .into_output_errors();
+    let (out, errs) = parser::with_parsers(file, |p| {
+        p.program
+            .parse(parser::input(&toks, src.len()))
+            .into_output_errors()
+    });
     let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
         .map(|e| {
@@ -131,11 +131,11 @@ pub fn parse_expression(src: &str, file: FileId) -> Result<ast::Expr, Vec<Diagno
         return Err(diags);
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let parsers = parser::parsers(file);
-    let (out, errs) = parsers
-        .expression
-        .parse(parser::input(&toks, src.len()))
-        .into_output_errors();
+    let (out, errs) = parser::with_parsers(file, |p| {
+        p.expression
+            .parse(parser::input(&toks, src.len()))
+            .into_output_errors()
+    });
     let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
         .map(|e| {
@@ -189,11 +189,11 @@ pub fn is_incomplete(src: &str) -> bool {
         return false;
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let parsers = parser::parsers(0);
-    let (_, errs) = parsers
-        .program
-        .parse(parser::input(&toks, src.len()))
-        .into_output_errors();
+    let (_, errs) = parser::with_parsers(0, |p| {
+        p.program
+            .parse(parser::input(&toks, src.len()))
+            .into_output_errors()
+    });
     if errs.is_empty() {
         return false;
     }
@@ -204,10 +204,11 @@ pub fn is_incomplete(src: &str) -> bool {
         return false;
     }
     // `1+2` without `;` is a complete expression.
-    let (expr, errs) = parsers
-        .expression
-        .parse(parser::input(&toks, src.len()))
-        .into_output_errors();
+    let (expr, errs) = parser::with_parsers(0, |p| {
+        p.expression
+            .parse(parser::input(&toks, src.len()))
+            .into_output_errors()
+    });
     !(expr.is_some() && errs.is_empty())
 }
 

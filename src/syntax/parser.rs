@@ -8,16 +8,52 @@ use super::ast::*;
 use super::lexer::{Num, Token};
 use crate::diagnostic::{Diagnostic, Phase};
 use chumsky::error::{RichPattern, RichReason};
-use chumsky::input::{Input as _, MappedInput};
+use chumsky::input::IterInput;
 use chumsky::pratt::{infix, left, postfix, prefix, right};
 use chumsky::prelude::*;
+use std::cell::Cell;
 use std::rc::Rc;
 
 /// Deepest nesting of brackets, blocks, prefix operators and nested statements accepted.
 pub const MAX_NESTING: usize = 200;
 
-pub(crate) type In<'t> = MappedInput<'t, Token, SimpleSpan, &'t [(Token, SimpleSpan)]>;
-type Ex<'t> = extra::Err<Rich<'t, Token, SimpleSpan>>;
+/// The parser's input: tokens shared by reference count rather than borrowed, so that the
+/// parser's type names no input's lifetime and one parser serves every input.
+pub(crate) type In = IterInput<Tokens, SimpleSpan>;
+type Ex = extra::Err<Rich<'static, Token, SimpleSpan>>;
+
+/// The tokens of one source, from a position on (cloning one costs a reference count).
+#[derive(Clone)]
+pub(crate) struct Tokens {
+    all: Rc<[(Token, SimpleSpan)]>,
+    next: usize,
+}
+
+impl Iterator for Tokens {
+    type Item = (Token, SimpleSpan);
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let t = self.all.get(self.next)?.clone();
+        self.next += 1;
+        Some(t)
+    }
+}
+
+thread_local! {
+    /// The file being parsed: every span the parser makes is in it.
+    static FILE: Cell<FileId> = const { Cell::new(0) };
+    /// The parsers, built once for each thread: building them is most of the cost of parsing
+    /// a short input, and chumsky's `Recursive::declare` (which mutual recursion of
+    /// expressions and statements needs) ties each build into a reference cycle that is
+    /// never freed (chumsky issue #486).
+    static PARSERS: Parsers = parsers();
+}
+
+/// Runs `f` with the parsers, making spans in `file`.
+pub(crate) fn with_parsers<R>(file: FileId, f: impl FnOnce(&Parsers) -> R) -> R {
+    FILE.with(|c| c.set(file));
+    PARSERS.with(f)
+}
 
 // ---------------------------------------------------------------------------------------------
 // Pre-scan: bracket balance and nesting depth.
@@ -343,21 +379,18 @@ enum NewTail {
 }
 
 /// The parsers for a whole program and for a single expression.
-pub(crate) struct Parsers<'t, 'b> {
-    pub program: Boxed<'t, 'b, In<'t>, Vec<Stmt>, Ex<'t>>,
-    pub expression: Boxed<'t, 'b, In<'t>, Expr, Ex<'t>>,
+pub(crate) struct Parsers {
+    pub program: Boxed<'static, 'static, In, Vec<Stmt>, Ex>,
+    pub expression: Boxed<'static, 'static, In, Expr, Ex>,
 }
 
-pub(crate) fn parsers<'t, 'b>(file: FileId) -> Parsers<'t, 'b>
-where
-    't: 'b,
-{
-    let sp = move |s: SimpleSpan| Span::new(file, s.start, s.end);
+fn parsers() -> Parsers {
+    let sp = |s: SimpleSpan| Span::new(FILE.with(Cell::get), s.start, s.end);
 
     let mut expr =
-        Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Expr, Ex<'t>>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Expr, Ex>>::declare();
     let mut stmt =
-        Recursive::<chumsky::recursive::Indirect<'t, 'b, In<'t>, Stmt, Ex<'t>>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Stmt, Ex>>::declare();
 
     let ident = select! { Token::Ident(name) = e => Ident { name, span: sp(e.span()) } }
         .labelled("identifier")
@@ -751,7 +784,7 @@ where
         move |l: Expr,
               _: Token,
               r: Expr,
-              e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         }
     };
@@ -759,7 +792,7 @@ where
         move |l: Expr,
               op: BinaryOp,
               r: Expr,
-              e: &mut chumsky::input::MapExtra<'t, '_, In<'t>, Ex<'t>>| {
+              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         };
 
@@ -1146,7 +1179,7 @@ where
 }
 
 /// Converts lexer spans to chumsky's.
-pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Vec<(Token, SimpleSpan)> {
+pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Rc<[(Token, SimpleSpan)]> {
     tokens
         .iter()
         .map(|(t, s)| {
@@ -1158,6 +1191,13 @@ pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Vec<(Token, SimpleSpan)> {
         .collect()
 }
 
-pub(crate) fn input<'t>(tokens: &'t [(Token, SimpleSpan)], len: usize) -> In<'t> {
-    tokens.split_token_span(SimpleSpan::from(len..len))
+/// The parser's input: `tokens` and the end of a source of `len` bytes.
+pub(crate) fn input(tokens: &Rc<[(Token, SimpleSpan)]>, len: usize) -> In {
+    IterInput::new(
+        Tokens {
+            all: tokens.clone(),
+            next: 0,
+        },
+        SimpleSpan::from(len..len),
+    )
 }

@@ -1,0 +1,149 @@
+//! A long session costs the same per input at the end as at the start: the time and the
+//! memory of the last tenth of the inputs are bounded by those of the first tenth, through
+//! the library the REPL uses (its completeness check, its per-input evaluation, its
+//! completion refresh) and through `Interpreter::eval` in a loop.
+//!
+//! Memory is what this thread holds, counted by the `Metered` allocator installed below.
+
+use dq::{Interpreter, Value};
+use std::time::{Duration, Instant};
+
+#[global_allocator]
+static ALLOC: dq::metered::Metered = dq::metered::Metered;
+
+/// Inputs in each session. The issue asks for 10^5; in a debug build (the dq crate, and the
+/// parser combinators instantiated in it, at opt-level 0) one input costs about a
+/// millisecond, so 10^5 would take minutes. 3,000 (and two `eval` calls for each in the
+/// second test) shows the same thing in a few seconds: before the fix the cost grew with
+/// every input (a copy of the whole session at each check, a parser leaked at each parse,
+/// every source kept), by kilobytes per input.
+const INPUTS: usize = 3_000;
+
+/// The time and the memory growth of a stretch of inputs.
+#[derive(Debug)]
+struct Stretch {
+    time: Duration,
+    /// Bytes held at its end less bytes held at its start.
+    growth: isize,
+}
+
+fn held() -> isize {
+    dq::metered::held().expect("the Metered allocator is installed")
+}
+
+/// Runs `step(0..INPUTS)`, measuring the first and the last tenth.
+fn first_and_last_tenth(mut step: impl FnMut(usize)) -> (Stretch, Stretch) {
+    let tenth = INPUTS / 10;
+    let measure = |range: std::ops::Range<usize>, step: &mut dyn FnMut(usize)| {
+        let before = held();
+        let start = Instant::now();
+        for i in range {
+            step(i);
+        }
+        Stretch {
+            time: start.elapsed(),
+            growth: held() - before,
+        }
+    };
+    let first = measure(0..tenth, &mut step);
+    for i in tenth..INPUTS - tenth {
+        step(i);
+    }
+    let last = measure(INPUTS - tenth..INPUTS, &mut step);
+    (first, last)
+}
+
+fn assert_constant_cost(what: &str, first: &Stretch, last: &Stretch) {
+    let tenth = (INPUTS / 10) as isize;
+    eprintln!("{what}: first tenth {first:?}, last tenth {last:?}");
+    assert!(
+        last.time < first.time * 2,
+        "{what}: the last tenth took {:?}, the first {:?}",
+        last.time,
+        first.time
+    );
+    // A few bytes per input may stay (a declaration's global slot); a growing session cost
+    // kilobytes per input.
+    assert!(
+        last.growth / tenth < 64,
+        "{what}: the last tenth kept {} bytes per input (the first {})",
+        last.growth / tenth,
+        first.growth / tenth
+    );
+}
+
+fn session() -> Interpreter {
+    let mut dq = Interpreter::new();
+    dq.capture_output();
+    dq.session_mut().allow_redeclare = true;
+    for setup in [
+        "real x = 0;",
+        "int n = 0;",
+        "real sq(real t) { return t * t; }",
+        "dualquat M = motor(dual(pi/2, 1), quat(0, 0, 0, 1));",
+    ] {
+        dq.run("<input>", setup).expect("the setup runs");
+    }
+    dq
+}
+
+/// The inputs a student types: expressions echoed, assignments, loops, declarations, and
+/// errors of every stage (syntax, type, runtime).
+const REPL_INPUTS: [&str; 10] = [
+    "x = x + 1",
+    "sq(x) + 2",
+    "for (int k = 0; k < 3; ++k) n += k;",
+    "write(n);",
+    "x +;",
+    "undefined_thing(1);",
+    "dual(1, 2) * dual(3, 4)",
+    "{ x = x - 0.5; }",
+    "real y = x * 2;",
+    "int z = n # 0;",
+];
+
+#[test]
+fn repl_inputs_cost_the_same_at_the_end_as_at_the_start() {
+    let mut dq = session();
+    let mut errors = 0;
+    let (first, last) = first_and_last_tenth(|i| {
+        let input = REPL_INPUTS[i % REPL_INPUTS.len()];
+        assert!(!dq::syntax::is_incomplete(input), "{input}");
+        match dq::repl::evaluate(&mut dq, input) {
+            Ok(echo) => {
+                if let Some(v) = echo {
+                    assert!(!v.to_string().is_empty());
+                }
+            }
+            Err(d) => {
+                errors += 1;
+                assert!(!dq.render(&d, false).is_empty());
+                dq.release(d);
+            }
+        }
+        // The REPL refreshes its completions after each input.
+        assert!(!dq.session().visible_names().is_empty());
+        dq.take_output();
+    });
+    // Every input did what it says: 3 of the 10 fail, and x moved by +1 and -0.5 each round.
+    assert_eq!(errors, INPUTS / 10 * 3);
+    let rounds = (INPUTS / REPL_INPUTS.len()) as f64;
+    assert_eq!(dq.global("x").and_then(|v| v.as_real()), Some(rounds * 0.5));
+    assert_eq!(dq.global("n").and_then(|v| v.as_int()), Some(3 * rounds as i64));
+    assert_constant_cost("REPL", &first, &last);
+}
+
+#[test]
+fn eval_in_a_loop_costs_the_same_at_the_end_as_at_the_start() {
+    let mut dq = session();
+    let (first, last) = first_and_last_tenth(|i| {
+        let v = dq.eval(&format!("sq({i}) + x")).expect("eval");
+        assert_eq!(v.as_real(), Some((i * i) as f64), "input {i}");
+        if i % 100 == 0 {
+            let err = dq.eval("sq(\"not a number\")").unwrap_err();
+            dq.release(err);
+        }
+        let _: Value = dq.eval("transform(M, (1, 0, 0))").expect("eval");
+    });
+    assert_constant_cost("eval", &first, &last);
+}
