@@ -75,7 +75,20 @@ impl std::fmt::Display for Signature {
             if i > 0 {
                 f.write_str(", ")?;
             }
-            write!(f, "{} {}", p.ty, p.name)?;
+            match &p.ty {
+                // As declared: `triple f(pair)`.
+                Type::Function(ft) => {
+                    write!(f, "{} {}(", ft.ret, p.name)?;
+                    for (i, t) in ft.params.iter().enumerate() {
+                        if i > 0 {
+                            f.write_str(", ")?;
+                        }
+                        write!(f, "{t}")?;
+                    }
+                    f.write_str(")")?;
+                }
+                t => write!(f, "{t} {}", p.name)?,
+            }
             match &p.default {
                 DefaultArg::Required => {}
                 DefaultArg::Value(v) => write!(f, " = {}", DisplayLiteral(v))?,
@@ -278,11 +291,34 @@ fn parse_type(t: &mut Tokens) -> Result<Type, String> {
     } else {
         Type::from_name(name).ok_or_else(|| format!("unknown type {name}"))?
     };
-    while t.peek() == Some("[]") {
-        t.next();
-        ty = Type::array(ty);
+    // `T[]`, and the function type `R(P, Q)` as `Type`'s display writes it (a built-in that
+    // returns a `ScrewMotion` shows as `dualquat(dualquat) name(…)`).
+    loop {
+        match t.peek() {
+            Some("[]") => {
+                t.next();
+                ty = Type::array(ty);
+            }
+            Some("(") => {
+                t.next();
+                let mut params = Vec::new();
+                if t.peek() == Some(")") {
+                    t.next();
+                } else {
+                    loop {
+                        params.push(parse_type(t)?);
+                        match t.next() {
+                            Some(",") => {}
+                            Some(")") => break,
+                            other => return Err(format!("expected , or ), found {other:?}")),
+                        }
+                    }
+                }
+                ty = Type::function(ty, params);
+            }
+            _ => return Ok(ty),
+        }
     }
-    Ok(ty)
 }
 
 /// Parses `ret name(T a, T b = default, R f(T), ...)`.
@@ -390,8 +426,104 @@ mod tests {
 
     #[test]
     fn every_builtin_signature_parses() {
-        assert!(builtins().len() > 10);
+        // Each signature of the table parses and reads back the same from its display (what
+        // `:help`, the errors and the reference show).
+        let mut bad = Vec::new();
+        let mut count = 0;
+        for (_, table) in sections() {
+            for b in table {
+                count += 1;
+                match parse_signature(b.sig) {
+                    Err(e) => bad.push(format!("{}: {e}", b.sig)),
+                    Ok(sig) => match parse_signature(&sig.to_string()) {
+                        Ok(again) if again == sig => {}
+                        other => bad.push(format!("{} reads back as {other:?}", b.sig)),
+                    },
+                }
+            }
+        }
+        assert!(bad.is_empty(), "{}", bad.join("\n"));
+        assert_eq!(count, builtins().len());
         assert!(!constants().is_empty());
+    }
+
+    /// An argument of type `ty` for a call, declaring what it needs in `program`.
+    fn argument_of(ty: &Type, n: usize, program: &mut String) -> String {
+        match ty {
+            Type::Any => "1".to_string(),
+            Type::Cycle => "cycle".to_string(),
+            Type::Function(f) => {
+                let params: Vec<String> = f
+                    .params
+                    .iter()
+                    .enumerate()
+                    .map(|(i, t)| format!("{t} p{i}"))
+                    .collect();
+                let body = match f.ret {
+                    Type::Void => String::new(),
+                    ref r => format!("{r} r; return r;"),
+                };
+                program.push_str(&format!("{} h{n}({}) {{ {body} }}\n", f.ret, params.join(", ")));
+                format!("h{n}")
+            }
+            t => {
+                program.push_str(&format!("{t} a{n};\n"));
+                format!("a{n}")
+            }
+        }
+    }
+
+    #[test]
+    fn every_builtin_is_callable_with_its_arity() {
+        // A call of each built-in with arguments of its parameter types (the required ones,
+        // then all), whose value has its return type, checks.
+        let mut program = String::new();
+        let mut n = 0;
+        for entry in builtins().iter().filter(|e| !e.sig.name.starts_with("__")) {
+            let sig = &entry.sig;
+            let args: Vec<String> = sig
+                .params
+                .iter()
+                .map(|p| {
+                    n += 1;
+                    argument_of(&p.ty, n, &mut program)
+                })
+                .collect();
+            let required = sig
+                .params
+                .iter()
+                .take_while(|p| p.default == DefaultArg::Required)
+                .count();
+            let mut arities = vec![required, args.len()];
+            // A function-typed result is declared through a typedef.
+            let ret = match &sig.ret {
+                Type::Function(f) => {
+                    n += 1;
+                    let params: Vec<String> = f.params.iter().map(|t| t.to_string()).collect();
+                    program.push_str(&format!("typedef {} F{n}({});\n", f.ret, params.join(", ")));
+                    format!("F{n}")
+                }
+                t => t.to_string(),
+            };
+            arities.dedup();
+            if sig.variadic {
+                arities.push(args.len() + 2);
+            }
+            for arity in arities {
+                let mut given: Vec<String> = args.iter().take(arity).cloned().collect();
+                given.resize(arity, "1".to_string());
+                let call = format!("{}({})", sig.name, given.join(", "));
+                n += 1;
+                match sig.ret {
+                    Type::Void => program.push_str(&format!("{call};\n")),
+                    _ => program.push_str(&format!("{ret} r{n} = {call};\n")),
+                }
+            }
+        }
+        let mut dq = crate::Interpreter::new();
+        if let Err(d) = dq.check("calls.dq", &program) {
+            panic!("{}\n{program}", dq.render(&d, false));
+        }
     }
 
     #[test]
