@@ -95,17 +95,11 @@ fn deep_nesting_and_recursion_end_in_clear_errors() {
     let (status, _, stderr) = dq_in(dir, &["deep_parens.dq"]);
     assert_eq!(status, 1, "{stderr}");
     assert!(stderr.contains("nest"), "{stderr}");
+    // A flat sum is no nesting, however long: it checks and runs.
     let long_sum = format!("write({});", vec!["1"; 100_000].join("+"));
     std::fs::write(dir.join("long_sum.dq"), long_sum).expect("write script");
     let (status, stdout, stderr) = dq_in(dir, &["long_sum.dq"]);
-    assert!(status == 0 || status == 1, "{stderr}");
-    assert!(
-        !stderr.contains("panicked") && !stderr.contains("overflow"),
-        "{stderr}"
-    );
-    if status == 0 {
-        assert_eq!(stdout, "100000\n");
-    }
+    assert_eq!((status, stdout.as_str()), (0, "100000\n"), "{stderr}");
     let (status, _, stderr) = dq_in(dir, &["-e", "void f() { f(); } f();"]);
     assert_eq!(status, 1);
     assert!(stderr.contains("recursion too deep"), "{stderr}");

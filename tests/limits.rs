@@ -206,10 +206,10 @@ fn deeply_nested_source_ends_in_a_clear_error() {
             "blocks",
             format!("{}{}", "{".repeat(50_000), "}".repeat(50_000)),
         ),
-        ("sum", format!("write(1{});", "+1".repeat(20_000))),
     ] {
         let r = dq_file(name, &source);
-        assert!(r.status == 0 || r.status == 1, "{name}: {}", r.stderr);
+        assert_eq!(r.status, 1, "{name}: {}", r.stderr);
+        assert!(r.stderr.contains("nesting deeper than"), "{name}: {}", r.stderr);
         assert!(!r.stderr.contains("panicked"), "{name}: {}", r.stderr);
         // One message with an excerpt of the long line, not the whole line.
         assert!(r.stderr.len() < 2_000, "{name}: {} bytes", r.stderr.len());
@@ -218,6 +218,53 @@ fn deeply_nested_source_ends_in_a_clear_error() {
             "{name}: took {:?}",
             r.took
         );
+    }
+}
+
+#[test]
+fn checking_ends_at_the_time_limit() {
+    let source: String = (0..20_000).map(|i| format!("int g{i} = {i};\n")).collect();
+    let path = std::env::temp_dir().join(format!("dq-limits-{}-check.dq", std::process::id()));
+    std::fs::write(&path, source).unwrap();
+    let r = dq(&["--timeout", "0.05", path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(r.status, 1, "{}", r.stderr);
+    // One error, at the place where checking stopped.
+    assert_eq!(r.stderr.matches("Error:").count(), 1, "{}", r.stderr);
+    assert!(r.stderr.contains("runtime error: time limit reached"), "{}", r.stderr);
+}
+
+#[test]
+fn long_flat_chains_are_no_nesting() {
+    for (name, source, out) in [
+        (
+            "sum",
+            format!("int one = 1; write(one{});", " + one".repeat(20_000)),
+            "20001\n",
+        ),
+        (
+            "product",
+            format!("real h = 1; write(h{});", " * h".repeat(20_000)),
+            "1\n",
+        ),
+        (
+            "conjunction",
+            format!("bool t = true; write(t{});", " && t".repeat(20_000)),
+            "true\n",
+        ),
+        (
+            "path",
+            format!(
+                "path p = (0, 0){}; write(\"drawn\");",
+                (1..=20_000)
+                    .map(|i| format!("--({i}, {})", i % 2))
+                    .collect::<String>()
+            ),
+            "drawn\n",
+        ),
+    ] {
+        let r = dq_file(name, &source);
+        assert_eq!((r.status, r.stdout.as_str()), (0, out), "{name}: {}", r.stderr);
     }
 }
 

@@ -1129,25 +1129,27 @@ fn parsers() -> Parsers {
         .then_ignore(semi())
         .map(StmtKind::Return);
 
+    // Each alternative boxed: unboxed, a debug build inlines them all into one stack frame of
+    // over 100 KiB, more than chumsky's stack red zone, so that deep input could overflow it.
     let stmt_kind = choice((
         semi().to(StmtKind::Empty),
         block_body.clone().map(StmtKind::Block),
-        if_stmt,
-        while_stmt,
-        do_while,
-        for_each,
-        c_for,
+        if_stmt.boxed(),
+        while_stmt.boxed(),
+        do_while.boxed(),
+        for_each.boxed(),
+        c_for.boxed(),
         just(Token::Break).then_ignore(semi()).to(StmtKind::Break),
         just(Token::Continue)
             .then_ignore(semi())
             .to(StmtKind::Continue),
-        return_stmt,
-        typedef,
-        using,
-        import,
-        fun_def,
-        decl.clone().then_ignore(semi()).map(|s| s.kind),
-        expr.clone().then_ignore(semi()).map(StmtKind::Expr),
+        return_stmt.boxed(),
+        typedef.boxed(),
+        using.boxed(),
+        import.boxed(),
+        fun_def.boxed(),
+        decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
+        expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),
     ));
     stmt.define(
         stmt_kind
