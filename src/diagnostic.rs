@@ -128,9 +128,8 @@ struct Escaped {
 
 /// `None` if nothing in `text` needs escaping (the common case: no copy is made).
 fn escape(text: &str) -> Option<Escaped> {
-    let needs = |(i, c): (usize, char)| {
-        shown_escaped(c) && !(c == '\r' && text[i + 1..].starts_with('\n'))
-    };
+    let needs =
+        |(i, c): (usize, char)| shown_escaped(c) && !(c == '\r' && text[i + 1..].starts_with('\n'));
     if !text.char_indices().any(needs) {
         return None;
     }
@@ -289,7 +288,11 @@ impl SourceMap {
         // Lines starting at or before the offset: the offset's line, counted from 1.
         let line = starts.partition_point(|&s| s as usize <= offset).max(1);
         let start = starts.get(line - 1).map_or(0, |&s| s as usize);
-        let col = file.text.get(start..offset).map_or(0, |l| l.chars().count()) + 1;
+        let col = file
+            .text
+            .get(start..offset)
+            .map_or(0, |l| l.chars().count())
+            + 1;
         (line, col)
     }
 

@@ -53,7 +53,10 @@ fn nul_and_esc_in_the_source_show_escaped_in_the_excerpt() {
     // Colour adds ESC only to start colours (`ESC [ digits m`), never one of the script's.
     let uncoloured = without_colours(&coloured);
     assert!(!has_raw_control(&uncoloured), "{coloured:?}");
-    assert!(uncoloured.contains("int x = 1;\\u{1b}[2J\\u{0}"), "{uncoloured}");
+    assert!(
+        uncoloured.contains("int x = 1;\\u{1b}[2J\\u{0}"),
+        "{uncoloured}"
+    );
     assert!(!has_raw_control(&display), "{display:?}");
 }
 
@@ -80,11 +83,7 @@ fn the_caret_points_at_the_place_after_an_escaped_character() {
         .iter()
         .find(|l| l.contains('┬'))
         .expect("a caret");
-    assert_eq!(
-        column(caret_line, "┬"),
-        column(lines[at], "s;"),
-        "{plain}"
-    );
+    assert_eq!(column(caret_line, "┬"), column(lines[at], "s;"), "{plain}");
 }
 
 #[test]

@@ -209,7 +209,11 @@ fn deeply_nested_source_ends_in_a_clear_error() {
     ] {
         let r = dq_file(name, &source);
         assert_eq!(r.status, 1, "{name}: {}", r.stderr);
-        assert!(r.stderr.contains("nesting deeper than"), "{name}: {}", r.stderr);
+        assert!(
+            r.stderr.contains("nesting deeper than"),
+            "{name}: {}",
+            r.stderr
+        );
         assert!(!r.stderr.contains("panicked"), "{name}: {}", r.stderr);
         // One message with an excerpt of the long line, not the whole line.
         assert!(r.stderr.len() < 2_000, "{name}: {} bytes", r.stderr.len());
@@ -231,7 +235,11 @@ fn checking_ends_at_the_time_limit() {
     assert_eq!(r.status, 1, "{}", r.stderr);
     // One error, at the place where checking stopped.
     assert_eq!(r.stderr.matches("Error:").count(), 1, "{}", r.stderr);
-    assert!(r.stderr.contains("runtime error: time limit reached"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("runtime error: time limit reached"),
+        "{}",
+        r.stderr
+    );
 }
 
 #[test]
@@ -264,7 +272,12 @@ fn long_flat_chains_are_no_nesting() {
         ),
     ] {
         let r = dq_file(name, &source);
-        assert_eq!((r.status, r.stdout.as_str()), (0, out), "{name}: {}", r.stderr);
+        assert_eq!(
+            (r.status, r.stdout.as_str()),
+            (0, out),
+            "{name}: {}",
+            r.stderr
+        );
     }
 }
 

@@ -129,7 +129,10 @@ fn repl_inputs_cost_the_same_at_the_end_as_at_the_start() {
     assert_eq!(errors, INPUTS / 10 * 3);
     let rounds = (INPUTS / REPL_INPUTS.len()) as f64;
     assert_eq!(dq.global("x").and_then(|v| v.as_real()), Some(rounds * 0.5));
-    assert_eq!(dq.global("n").and_then(|v| v.as_int()), Some(3 * rounds as i64));
+    assert_eq!(
+        dq.global("n").and_then(|v| v.as_int()),
+        Some(3 * rounds as i64)
+    );
     assert_constant_cost("REPL", &first, &last);
 }
 

@@ -529,7 +529,7 @@ impl<'s> Checker<'s> {
             return true;
         }
         self.work = self.work.wrapping_add(1);
-        if self.work % GUARD_EVERY != 0 {
+        if !self.work.is_multiple_of(GUARD_EVERY) {
             return false;
         }
         if let Some(Err(stop)) = self.guard.as_ref().map(Guard::check) {
@@ -897,10 +897,8 @@ impl<'s> Checker<'s> {
     /// A checked expression used as a condition: it must be a bool.
     fn condition_of(&mut self, (x, t): (Ex, Type), span: Span) -> Ex {
         if t != Type::Bool && t != Type::Error {
-            self.diags.push(err(
-                span,
-                format!("a condition must be a bool, found {t}"),
-            ));
+            self.diags
+                .push(err(span, format!("a condition must be a bool, found {t}")));
         }
         x
     }
@@ -2004,7 +2002,10 @@ impl<'s> Checker<'s> {
                 ),
                 None => "the arguments fit each candidate below equally well".to_string(),
             });
-            for s in std::iter::once(sig).chain(&tied).take(MAX_LISTED_CANDIDATES) {
+            for s in std::iter::once(sig)
+                .chain(&tied)
+                .take(MAX_LISTED_CANDIDATES)
+            {
                 d = d.with_note(format!("candidate: {}", listed(s)));
             }
             if tied.len() + 1 > MAX_LISTED_CANDIDATES {

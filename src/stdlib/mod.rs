@@ -463,7 +463,11 @@ mod tests {
                     Type::Void => String::new(),
                     ref r => format!("{r} r; return r;"),
                 };
-                program.push_str(&format!("{} h{n}({}) {{ {body} }}\n", f.ret, params.join(", ")));
+                program.push_str(&format!(
+                    "{} h{n}({}) {{ {body} }}\n",
+                    f.ret,
+                    params.join(", ")
+                ));
                 format!("h{n}")
             }
             t => {

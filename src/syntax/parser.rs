@@ -781,20 +781,16 @@ fn parsers() -> Parsers {
         .then_ignore(just(Token::Colon));
 
     let binary = |op: BinaryOp| {
-        move |l: Expr,
-              _: Token,
-              r: Expr,
-              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
+        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         }
     };
-    let bin_fold =
-        move |l: Expr,
-              op: BinaryOp,
-              r: Expr,
-              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
-            mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
-        };
+    let bin_fold = move |l: Expr,
+                         op: BinaryOp,
+                         r: Expr,
+                         e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
+        mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
+    };
 
     let pratt = atom.pratt((
         postfix(13, call_args, move |l: Expr, args, e| {
