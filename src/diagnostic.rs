@@ -388,7 +388,8 @@ impl SourceMap {
             .with_config(config)
             .with_message(format!("{}: {message}", d.phase.heading()))
             .with_label(Label::new(excerpts.range(span)).with_message(label));
-        for (i, (s, text)) in d.secondary.iter().enumerate() {
+        let shown = |(_, (s, _)): &(usize, &(Span, String))| self.get(s.file).is_some();
+        for (i, (s, text)) in d.secondary.iter().enumerate().filter(shown) {
             report = report.with_label(
                 Label::new(excerpts.range(*s))
                     .with_message(escape_controls(text))
@@ -406,6 +407,53 @@ impl SourceMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn escapes_move_the_offsets_after_them() {
+        let e = escape("a\x1bb\0c\r\nd\re").expect("something to escape");
+        assert_eq!(e.text, "a\\u{1b}b\\u{0}c\r\nd\\u{d}e");
+        // Each original offset lands on its character, or on the `\` of its escape (ESC,
+        // NUL and the lone carriage return; the one before a line feed stays).
+        for (i, c) in "a\x1bb\0c\r\nd\re".char_indices() {
+            let at = shifted(&e.shifts, i);
+            let shown = e.text[at..].chars().next().unwrap();
+            let expected = if [1, 3, 8].contains(&i) { '\\' } else { c };
+            assert_eq!(shown, expected, "at {i}");
+        }
+        assert!(escape("plain text\twith a tab\n").is_none());
+    }
+
+    #[test]
+    fn only_the_first_hundred_diagnostics_are_shown() {
+        let mut map = SourceMap::default();
+        let file = map.add("many.dq", "x;\n".repeat(150));
+        let diags: Vec<Diagnostic> = (0..150)
+            .map(|i| Diagnostic::new(Phase::Type, Span::new(file, 3 * i, 3 * i + 1), "bad"))
+            .collect();
+        let out = map.render(&diags, false);
+        assert_eq!(out.matches("Error: type error: bad").count(), MAX_SHOWN);
+        assert!(out.contains("many.dq:100:1"), "{out}");
+        assert!(!out.contains("many.dq:101:1"), "{out}");
+        assert!(out.ends_with("… and 50 more errors (only the first 100 are shown)\n"));
+        assert_eq!(
+            unshown_line(101).as_deref(),
+            Some("… and 1 more error (only the first 100 are shown)")
+        );
+        assert_eq!(unshown_line(100), None);
+    }
+
+    #[test]
+    fn a_forgotten_source_shows_no_excerpt_and_its_id_is_not_reused() {
+        let mut map = SourceMap::default();
+        let gone = map.add("gone.dq", "write(oops);");
+        map.forget(gone);
+        let kept = map.add("kept.dq", "write(1);");
+        assert_ne!(gone, kept);
+        let d = Diagnostic::new(Phase::Type, Span::new(gone, 6, 10), "unknown name `oops`")
+            .with_secondary(Span::new(gone, 0, 5), "here");
+        let out = map.render(&[d], false);
+        assert_eq!(out, "error: type error: unknown name `oops`\n");
+    }
 
     #[test]
     fn a_place_on_a_very_long_line_gets_an_excerpt_with_a_caret() {

@@ -143,3 +143,26 @@ fn checking_a_long_program_ends_at_the_time_limit_and_keeps_nothing() {
     dq.run("short.dq", "int g0 = 7;").unwrap();
     assert_eq!(dq.global("g0").and_then(|v| v.as_int()), Some(7));
 }
+
+#[test]
+fn many_tied_overloads_make_short_errors() {
+    // 40 overloads that `f(1)` fits equally well (they differ in defaulted parameters), and
+    // 2000 such calls: each error lists 8 candidates, and 100 errors are printed.
+    let mut source: String = (1..=40)
+        .map(|n| {
+            let params: Vec<String> = (0..n).map(|i| format!("real b{i} = 0")).collect();
+            format!("void f(int a, {}) {{}}\n", params.join(", "))
+        })
+        .collect();
+    source.push_str(&"f(1);\n".repeat(2000));
+    let (_, count, text) = check_time(&source);
+    assert_eq!(count, 2000);
+    assert_eq!(
+        text.matches("matches several overloads equally well")
+            .count(),
+        100
+    );
+    assert_eq!(text.matches("candidate: void f(").count(), 800, "{text}");
+    assert_eq!(text.matches("… and 32 more").count(), 100, "{text}");
+    assert!(text.len() < 400_000, "{} bytes", text.len());
+}
