@@ -74,39 +74,39 @@ struct Cli {
 struct LimitArgs {
     /// Stop after N steps: loop iterations and calls, and long built-ins' work by its cost
     /// [default: no limit].
-    #[arg(long, value_name = "N")]
+    #[arg(long, global = true, value_name = "N")]
     max_steps: Option<u64>,
     /// Stop after this many seconds, counting checking, running, drawing and writing the
     /// picture [default: no limit].
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, global = true, value_name = "SECONDS")]
     timeout: Option<f64>,
     /// The deepest nesting of calls, at most 100000 (each level needs native stack, which
-    /// --max-memory does not count).
-    #[arg(long, value_name = "N", default_value_t = 10_000)]
+    /// counts against --max-memory).
+    #[arg(long, global = true, value_name = "N", default_value_t = 10_000)]
     max_depth: usize,
     /// The most memory the run may hold: values, strings, arrays, the picture, output text;
     /// `none` for no limit.
-    #[arg(long, value_name = "BYTES", value_parser = parse_memory,
+    #[arg(long, global = true, value_name = "BYTES", value_parser = parse_memory,
           default_value_t = Memory(dq::Limits::default().max_memory))]
     max_memory: Memory,
     /// The longest array, in elements [default: 100000000].
-    #[arg(long, value_name = "N")]
+    #[arg(long, global = true, value_name = "N")]
     max_array: Option<usize>,
     /// The most bytes `write` may print [default: no limit].
-    #[arg(long, value_name = "BYTES", value_parser = parse_bytes)]
+    #[arg(long, global = true, value_name = "BYTES", value_parser = parse_bytes)]
     max_output: Option<Bytes>,
     /// The most pictures `shipout` may write in one run.
-    #[arg(long, value_name = "N", default_value_t = dq::files::DEFAULT_MAX_FILES)]
+    #[arg(long, global = true, value_name = "N", default_value_t = dq::files::DEFAULT_MAX_FILES)]
     max_files: usize,
     /// The largest script or import (which must be a regular file; standard input is read
     /// up to this much too).
-    #[arg(long, value_name = "BYTES", value_parser = parse_bytes,
+    #[arg(long, global = true, value_name = "BYTES", value_parser = parse_bytes,
           default_value_t = Bytes(dq::files::DEFAULT_MAX_SOURCE))]
     max_source: Bytes,
 }
 
-/// The deepest `--max-depth`: deeper recursion would need more native stack than the
-/// interpreter's thread has (see `main`), and its growth is not counted by `--max-memory`.
+/// The deepest `--max-depth`: deeper recursion needs so much native stack (tens of KiB a
+/// level in a debug build) that the memory budget would end it anyway.
 const MAX_DEPTH: usize = 100_000;
 
 /// A memory budget: a number of bytes or none.

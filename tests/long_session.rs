@@ -11,13 +11,19 @@ use std::time::{Duration, Instant};
 #[global_allocator]
 static ALLOC: dq::metered::Metered = dq::metered::Metered;
 
-/// Inputs in each session. The issue asks for 10^5; in a debug build (the dq crate, and the
-/// parser combinators instantiated in it, at opt-level 0) one input costs about a
-/// millisecond, so 10^5 would take minutes. 3,000 (and two `eval` calls for each in the
-/// second test) shows the same thing in a few seconds: before the fix the cost grew with
-/// every input (a copy of the whole session at each check, a parser leaked at each parse,
-/// every source kept), by kilobytes per input.
-const INPUTS: usize = 3_000;
+/// Inputs in each session: 3,000 by default, `DQ_LONG_SESSION_INPUTS` to choose (CI runs
+/// 100,000 as a step of its own). In a debug build (the dq crate, and the parser combinators
+/// instantiated in it, at opt-level 0) one input costs about a millisecond, so 10^5 takes
+/// minutes; 3,000 (and two `eval` calls for each in the second test) shows the same thing in
+/// a few seconds: before the fix the cost grew with every input (a copy of the whole session
+/// at each check, a parser leaked at each parse, every source kept), by kilobytes per input.
+fn inputs() -> usize {
+    std::env::var("DQ_LONG_SESSION_INPUTS")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .filter(|&n: &usize| n >= 100)
+        .unwrap_or(3_000)
+}
 
 /// The time and the memory growth of a stretch of inputs.
 #[derive(Debug)]
@@ -31,9 +37,10 @@ fn held() -> isize {
     dq::metered::held().expect("the Metered allocator is installed")
 }
 
-/// Runs `step(0..INPUTS)`, measuring the first and the last tenth.
+/// Runs `step(0..inputs())`, measuring the first and the last tenth.
 fn first_and_last_tenth(mut step: impl FnMut(usize)) -> (Stretch, Stretch) {
-    let tenth = INPUTS / 10;
+    let n = inputs();
+    let tenth = n / 10;
     let measure = |range: std::ops::Range<usize>, step: &mut dyn FnMut(usize)| {
         let before = held();
         let start = Instant::now();
@@ -46,15 +53,15 @@ fn first_and_last_tenth(mut step: impl FnMut(usize)) -> (Stretch, Stretch) {
         }
     };
     let first = measure(0..tenth, &mut step);
-    for i in tenth..INPUTS - tenth {
+    for i in tenth..n - tenth {
         step(i);
     }
-    let last = measure(INPUTS - tenth..INPUTS, &mut step);
+    let last = measure(n - tenth..n, &mut step);
     (first, last)
 }
 
 fn assert_constant_cost(what: &str, first: &Stretch, last: &Stretch) {
-    let tenth = (INPUTS / 10) as isize;
+    let tenth = (inputs() / 10) as isize;
     eprintln!("{what}: first tenth {first:?}, last tenth {last:?}");
     assert!(
         last.time < first.time * 2,
@@ -126,8 +133,8 @@ fn repl_inputs_cost_the_same_at_the_end_as_at_the_start() {
         dq.take_output();
     });
     // Every input did what it says: 3 of the 10 fail, and x moved by +1 and -0.5 each round.
-    assert_eq!(errors, INPUTS / 10 * 3);
-    let rounds = (INPUTS / REPL_INPUTS.len()) as f64;
+    assert_eq!(errors, inputs() / 10 * 3);
+    let rounds = (inputs() / REPL_INPUTS.len()) as f64;
     assert_eq!(dq.global("x").and_then(|v| v.as_real()), Some(rounds * 0.5));
     assert_eq!(
         dq.global("n").and_then(|v| v.as_int()),

@@ -723,20 +723,19 @@ impl Machine {
 
     #[inline(never)]
     fn eval_bool_node(&mut self, e: &Ex) -> Result<bool, RtError> {
+        // Long `&&` and `||` chains and nested comparisons recurse here.
+        if self.low_on_stack() {
+            return self.grow(|m| m.eval_bool_node(e));
+        }
         match &e.kind {
-            ExKind::Unboxed(k, op, a, b) if op.is_comparison() => {
-                if self.low_on_stack() {
-                    return self.grow(|m| m.eval_bool_node(e));
+            ExKind::Unboxed(k, op, a, b) if op.is_comparison() => Ok(match k {
+                Unboxed::Int => compare(*op, &self.eval_int(a)?, &self.eval_int(b)?),
+                Unboxed::Real => compare(*op, &self.eval_real(a)?, &self.eval_real(b)?),
+                Unboxed::DualQuat => {
+                    let (x, y) = (self.eval_dualquat(a)?, self.eval_dualquat(b)?);
+                    (x == y) == (*op == BinOp::Eq)
                 }
-                Ok(match k {
-                    Unboxed::Int => compare(*op, &self.eval_int(a)?, &self.eval_int(b)?),
-                    Unboxed::Real => compare(*op, &self.eval_real(a)?, &self.eval_real(b)?),
-                    Unboxed::DualQuat => {
-                        let (x, y) = (self.eval_dualquat(a)?, self.eval_dualquat(b)?);
-                        (x == y) == (*op == BinOp::Eq)
-                    }
-                })
-            }
+            }),
             ExKind::And(a, b) => Ok(self.eval_bool(a)? && self.eval_bool(b)?),
             ExKind::Or(a, b) => Ok(self.eval_bool(a)? || self.eval_bool(b)?),
             _ => match self.eval(e)? {
