@@ -1,0 +1,215 @@
+//! Assignment and compound assignment to variables, array elements and fields.
+
+use super::expressions::field_of;
+use super::ir::{BinOp, Ex, ExKind, Field};
+use super::scope::{Binding, Meaning};
+use super::{err, ex, Checker};
+use crate::syntax::ast::{BinaryOp, Expr, ExprKind, Span};
+use crate::types::Type;
+use crate::value::Value;
+
+impl<'s> Checker<'s> {
+    pub(super) fn assign(
+        &mut self,
+        op: Option<BinaryOp>,
+        target: &Expr,
+        value: &Expr,
+        span: Span,
+    ) -> (Ex, Type) {
+        let k = |kind| ex(kind, span);
+        match &target.kind {
+            ExprKind::Name(id) => {
+                let groups = self.lookup(&id.name);
+                let var = groups.first().and_then(|g| {
+                    g.iter()
+                        .find(|b| matches!(b.meaning, Meaning::Var { .. }))
+                        .cloned()
+                });
+                let Some(Binding {
+                    meaning: Meaning::Var { level, slot, boxed },
+                    ty,
+                }) = var
+                else {
+                    if groups.is_empty() {
+                        self.unknown_name(id);
+                    } else {
+                        self.diags.push(err(
+                            id.span,
+                            format!("`{}` is not a variable and cannot be assigned", id.name),
+                        ));
+                    }
+                    let _ = self.expr(value, None);
+                    return (k(ExKind::Const(Value::Void)), Type::Error);
+                };
+                let place = self.resolve_place(level, slot, boxed, id.span);
+                match op {
+                    None => {
+                        let (v, vt) = self.expr(value, Some(&ty));
+                        let v = self.coerce(v, &vt, &ty, value.span, "in this assignment");
+                        (k(ExKind::Store(place, Box::new(v))), ty)
+                    }
+                    Some(op) => {
+                        let (bop, v) = self.compound(op, &ty, value, span);
+                        (
+                            k(ExKind::Update {
+                                place,
+                                op: bop,
+                                value: Box::new(v),
+                                yield_old: false,
+                            }),
+                            ty,
+                        )
+                    }
+                }
+            }
+            ExprKind::Index { target: arr, index } => {
+                let (a, at) = self.expr(arr, None);
+                let (i, it) = self.expr(index, Some(&Type::Int));
+                let i = self.coerce(i, &it, &Type::Int, index.span, "as an index");
+                let elem = match &at {
+                    Type::Array(e) => (**e).clone(),
+                    Type::Error => Type::Error,
+                    other => {
+                        self.diags.push(err(
+                            arr.span,
+                            format!("only arrays can be indexed, not {other}"),
+                        ));
+                        Type::Error
+                    }
+                };
+                match op {
+                    None => {
+                        let (v, vt) = self.expr(value, Some(&elem));
+                        let v = self.coerce(v, &vt, &elem, value.span, "in this assignment");
+                        (
+                            k(ExKind::StoreIndex {
+                                array: Box::new(a),
+                                index: Box::new(i),
+                                value: Box::new(v),
+                            }),
+                            elem,
+                        )
+                    }
+                    Some(op) => {
+                        let (bop, v) = self.compound(op, &elem, value, span);
+                        (
+                            k(ExKind::UpdateIndex {
+                                array: Box::new(a),
+                                index: Box::new(i),
+                                op: bop,
+                                value: Box::new(v),
+                                yield_old: false,
+                            }),
+                            elem,
+                        )
+                    }
+                }
+            }
+            ExprKind::Field {
+                target: inner,
+                field,
+            } => {
+                let ExprKind::Name(id) = &inner.kind else {
+                    self.diags.push(err(
+                        target.span,
+                        "only a field of a variable can be assigned (`P.x = 1`)",
+                    ));
+                    return (k(ExKind::Const(Value::Void)), Type::Error);
+                };
+                let groups = self.lookup(&id.name);
+                let var = groups.first().and_then(|g| {
+                    g.iter()
+                        .find(|b| matches!(b.meaning, Meaning::Var { .. }))
+                        .cloned()
+                });
+                let Some(Binding {
+                    meaning: Meaning::Var { level, slot, boxed },
+                    ty,
+                }) = var
+                else {
+                    self.unknown_name(id);
+                    return (k(ExKind::Const(Value::Void)), Type::Error);
+                };
+                let place = self.resolve_place(level, slot, boxed, id.span);
+                let Some((f, ft)) = field_of(&ty, &field.name)
+                    .filter(|(f, _)| !matches!(f, Field::DualComponent(_)))
+                else {
+                    self.diags.push(err(
+                        field.span,
+                        format!("{ty} has no assignable field `{}`", field.name),
+                    ));
+                    return (k(ExKind::Const(Value::Void)), Type::Error);
+                };
+                if op.is_some() {
+                    self.diags.push(err(
+                        span,
+                        "compound assignment to a field is not supported; write `P.x = P.x + 1`",
+                    ));
+                }
+                let (v, vt) = self.expr(value, Some(&ft));
+                let v = self.coerce(v, &vt, &ft, value.span, "in this assignment");
+                (
+                    k(ExKind::StoreField {
+                        place,
+                        field: f,
+                        value: Box::new(v),
+                    }),
+                    ft,
+                )
+            }
+            _ => {
+                self.diags.push(
+                    err(target.span, "this cannot be assigned to")
+                        .with_note("assign to a variable, an array element or a field"),
+                );
+                let _ = self.expr(value, None);
+                (k(ExKind::Const(Value::Void)), Type::Error)
+            }
+        }
+    }
+
+    /// `target op= value`: the operation and the right operand widened for it.
+    fn compound(
+        &mut self,
+        op: BinaryOp,
+        target_ty: &Type,
+        value: &Expr,
+        span: Span,
+    ) -> (BinOp, Ex) {
+        let placeholder = ex(ExKind::Const(Value::Void), span);
+        let r = self.expr(value, None);
+        let (e, t) = self.binary(
+            op,
+            (placeholder, target_ty.clone()),
+            r,
+            span,
+            span,
+            value.span,
+        );
+        if t != Type::Error && *target_ty != Type::Error && &t != target_ty {
+            self.diags.push(err(
+                span,
+                format!(
+                    "`{}=` would make {t}, which cannot be stored in {target_ty}",
+                    op.symbol()
+                ),
+            ));
+        }
+        match e.into_kind() {
+            ExKind::Binary(bop, l, r) | ExKind::Unboxed(_, bop, l, r)
+                if matches!(l.kind, ExKind::Const(Value::Void)) =>
+            {
+                (bop, *r)
+            }
+            _ => {
+                if t != Type::Error && *target_ty != Type::Error {
+                    self.diags.push(err(
+                        span,
+                        format!("`{}=` cannot be applied to {target_ty}", op.symbol()),
+                    ));
+                }
+                (BinOp::Add, ex(ExKind::Const(Value::Void), span))
+            }
+        }
+    }
+}

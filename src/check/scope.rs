@@ -1,0 +1,330 @@
+//! Scopes and names: what a name means, declaring and binding names, lookup, captures of
+//! enclosing functions' variables, "did you mean" suggestions, and resolving type names.
+
+use super::ir::Place;
+use super::session::Undo;
+use super::{err, Checker, FnCtx};
+use crate::stdlib::Signature;
+use crate::syntax::ast::{self, Span, TypeExpr, TypeExprKind};
+use crate::types::Type;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// What a name means.
+#[derive(Clone, Debug)]
+pub(super) enum Meaning {
+    /// A variable at a function nesting level (0 is the top level) and slot.
+    Var {
+        level: usize,
+        slot: u32,
+        boxed: bool,
+    },
+    /// A user function: a variable holding the closure, plus its declared signature.
+    Function {
+        level: usize,
+        slot: u32,
+        boxed: bool,
+        sig: Rc<Signature>,
+    },
+    /// An entry of the built-in table (or a host function).
+    Builtin { id: u32, sig: Rc<Signature> },
+    /// A typedef.
+    Type,
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct Binding {
+    pub(super) meaning: Meaning,
+    pub(super) ty: Type,
+}
+
+#[derive(Default, Clone, Debug)]
+pub(super) struct Scope {
+    pub(super) names: HashMap<Rc<str>, Vec<Binding>>,
+}
+
+/// How many unknown names get a suggestion, at most, in one check.
+const MAX_SUGGESTIONS: usize = 100;
+
+impl<'s> Checker<'s> {
+    fn scopes(&mut self) -> &mut Vec<Scope> {
+        &mut self.session.scopes
+    }
+
+    pub(super) fn push_scope(&mut self) {
+        self.scopes().push(Scope::default());
+    }
+
+    pub(super) fn pop_scope(&mut self) {
+        self.scopes().pop();
+    }
+
+    pub(super) fn level(&self) -> usize {
+        self.fns.len() - 1
+    }
+
+    pub(super) fn cur(&mut self) -> &mut FnCtx {
+        let n = self.fns.len() - 1;
+        &mut self.fns[n]
+    }
+
+    pub(super) fn alloc_slot(&mut self, ty: &Type) -> u32 {
+        let f = self.cur();
+        let slot = f.next_slot;
+        f.next_slot += 1;
+        f.frame_size = f.frame_size.max(f.next_slot);
+        if self.level() == 0 {
+            let n = slot as usize + 1;
+            self.grow_globals(n);
+            self.session.global_types[slot as usize] = ty.clone();
+        }
+        slot
+    }
+
+    /// Declares a variable in the innermost scope and returns where it lives.
+    pub(super) fn declare_var(&mut self, name: &ast::Ident, ty: Type) -> Place {
+        let level = self.level();
+        let boxed = self.in_cell(&name.name);
+        self.check_redeclaration(name, None);
+        let slot = self.alloc_slot(&ty);
+        let binding = Binding {
+            meaning: Meaning::Var { level, slot, boxed },
+            ty,
+        };
+        self.bind(name, binding);
+        place_of(level, slot, boxed)
+    }
+
+    /// Whether a variable declared here may be captured, so lives in a cell that its
+    /// declaration makes anew each time it runs: a closure made in one iteration of a loop
+    /// keeps that iteration's variable. The script's top scope runs once, so its variables
+    /// stay plain globals (the REPL and the embedding API read them by slot).
+    pub(super) fn in_cell(&mut self, name: &str) -> bool {
+        (self.level() > 0 || self.session.scopes.len() > 2) && self.cur().boxed_names.contains(name)
+    }
+
+    pub(super) fn bind(&mut self, name: &ast::Ident, binding: Binding) {
+        if self.session.logging() {
+            self.session.undo.push(Undo::Bound(name.name.clone()));
+        }
+        let scope = self.scopes().last_mut().expect("a scope is always open");
+        scope
+            .names
+            .entry(name.name.clone())
+            .or_default()
+            .push(binding);
+    }
+
+    /// A second declaration of a name in one scope is an error (except the REPL, where it
+    /// replaces the first, and function overloads with different parameter types).
+    pub(super) fn check_redeclaration(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
+        let redeclare = self.session.allow_redeclare && self.session.scopes.len() == 2;
+        let logging = self.session.logging();
+        let scope = self
+            .session
+            .scopes
+            .last_mut()
+            .expect("a scope is always open");
+        let Some(list) = scope.names.get_mut(&name.name) else {
+            return;
+        };
+        if redeclare {
+            let replaced = |b: &Binding| match (&b.meaning, sig) {
+                (Meaning::Function { sig: old, .. }, Some(new)) => {
+                    old.function_type() == new.function_type()
+                }
+                _ => true,
+            };
+            if list.iter().any(replaced) {
+                if logging {
+                    let old = list.clone();
+                    self.session
+                        .undo
+                        .push(Undo::Replaced(name.name.clone(), old));
+                }
+                list.retain(|b| !replaced(b));
+            }
+            return;
+        }
+        let clash = list.iter().any(|b| match (&b.meaning, sig) {
+            (Meaning::Function { sig: old, .. }, Some(new)) => old
+                .params
+                .iter()
+                .map(|p| &p.ty)
+                .eq(new.params.iter().map(|p| &p.ty)),
+            (Meaning::Function { .. }, None) | (Meaning::Var { .. }, _) | (Meaning::Type, _) => {
+                true
+            }
+            (Meaning::Builtin { .. }, _) => false,
+        });
+        if clash {
+            self.diags.push(err(
+                name.span,
+                format!("`{}` is already declared in this scope", name.name),
+            ));
+        }
+    }
+
+    /// Every binding of a name, innermost scope first, grouped by scope.
+    pub(super) fn lookup(&self, name: &str) -> Vec<Vec<Binding>> {
+        self.session
+            .scopes
+            .iter()
+            .rev()
+            .filter_map(|s| {
+                s.names
+                    .get(name)
+                    .map(|v| v.iter().rev().cloned().collect::<Vec<_>>())
+            })
+            .collect()
+    }
+
+    /// The place of a variable seen from the current function, capturing it if it belongs to
+    /// an enclosing one.
+    pub(super) fn resolve_place(
+        &mut self,
+        level: usize,
+        slot: u32,
+        boxed: bool,
+        span: Span,
+    ) -> Place {
+        let here = self.level();
+        if level == 0 && !boxed {
+            return Place::Global(slot);
+        }
+        if level == here {
+            return place_of(level, slot, boxed);
+        }
+        if !boxed {
+            // The pre-scan marks every name a nested function mentions, so this means a bug.
+            self.diags.push(err(
+                span,
+                "internal error: a captured variable is not boxed",
+            ));
+            return Place::Global(0);
+        }
+        self.capture_into(here, level, slot)
+    }
+
+    fn capture_into(&mut self, fn_index: usize, level: usize, slot: u32) -> Place {
+        if let Some(&i) = self.fns[fn_index].capture_map.get(&(level, slot)) {
+            return Place::Capture(i);
+        }
+        let outer = if fn_index - 1 == level {
+            place_of(level, slot, true)
+        } else {
+            self.capture_into(fn_index - 1, level, slot)
+        };
+        let f = &mut self.fns[fn_index];
+        let i = f.captures.len() as u32;
+        f.captures.push(outer);
+        f.capture_map.insert((level, slot), i);
+        Place::Capture(i)
+    }
+
+    fn suggest(&self, name: &str) -> Option<String> {
+        let mut best: Option<(usize, Rc<str>)> = None;
+        let candidates = self
+            .session
+            .scopes
+            .iter()
+            .flat_map(|s| s.names.keys().cloned());
+        for c in candidates.chain(Type::NAMES.iter().map(|&n| Rc::from(n))) {
+            let d = edit_distance(name, &c);
+            let limit = if name.chars().count() <= 3 { 1 } else { 2 };
+            if d <= limit
+                && d > 0
+                && best
+                    .as_ref()
+                    .is_none_or(|(bd, bc)| (d, c.len(), &*c) < (*bd, bc.len(), &**bc))
+            {
+                best = Some((d, c));
+            }
+        }
+        best.map(|(_, c)| c.to_string())
+    }
+
+    pub(super) fn unknown_name(&mut self, id: &ast::Ident) {
+        let mut d = err(id.span, format!("unknown name `{}`", id.name))
+            .with_label("not declared here or in any enclosing scope");
+        match self.declared.get(&id.name) {
+            Some(at) if at.start > id.span.start && at.file == id.span.file => {
+                let (line, _) = self.session.sources.line_col(at.file, at.start);
+                d = d.with_note(format!(
+                    "`{}` is declared later, on line {line}: move the declaration above its first use",
+                    id.name
+                ));
+            }
+            _ => {
+                self.suggested += 1;
+                if self.suggested <= MAX_SUGGESTIONS {
+                    if let Some(s) = self.suggest(&id.name) {
+                        d = d.with_note(format!("did you mean `{s}`?"));
+                    }
+                }
+            }
+        }
+        self.diags.push(d);
+    }
+
+    pub(super) fn resolve_type(&mut self, t: &TypeExpr) -> Type {
+        match &t.kind {
+            TypeExprKind::Named(id) => {
+                if let Some(ty) = Type::from_name(&id.name) {
+                    return ty;
+                }
+                for group in self.lookup(&id.name) {
+                    for b in group {
+                        if let Meaning::Type = b.meaning {
+                            return b.ty;
+                        }
+                    }
+                }
+                let mut d = err(id.span, format!("unknown type `{}`", id.name));
+                self.suggested += 1;
+                if self.suggested <= MAX_SUGGESTIONS {
+                    if let Some(s) = self.suggest(&id.name) {
+                        d = d.with_note(format!("did you mean `{s}`?"));
+                    }
+                }
+                self.diags.push(d);
+                Type::Error
+            }
+            TypeExprKind::Array(inner) => Type::array(self.resolve_type(inner)),
+            TypeExprKind::Function { ret, params } => {
+                let ret = self.resolve_type(ret);
+                let params = params.iter().map(|p| self.resolve_type(p)).collect();
+                Type::function(ret, params)
+            }
+        }
+    }
+}
+
+pub(super) fn place_of(level: usize, slot: u32, boxed: bool) -> Place {
+    match (level, boxed) {
+        (0, false) => Place::Global(slot),
+        (0, true) => Place::GlobalCell(slot),
+        (_, true) => Place::LocalCell(slot),
+        (_, false) => Place::Local(slot),
+    }
+}
+
+/// Levenshtein distance, for "did you mean".
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    if a.len().abs_diff(b.len()) > 3 {
+        return usize::MAX;
+    }
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}

@@ -1,0 +1,336 @@
+//! The session: the global scopes, slots and imported files that persist between checks, and
+//! the undo log (mark, commit, rollback) that lets a failed check leave it as it found it.
+
+use super::scope::{Binding, Meaning, Scope};
+use crate::diagnostic::SourceMap;
+use crate::stdlib::{self, Signature};
+use crate::types::Type;
+use crate::value::Value;
+use std::collections::{HashMap, HashSet};
+use std::path::PathBuf;
+use std::rc::Rc;
+
+/// The checker's state that persists between runs of one interpreter (the REPL's session):
+/// the global scopes, the global slots and the imported files.
+///
+/// A check that fails leaves the session as it found it. Nothing is copied for that: while a
+/// [`Mark`] is open the session logs what checking adds to or takes from the global scope,
+/// and [`Session::rollback`] undoes it, so a check costs what its input costs, however long
+/// the session. The sources read stay (the diagnostics point into them); they are only ever
+/// appended to and never copied.
+#[derive(Clone, Debug)]
+pub struct Session {
+    pub(super) scopes: Vec<Scope>,
+    /// The type of each global slot.
+    pub global_types: Vec<Type>,
+    pub sources: SourceMap,
+    pub(super) file_paths: HashMap<u32, PathBuf>,
+    pub(super) imported: Imported,
+    /// The files read (shared with the evaluator, which writes no picture over them).
+    pub(crate) files: crate::files::SessionFiles,
+    /// In the REPL a declaration may replace an earlier one of the same name.
+    pub allow_redeclare: bool,
+    /// The signatures of host functions, numbered after the built-ins.
+    native_count: u32,
+    /// The changes to the global scope since the oldest open mark, oldest first.
+    pub(super) undo: Vec<Undo>,
+    open_marks: usize,
+    /// Whether the last check made a function (a declaration or a lambda), whose code, and
+    /// so the spans into its source, may outlive the run.
+    pub(crate) made_functions: bool,
+}
+
+/// A change to the global scope, as the undo log records it.
+#[derive(Clone, Debug)]
+pub(super) enum Undo {
+    /// A binding was pushed onto the list of this name.
+    Bound(Rc<str>),
+    /// The list of this name was changed otherwise (a REPL redeclaration); what it held.
+    Replaced(Rc<str>, Vec<Binding>),
+}
+
+/// Where a session stood when a check began: [`Session::rollback`] returns to it and
+/// [`Session::commit`] keeps what came after.
+#[must_use]
+#[derive(Debug)]
+pub struct Mark {
+    undo: usize,
+    global_types: usize,
+    imported: usize,
+    scopes: usize,
+}
+
+/// The files imported so far, in order (so that a failed check can forget its own).
+#[derive(Clone, Debug, Default)]
+pub(super) struct Imported {
+    set: HashSet<PathBuf>,
+    /// The files added since the oldest open mark, oldest first.
+    order: Vec<PathBuf>,
+}
+
+impl Imported {
+    pub(super) fn contains(&self, path: &PathBuf) -> bool {
+        self.set.contains(path)
+    }
+    pub(super) fn insert(&mut self, path: PathBuf) -> bool {
+        let new = self.set.insert(path.clone());
+        if new {
+            self.order.push(path);
+        }
+        new
+    }
+    fn truncate(&mut self, len: usize) {
+        for p in self.order.drain(len.min(self.order.len())..) {
+            self.set.remove(&p);
+        }
+    }
+}
+
+/// The slots the prelude gives to well-known globals the library reads.
+pub mod well_known {
+    pub const CURRENTPEN: &str = "currentpen";
+    pub const CURRENTPROJECTION: &str = "currentprojection";
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Session {
+    /// A session with the prelude: every built-in and constant in scope.
+    pub fn new() -> Self {
+        let mut prelude = Scope::default();
+        for (id, entry) in stdlib::builtins().iter().enumerate() {
+            if entry.sig.name.starts_with("__") {
+                continue;
+            }
+            let sig = Rc::new(entry.sig.clone());
+            prelude
+                .names
+                .entry(sig.name.clone())
+                .or_default()
+                .push(Binding {
+                    ty: sig.function_type(),
+                    meaning: Meaning::Builtin { id: id as u32, sig },
+                });
+        }
+        let mut global_types = Vec::new();
+        for (c, ty) in stdlib::constants() {
+            let slot = global_types.len() as u32;
+            global_types.push(ty.clone());
+            prelude
+                .names
+                .entry(c.name.into())
+                .or_default()
+                .push(Binding {
+                    meaning: Meaning::Var {
+                        level: 0,
+                        slot,
+                        boxed: false,
+                    },
+                    ty: ty.clone(),
+                });
+        }
+        Session {
+            scopes: vec![prelude, Scope::default()],
+            global_types,
+            sources: SourceMap::default(),
+            file_paths: HashMap::new(),
+            imported: Imported::default(),
+            files: crate::files::SessionFiles::default(),
+            allow_redeclare: false,
+            native_count: 0,
+            undo: Vec::new(),
+            open_marks: 0,
+            made_functions: false,
+        }
+    }
+
+    /// The values of the prelude's globals, in slot order.
+    pub fn prelude_values() -> Vec<Value> {
+        stdlib::constants()
+            .iter()
+            .map(|(c, _)| c.value.clone())
+            .collect()
+    }
+
+    /// The global slot of a prelude constant.
+    pub fn global_slot(&self, name: &str) -> Option<u32> {
+        self.scopes.iter().rev().find_map(|s| {
+            s.names
+                .get(name)?
+                .iter()
+                .rev()
+                .find_map(|b| match b.meaning {
+                    Meaning::Var { level: 0, slot, .. } => Some(slot),
+                    _ => None,
+                })
+        })
+    }
+
+    /// Registers a host function; returns its built-in id.
+    pub fn add_native(&mut self, sig: Signature) -> u32 {
+        let id = stdlib::builtins().len() as u32 + self.native_count;
+        self.native_count += 1;
+        let sig = Rc::new(sig);
+        self.scopes[0]
+            .names
+            .entry(sig.name.clone())
+            .or_default()
+            .push(Binding {
+                ty: sig.function_type(),
+                meaning: Meaning::Builtin { id, sig },
+            });
+        id
+    }
+
+    /// Declares a global variable from the host; returns its slot.
+    pub fn add_global(&mut self, name: &str, ty: Type) -> u32 {
+        let slot = self.global_types.len() as u32;
+        self.global_types.push(ty.clone());
+        let name: Rc<str> = name.into();
+        let scope = &mut self.scopes[1];
+        let list = scope.names.entry(name).or_default();
+        list.retain(|b| !matches!(b.meaning, Meaning::Var { .. }));
+        list.push(Binding {
+            meaning: Meaning::Var {
+                level: 0,
+                slot,
+                boxed: false,
+            },
+            ty,
+        });
+        slot
+    }
+
+    /// The variables the user (or host) declared at top level, in the order of their
+    /// (latest) declaration, for `:vars`.
+    pub fn user_globals(&self) -> Vec<(Rc<str>, u32)> {
+        let mut vars: Vec<(Rc<str>, u32)> = self.scopes[1]
+            .names
+            .iter()
+            .filter_map(|(name, list)| {
+                let slot = list
+                    .iter()
+                    .filter_map(|b| match b.meaning {
+                        Meaning::Var { slot, .. } => Some(slot),
+                        _ => None,
+                    })
+                    .max()?;
+                Some((name.clone(), slot))
+            })
+            .collect();
+        vars.sort_by_key(|&(_, slot)| slot);
+        vars
+    }
+
+    /// Opens a mark: from now until it is committed or rolled back, changes to the global
+    /// scope are logged. Marks nest.
+    pub fn mark(&mut self) -> Mark {
+        self.open_marks += 1;
+        Mark {
+            undo: self.undo.len(),
+            global_types: self.global_types.len(),
+            imported: self.imported.order.len(),
+            scopes: self.scopes.len(),
+        }
+    }
+
+    /// Keeps what was declared since the mark.
+    pub fn commit(&mut self, mark: Mark) {
+        let _ = mark;
+        self.close_mark();
+    }
+
+    /// Undoes every declaration, import and global slot since the mark (newest first).
+    pub fn rollback(&mut self, mark: Mark) {
+        self.scopes.truncate(mark.scopes.max(2));
+        while self.undo.len() > mark.undo {
+            let Some(change) = self.undo.pop() else { break };
+            let names = &mut self.scopes[1].names;
+            match change {
+                Undo::Bound(name) => {
+                    if let Some(list) = names.get_mut(&name) {
+                        list.pop();
+                        if list.is_empty() {
+                            names.remove(&name);
+                        }
+                    }
+                }
+                Undo::Replaced(name, old) => {
+                    if old.is_empty() {
+                        names.remove(&name);
+                    } else {
+                        names.insert(name, old);
+                    }
+                }
+            }
+        }
+        self.global_types.truncate(mark.global_types);
+        self.imported.truncate(mark.imported);
+        self.close_mark();
+    }
+
+    fn close_mark(&mut self) {
+        self.open_marks = self.open_marks.saturating_sub(1);
+        if self.open_marks == 0 {
+            // No one can roll back any more: the log would only grow.
+            self.undo.clear();
+            self.imported.order.clear();
+        }
+    }
+
+    /// Whether changes to the global scope must be logged now.
+    pub(super) fn logging(&self) -> bool {
+        self.open_marks > 0 && self.scopes.len() == 2
+    }
+
+    /// The type and slot of a global variable the user (or host) declared.
+    pub fn lookup_global(&self, name: &str) -> Option<(u32, Type)> {
+        self.scopes.iter().rev().find_map(|s| {
+            s.names
+                .get(name)?
+                .iter()
+                .rev()
+                .find_map(|b| match b.meaning {
+                    Meaning::Var { level: 0, slot, .. } => Some((slot, b.ty.clone())),
+                    _ => None,
+                })
+        })
+    }
+
+    /// Signatures of every function named `name` visible at top level (user ones first).
+    pub fn signatures(&self, name: &str) -> Vec<Rc<Signature>> {
+        let mut out = Vec::new();
+        for s in self.scopes.iter().rev() {
+            for b in s.names.get(name).into_iter().flatten() {
+                match &b.meaning {
+                    Meaning::Function { sig, .. } | Meaning::Builtin { sig, .. } => {
+                        out.push(sig.clone())
+                    }
+                    _ => {}
+                }
+            }
+        }
+        out
+    }
+
+    /// Every name visible at top level, for completion.
+    pub fn visible_names(&self) -> Vec<Rc<str>> {
+        let mut names: Vec<Rc<str>> = self
+            .scopes
+            .iter()
+            .flat_map(|s| s.names.keys().cloned())
+            .collect();
+        names.sort();
+        names.dedup();
+        names
+    }
+
+    /// Records the directory a file came from, for resolving its imports.
+    pub fn set_file_path(&mut self, file: u32, path: PathBuf) {
+        self.file_paths.insert(file, path);
+    }
+}
