@@ -59,6 +59,7 @@ cases! {
     recursion => 1,
     cycle_a => 1,
     bad_import => 1,
+    assign_to_function => 1,
 }
 
 #[test]

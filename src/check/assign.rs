@@ -1,14 +1,41 @@
 //! Assignment and compound assignment to variables, array elements and fields.
 
 use super::expressions::field_of;
-use super::ir::{BinOp, Ex, ExKind, Field};
+use super::ir::{BinOp, Ex, ExKind, Field, Place};
 use super::scope::{Binding, Meaning};
 use super::{err, ex, Checker};
-use crate::syntax::ast::{BinaryOp, Expr, ExprKind, Span};
+use crate::syntax::ast::{self, BinaryOp, Expr, ExprKind, Span};
 use crate::types::Type;
 use crate::value::Value;
 
 impl<'s> Checker<'s> {
+    /// The variable that `id = …` or `id.field = …` stores into: its place and type, or `None`
+    /// once it is reported that `id` is unknown or names no variable (a function, a type).
+    fn assigned_var(&mut self, id: &ast::Ident) -> Option<(Place, Type)> {
+        let groups = self.lookup(&id.name);
+        let var = groups.first().and_then(|g| {
+            g.iter()
+                .find(|b| matches!(b.meaning, Meaning::Var { .. }))
+                .cloned()
+        });
+        let Some(Binding {
+            meaning: Meaning::Var { level, slot, boxed },
+            ty,
+        }) = var
+        else {
+            if groups.is_empty() {
+                self.unknown_name(id);
+            } else {
+                self.diags.push(err(
+                    id.span,
+                    format!("`{}` is not a variable and cannot be assigned", id.name),
+                ));
+            }
+            return None;
+        };
+        Some((self.resolve_place(level, slot, boxed, id.span), ty))
+    }
+
     pub(super) fn assign(
         &mut self,
         op: Option<BinaryOp>,
@@ -19,29 +46,10 @@ impl<'s> Checker<'s> {
         let k = |kind| ex(kind, span);
         match &target.kind {
             ExprKind::Name(id) => {
-                let groups = self.lookup(&id.name);
-                let var = groups.first().and_then(|g| {
-                    g.iter()
-                        .find(|b| matches!(b.meaning, Meaning::Var { .. }))
-                        .cloned()
-                });
-                let Some(Binding {
-                    meaning: Meaning::Var { level, slot, boxed },
-                    ty,
-                }) = var
-                else {
-                    if groups.is_empty() {
-                        self.unknown_name(id);
-                    } else {
-                        self.diags.push(err(
-                            id.span,
-                            format!("`{}` is not a variable and cannot be assigned", id.name),
-                        ));
-                    }
+                let Some((place, ty)) = self.assigned_var(id) else {
                     let _ = self.expr(value, None);
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 };
-                let place = self.resolve_place(level, slot, boxed, id.span);
                 match op {
                     None => {
                         let (v, vt) = self.expr(value, Some(&ty));
@@ -116,21 +124,9 @@ impl<'s> Checker<'s> {
                     ));
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 };
-                let groups = self.lookup(&id.name);
-                let var = groups.first().and_then(|g| {
-                    g.iter()
-                        .find(|b| matches!(b.meaning, Meaning::Var { .. }))
-                        .cloned()
-                });
-                let Some(Binding {
-                    meaning: Meaning::Var { level, slot, boxed },
-                    ty,
-                }) = var
-                else {
-                    self.unknown_name(id);
+                let Some((place, ty)) = self.assigned_var(id) else {
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 };
-                let place = self.resolve_place(level, slot, boxed, id.span);
                 let Some((f, ft)) = field_of(&ty, &field.name)
                     .filter(|(f, _)| !matches!(f, Field::DualComponent(_)))
                 else {
