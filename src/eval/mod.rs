@@ -372,7 +372,7 @@ impl Machine {
 
     /// Counts `cost` steps of work (a loop iteration or a call is one; a built-in charges in
     /// proportion to what it does) against the step limit, and asks the guard (interrupt,
-    /// deadline, memory) whenever another [`CHECK_EVERY`] steps have passed.
+    /// deadline, memory) whenever another 1024 steps have passed.
     #[inline]
     pub fn charge(&mut self, cost: u64) -> Result<(), RtError> {
         self.steps = self.steps.saturating_add(cost);

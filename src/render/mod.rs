@@ -375,7 +375,7 @@ impl Picture {
     }
 
     /// Write the picture to `path`, as SVG for a `.svg` name and PNG otherwise (a name without
-    /// an extension, or `.png`), whole or not at all (see [`output`]: a regular file is
+    /// an extension, or `.png`), whole or not at all (a regular file is
     /// replaced atomically, a device or FIFO written in place).
     pub fn write_file(&self, path: &std::path::Path) -> Result<(), RenderError> {
         self.write_file_sparing(path, &crate::files::SessionFiles::default())
