@@ -157,3 +157,36 @@ fn eval_in_a_loop_costs_the_same_at_the_end_as_at_the_start() {
     });
     assert_constant_cost("eval", &first, &last);
 }
+
+/// A REPL redeclaration of a variable that no function refers to takes over its slot, so that
+/// redeclaring costs nothing however often it is done; a variable that a function refers to
+/// keeps its slot and value for that function.
+#[test]
+fn redeclaring_reuses_the_slot_of_an_unreferenced_variable() {
+    let mut dq = session();
+    dq.run("<input>", "real y = 1;").unwrap();
+    let slots = dq.session().global_types.len();
+    for i in 0..1000 {
+        dq.run("<input>", &format!("real y = {i};")).unwrap();
+    }
+    assert_eq!(dq.session().global_types.len(), slots);
+    assert_eq!(dq.global("y").and_then(|v| v.as_real()), Some(999.0));
+    // Another type is another variable: a new slot.
+    dq.run("<input>", "int y = 5;").unwrap();
+    assert_eq!(dq.session().global_types.len(), slots + 1);
+    // A function keeps the variable it refers to.
+    dq.run("<input>", "real w = 1; real getw() { return w; }")
+        .unwrap();
+    dq.run("<input>", "real w = 2;").unwrap();
+    assert_eq!(dq.eval("getw()").unwrap().as_real(), Some(1.0));
+    assert_eq!(dq.eval("w").unwrap().as_real(), Some(2.0));
+    // So does a closure made at the top level.
+    dq.run(
+        "<input>",
+        "real v = 10; typedef real F(); F g = new real() { return v; };",
+    )
+    .unwrap();
+    dq.run("<input>", "real v = 20;").unwrap();
+    assert_eq!(dq.eval("g()").unwrap().as_real(), Some(10.0));
+    assert_eq!(dq.eval("v").unwrap().as_real(), Some(20.0));
+}

@@ -85,8 +85,16 @@ impl<'s> Checker<'s> {
     pub(super) fn declare_var(&mut self, name: &ast::Ident, ty: Type) -> Place {
         let level = self.level();
         let boxed = self.in_cell(&name.name);
-        self.check_redeclaration(name, None);
-        let slot = self.alloc_slot(&ty);
+        let replaced = self.check_redeclaration(name, None);
+        // A REPL redeclaration of a variable that no function refers to, with the same type,
+        // takes over its slot: nothing can tell the old variable from the new one.
+        let reused = replaced.filter(|(slot, old)| {
+            *old == ty && !boxed && !self.session.referenced_globals.contains(slot)
+        });
+        let slot = match reused {
+            Some((slot, _)) => slot,
+            None => self.alloc_slot(&ty),
+        };
         let binding = Binding {
             meaning: Meaning::Var { level, slot, boxed },
             ty,
@@ -116,8 +124,13 @@ impl<'s> Checker<'s> {
     }
 
     /// A second declaration of a name in one scope is an error (except the REPL, where it
-    /// replaces the first, and function overloads with different parameter types).
-    pub(super) fn check_redeclaration(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
+    /// replaces the first, and function overloads with different parameter types). Returns
+    /// the global slot and type of a top-level variable that a REPL redeclaration replaced.
+    pub(super) fn check_redeclaration(
+        &mut self,
+        name: &ast::Ident,
+        sig: Option<&Signature>,
+    ) -> Option<(u32, Type)> {
         let redeclare = self.session.allow_redeclare && self.session.scopes.len() == 2;
         let logging = self.session.logging();
         let scope = self
@@ -126,7 +139,7 @@ impl<'s> Checker<'s> {
             .last_mut()
             .expect("a scope is always open");
         let Some(list) = scope.names.get_mut(&name.name) else {
-            return;
+            return None;
         };
         if redeclare {
             let replaced = |b: &Binding| match (&b.meaning, sig) {
@@ -135,6 +148,7 @@ impl<'s> Checker<'s> {
                 }
                 _ => true,
             };
+            let mut var = None;
             if list.iter().any(replaced) {
                 if logging {
                     let old = list.clone();
@@ -142,9 +156,17 @@ impl<'s> Checker<'s> {
                         .undo
                         .push(Undo::Replaced(name.name.clone(), old));
                 }
+                var = list.iter().find_map(|b| match b.meaning {
+                    Meaning::Var {
+                        level: 0,
+                        slot,
+                        boxed: false,
+                    } => Some((slot, b.ty.clone())),
+                    _ => None,
+                });
                 list.retain(|b| !replaced(b));
             }
-            return;
+            return var;
         }
         let clash = list.iter().any(|b| match (&b.meaning, sig) {
             (Meaning::Function { sig: old, .. }, Some(new)) => old
@@ -163,6 +185,7 @@ impl<'s> Checker<'s> {
                 format!("`{}` is already declared in this scope", name.name),
             ));
         }
+        None
     }
 
     /// Every binding of a name, innermost scope first, grouped by scope.
@@ -190,6 +213,9 @@ impl<'s> Checker<'s> {
     ) -> Place {
         let here = self.level();
         if level == 0 && !boxed {
+            if here > 0 {
+                self.session.referenced_globals.insert(slot);
+            }
             return Place::Global(slot);
         }
         if level == here {

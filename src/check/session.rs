@@ -30,6 +30,10 @@ pub struct Session {
     pub(crate) files: crate::files::SessionFiles,
     /// In the REPL a declaration may replace an earlier one of the same name.
     pub allow_redeclare: bool,
+    /// The global slots that some function's code refers to: a REPL redeclaration of such a
+    /// variable takes a new slot, so that the function keeps the old variable, where an
+    /// unreferenced one of the same type reuses its slot (a long session does not grow).
+    pub(super) referenced_globals: HashSet<u32>,
     /// The signatures of host functions, numbered after the built-ins.
     native_count: u32,
     /// The changes to the global scope since the oldest open mark, oldest first.
@@ -141,6 +145,7 @@ impl Session {
             imported: Imported::default(),
             files: crate::files::SessionFiles::default(),
             allow_redeclare: false,
+            referenced_globals: HashSet::new(),
             native_count: 0,
             undo: Vec::new(),
             open_marks: 0,
