@@ -163,16 +163,7 @@ impl Session {
 
     /// The global slot of a prelude constant.
     pub fn global_slot(&self, name: &str) -> Option<u32> {
-        self.scopes.iter().rev().find_map(|s| {
-            s.names
-                .get(name)?
-                .iter()
-                .rev()
-                .find_map(|b| match b.meaning {
-                    Meaning::Var { level: 0, slot, .. } => Some(slot),
-                    _ => None,
-                })
-        })
+        self.lookup_global(name).map(|(slot, _)| slot)
     }
 
     /// Registers a host function; returns its built-in id.

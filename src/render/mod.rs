@@ -331,17 +331,21 @@ impl Picture {
         self.axis3(Axis::Z, labels[2], min.z, max.z, pen, arrow);
     }
 
+    /// Where and how the primitives are drawn: the size, the scale, and what to report to.
+    fn output(&self) -> raster::Output<'_> {
+        raster::Output {
+            size: self.size,
+            unitsize: self.unitsize,
+            progress: &self.progress,
+            guard: &self.guard,
+        }
+    }
+
     /// Rasterise the picture.
     pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
         self.reporting(Stage::Preparing, || {
             let (prims3, prims2) = self.primitives()?;
-            let out = raster::Output {
-                size: self.size,
-                unitsize: self.unitsize,
-                progress: &self.progress,
-                guard: &self.guard,
-            };
-            raster::render(&prims3, &prims2, &out)
+            raster::render(&prims3, &prims2, &self.output())
         })
     }
     /// The rendered picture as PNG bytes.
@@ -354,13 +358,7 @@ impl Picture {
     pub fn to_svg(&self) -> Result<String, RenderError> {
         self.reporting(Stage::Preparing, || {
             let (prims3, prims2) = self.primitives()?;
-            let out = raster::Output {
-                size: self.size,
-                unitsize: self.unitsize,
-                progress: &self.progress,
-                guard: &self.guard,
-            };
-            svg::render(&prims3, &prims2, &out)
+            svg::render(&prims3, &prims2, &self.output())
         })
     }
 
