@@ -92,6 +92,16 @@ fn whole_array_arithmetic_counts() {
 }
 
 #[test]
+fn negating_a_nested_array_counts() {
+    // `-a` copies every element of every row: 7 MB here, kept each time (in slots made
+    // beforehand, so that nothing but the negation allocates).
+    assert_memory_error(
+        "real[][] a = new real[100][1000]; real[][][] keep = new real[200][][]; \
+         for (int i = 0; i < 200; ++i) keep[i] = -a;",
+    );
+}
+
+#[test]
 fn a_run_within_the_budget_is_untouched() {
     let mut dq = budgeted(None);
     dq.run(

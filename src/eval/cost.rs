@@ -7,7 +7,7 @@
 //! (interrupt, deadline, memory) come after a bounded amount of work, whatever one step costs.
 
 use super::{ops, Machine, RtError};
-use crate::check::ir::BinOp;
+use crate::check::ir::{BinOp, UnOp};
 use crate::value::Value;
 use std::mem::size_of;
 
@@ -63,6 +63,19 @@ pub fn weight(v: &Value) -> usize {
         Value::Path(p) => p.nodes.len(),
         Value::Path3(p) => p.nodes.len(),
         Value::Cell(c) => weight(&c.borrow()),
+        _ => 0,
+    }
+}
+
+/// Every element of a nested array, at all depths: what `-a` copies.
+fn elements_deep(v: &Value) -> usize {
+    match v {
+        Value::Array(a) => {
+            let items = a.borrow();
+            items
+                .iter()
+                .fold(items.len(), |n, x| n.saturating_add(elements_deep(x)))
+        }
         _ => 0,
     }
 }
@@ -155,6 +168,17 @@ impl Machine {
             _ => {}
         }
         ops::binary(op, a, b).map_err(RtError::new)
+    }
+
+    /// A unary operation on a boxed value: `-a` of an array makes a new array of the same
+    /// shape, so its memory is reserved and its work charged first.
+    pub(super) fn unary_charged(&mut self, op: UnOp, v: Value) -> Result<Value, RtError> {
+        if let Value::Array(_) = v {
+            let n = elements_deep(&v);
+            self.reserve(array_bytes(n))?;
+            self.charge(elements(n))?;
+        }
+        ops::unary(op, v).map_err(RtError::new)
     }
 
     /// Formats values as `write` prints them (separated by spaces), stopping with an error

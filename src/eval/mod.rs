@@ -883,7 +883,7 @@ impl Machine {
             } => self.update(*place, *op, value, *yield_old, e.span),
             ExKind::Unary(op, x) => {
                 let v = self.eval(x)?;
-                ops::unary(*op, v).map_err(|m| RtError::new(m).at(e.span))
+                self.unary_charged(*op, v).map_err(|err| err.at(e.span))
             }
             ExKind::Binary(op, a, b) => {
                 // Long operator chains nest deeply.
