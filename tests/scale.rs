@@ -166,3 +166,19 @@ fn many_tied_overloads_make_short_errors() {
     assert_eq!(text.matches("… and 32 more").count(), 100, "{text}");
     assert!(text.len() < 400_000, "{} bytes", text.len());
 }
+
+/// "Did you mean" between two long names costs their length, not the product of their
+/// lengths (two names of 300,000 characters were 9·10¹⁰ steps of the whole table).
+#[test]
+fn a_long_misspelt_name_is_suggested_in_linear_time() {
+    let name = "y".repeat(300_000);
+    let source = format!("int {name} = 1; write({}z);", &name[1..]);
+    let (time, count, text) = check_time(&source);
+    assert_eq!(count, 1, "{text}");
+    assert!(
+        text.contains("did you mean"),
+        "{}",
+        &text[..text.len().min(400)]
+    );
+    assert!(time < Duration::from_secs(10), "{time:?}");
+}
