@@ -157,9 +157,25 @@ fn shifted(shifts: &[(usize, usize)], offset: usize) -> usize {
     offset + before.checked_sub(1).map_or(0, |i| shifts[i].1)
 }
 
+/// The most bytes of a message, label or note that are shown: a script chooses the text of
+/// its `assert` messages and the length of its names, and a megabyte of it would be printed
+/// whole (twice: as the message and as the label).
+const LONGEST_TEXT: usize = 2000;
+
 /// `text` with control characters escaped (`\u{1b}`, `\u{0}`), so that printing it cannot
-/// drive the terminal: for messages, labels and notes, which may quote the source.
+/// drive the terminal, and cut after [`LONGEST_TEXT`] bytes, saying how much was left out:
+/// for messages, labels and notes, which may quote the source or a script's string.
 pub fn escape_controls(text: &str) -> Cow<'_, str> {
+    if text.len() > LONGEST_TEXT {
+        let end = (0..=LONGEST_TEXT)
+            .rev()
+            .find(|&i| text.is_char_boundary(i))
+            .unwrap_or(0);
+        let head = &text[..end];
+        let mut out = escape(head).map_or_else(|| head.to_string(), |e| e.text);
+        out.push_str(&format!("… ({} more bytes)", text.len() - end));
+        return Cow::Owned(out);
+    }
     match escape(text) {
         None => Cow::Borrowed(text),
         Some(e) => Cow::Owned(e.text),
@@ -421,6 +437,28 @@ mod tests {
             assert_eq!(shown, expected, "at {i}");
         }
         assert!(escape("plain text\twith a tab\n").is_none());
+    }
+
+    #[test]
+    fn a_huge_message_is_cut_and_says_how_much_is_left_out() {
+        let mut map = SourceMap::default();
+        let file = map.add("assert.dq", "assert(false, s);\n");
+        // A script's 10 MB assert message, with an escape near its start.
+        let message = format!("assertion failed: \x1b{}", "é".repeat(5 << 20));
+        let d = Diagnostic::new(Phase::Runtime, Span::new(file, 0, 16), message.as_str());
+        let out = map.render(std::slice::from_ref(&d), false);
+        assert!(
+            out.len() < 3 * LONGEST_TEXT + 1000,
+            "{} bytes shown",
+            out.len()
+        );
+        assert!(out.contains("assertion failed: \\u{1b}éé"), "{out}");
+        // Cut at a character's boundary: 2000 − 19 bytes of `é`, rounded down to 990 of them.
+        let left = message.len() - (19 + 2 * 990);
+        assert!(out.contains(&format!("é… ({left} more bytes)")), "{out}");
+        assert!(d.to_string().len() < LONGEST_TEXT + 100);
+        // Short texts are untouched.
+        assert_eq!(escape_controls("short"), "short");
     }
 
     #[test]
