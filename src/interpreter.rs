@@ -157,16 +157,16 @@ impl Interpreter {
         }
     }
 
-    /// Keeps the source of an input whose check made functions: they may run, and fail, later.
-    fn pin_if_functions(&mut self, file: FileId) {
-        if self.session.made_functions {
-            self.pinned.insert(file);
-        }
+    /// Keeps the sources in which the last check made functions (the input's, an import's):
+    /// the functions may run, and fail, later.
+    fn pin_function_sources(&mut self) {
+        self.pinned
+            .extend(self.session.function_sources.iter().copied());
     }
 
     /// Says that these diagnostics have been shown and will not be rendered again: the
-    /// sources of failed inputs they point into are forgotten, unless functions made by
-    /// those inputs live on. The REPL does this after each error, so that a long session
+    /// sources of failed inputs they point into are forgotten, unless functions made in
+    /// them (in an input or in a file it imported) live on. The REPL does this after each error, so that a long session
     /// holds only the sources it needs.
     pub fn release(&mut self, diagnostics: Diagnostics) {
         for d in &diagnostics.items {
@@ -206,7 +206,7 @@ impl Interpreter {
 
     fn run_file_id(&mut self, file: FileId, source: &str) -> Result<(), Diagnostics> {
         let checked = self.check_file(file, source)?;
-        self.pin_if_functions(file);
+        self.pin_function_sources();
         self.machine
             .globals
             .resize(checked.globals.max(self.machine.globals.len()), Value::Void);
@@ -272,7 +272,7 @@ impl Interpreter {
         self.machine.start_guard();
         self.machine.files.start_run();
         let (file, (x, _)) = self.check_expr(expr)?;
-        self.pin_if_functions(file);
+        self.pin_function_sources();
         self.machine.globals.resize(
             self.session
                 .global_types

@@ -157,3 +157,26 @@ fn eval_in_a_loop_costs_the_same_at_the_end_as_at_the_start() {
     });
     assert_constant_cost("eval", &first, &last);
 }
+
+/// Releasing the diagnostics of an error inside an imported function keeps the import's
+/// source: the function lives on, and its next error is shown at its place again.
+#[test]
+fn an_imported_function_keeps_its_source_after_its_error_is_released() {
+    let dir = std::env::temp_dir().join(format!("dq-long-session-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join("lib.dq");
+    std::fs::write(
+        &lib,
+        "real f(real x) {\n  assert(x > 0, \"x must be positive\");\n  return x;\n}\n",
+    )
+    .unwrap();
+    let mut dq = Interpreter::new();
+    dq::repl::evaluate(&mut dq, &format!("import \"{}\";", lib.display())).unwrap();
+    for attempt in 0..2 {
+        let err = dq::repl::evaluate(&mut dq, "f(-1);").unwrap_err();
+        let text = dq.render(&err, false);
+        assert!(text.contains("lib.dq:2:3"), "attempt {attempt}: {text}");
+        dq.release(err);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

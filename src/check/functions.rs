@@ -70,7 +70,10 @@ impl<'s> Checker<'s> {
 
     /// Checks a function's body in a new frame; returns the expression that makes its closure.
     pub(super) fn function_body(&mut self, def: &ast::FunctionDef, sig: &Signature) -> Ex {
-        self.session.made_functions = true;
+        let file = def.span.file;
+        if !self.session.function_sources.contains(&file) {
+            self.session.function_sources.push(file);
+        }
         self.fns.push(FnCtx {
             next_slot: 0,
             frame_size: 0,

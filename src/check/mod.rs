@@ -94,7 +94,7 @@ fn ex(kind: ExKind, span: Span) -> Ex {
 impl<'s> Checker<'s> {
     pub fn new(session: &'s mut Session) -> Self {
         let next = session.global_types.len() as u32;
-        session.made_functions = false;
+        session.function_sources.clear();
         Checker {
             session,
             diags: Vec::new(),

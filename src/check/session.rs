@@ -35,9 +35,10 @@ pub struct Session {
     /// The changes to the global scope since the oldest open mark, oldest first.
     pub(super) undo: Vec<Undo>,
     open_marks: usize,
-    /// Whether the last check made a function (a declaration or a lambda), whose code, and
-    /// so the spans into its source, may outlive the run.
-    pub(crate) made_functions: bool,
+    /// The sources (the input's, an import's) in which the last check made a function (a
+    /// declaration or a lambda), whose code, and so the spans into that source, may outlive
+    /// the run.
+    pub(crate) function_sources: Vec<crate::syntax::ast::FileId>,
 }
 
 /// A change to the global scope, as the undo log records it.
@@ -144,7 +145,7 @@ impl Session {
             native_count: 0,
             undo: Vec::new(),
             open_marks: 0,
-            made_functions: false,
+            function_sources: Vec::new(),
         }
     }
 
