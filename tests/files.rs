@@ -251,6 +251,21 @@ fn a_symbolic_link_to_a_file_survives_and_its_target_is_replaced() {
         .is_symlink());
     assert!(is_png(&dir.join("real/pic.png")));
     assert_eq!(names(&dir), ["d.dq", "link.png", "real"]);
+    // The replaced file keeps its mode: a private picture does not become readable by all.
+    use std::os::unix::fs::PermissionsExt;
+    let mode = |p: &str| fs::metadata(dir.join(p)).unwrap().permissions().mode() & 0o777;
+    fs::set_permissions(dir.join("real/pic.png"), fs::Permissions::from_mode(0o600)).unwrap();
+    let r = dq(&dir, &["d.dq", "-o", "link.png"]);
+    assert_eq!(r.code(), 0, "{}", r.stderr);
+    assert_eq!(mode("real/pic.png"), 0o600);
+    let r = dq(&dir, &["d.dq", "-o", "new.png"]);
+    assert_eq!(r.code(), 0, "{}", r.stderr);
+    assert_eq!(
+        mode("new.png") & 0o600,
+        0o600,
+        "a new picture is readable by its owner"
+    );
+    fs::remove_file(dir.join("new.png")).unwrap();
     assert_eq!(names(&dir.join("real")), ["pic.png"]);
     // A link to nothing is refused, not replaced by a file.
     std::os::unix::fs::symlink("nowhere.png", dir.join("dangling.png")).unwrap();

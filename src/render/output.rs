@@ -85,9 +85,10 @@ impl OutputFile {
                         replace: None,
                     });
                 }
-                // Through a symbolic link: replace the file it leads to.
+                // Through a symbolic link: replace the file it leads to, keeping its mode (a
+                // private picture stays private).
                 let real = std::fs::canonicalize(path).map_err(|e| fail(e.to_string()))?;
-                Self::replacing(path, real)
+                Self::replacing(path, real, Some(meta.permissions()))
             }
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 if std::fs::symlink_metadata(path).is_ok() {
@@ -96,14 +97,19 @@ impl OutputFile {
                         std::fs::read_link(path).unwrap_or_default().display()
                     )));
                 }
-                Self::replacing(path, path.to_path_buf())
+                Self::replacing(path, path.to_path_buf(), None)
             }
             Err(e) => Err(fail(e.to_string())),
         }
     }
 
-    /// A temporary file beside `target`, to be renamed over it.
-    fn replacing(path: &Path, target: PathBuf) -> Result<OutputFile, RenderError> {
+    /// A temporary file beside `target`, to be renamed over it; with the permissions of the
+    /// file it replaces, if there is one.
+    fn replacing(
+        path: &Path,
+        target: PathBuf,
+        permissions: Option<std::fs::Permissions>,
+    ) -> Result<OutputFile, RenderError> {
         use std::sync::atomic::{AtomicU32, Ordering};
         static COUNTER: AtomicU32 = AtomicU32::new(0);
         let dir = match target.parent() {
@@ -132,6 +138,17 @@ impl OutputFile {
             match OpenOptions::new().write(true).create_new(true).open(&tmp) {
                 Ok(file) => {
                     partial.push(tmp.clone());
+                    if let Some(p) = permissions {
+                        if let Err(e) = file.set_permissions(p) {
+                            let _ = std::fs::remove_file(&tmp);
+                            partial.pop();
+                            return Err(RenderError::new(format!(
+                                "cannot write '{}': cannot give the temporary file the \
+                                 target's permissions: {e}",
+                                path.display()
+                            )));
+                        }
+                    }
                     return Ok(OutputFile {
                         path: path.to_path_buf(),
                         file,
