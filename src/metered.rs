@@ -41,7 +41,6 @@ fn add(n: isize) {
             let _ = PEAK.try_with(|p| p.set(p.get().max(now)));
         }
     });
-    let _ = INSTALLED.try_with(|i| i.set(true));
 }
 
 // SAFETY: every method forwards to `System` with the caller's arguments unchanged, so the
@@ -85,9 +84,14 @@ unsafe impl GlobalAlloc for Metered {
 /// The bytes this thread holds now, if [`Metered`] is the global allocator; `None` if it is
 /// not (then totals cannot be measured).
 pub fn held() -> Option<isize> {
-    // Make sure at least one allocation has gone through the allocator on this thread.
+    // Whether allocations go through `Metered`: an allocation moves the count only then.
+    // Asked once per thread (the answer is kept), not on every allocation.
     if !INSTALLED.try_with(Cell::get).unwrap_or(false) {
-        drop(std::hint::black_box(Box::new(0u64)));
+        let before = HELD.try_with(Cell::get).unwrap_or(0);
+        let probe = std::hint::black_box(Box::new(0u64));
+        let during = HELD.try_with(Cell::get).unwrap_or(0);
+        drop(probe);
+        let _ = INSTALLED.try_with(|i| i.set(during != before));
     }
     if INSTALLED.try_with(Cell::get).unwrap_or(false) {
         HELD.try_with(Cell::get).ok()

@@ -260,3 +260,22 @@ fn deep_recursion_counts_its_stack() {
         .unwrap_err();
     assert!(err.to_string().contains("memory limit reached"), "{err}");
 }
+
+/// Comparing long strings walks them: the work is charged to the step clock.
+#[test]
+fn comparing_long_strings_is_charged() {
+    let mut dq = Interpreter::new();
+    dq.set_limits(Limits {
+        max_steps: Some(100_000),
+        ..Limits::default()
+    });
+    // 2^20 bytes compared 100 times: 4,096 steps each, far more than the limit in all.
+    let err = dq
+        .run(
+            "cmp.dq",
+            r#"string s = "ab"; for (int i = 0; i < 19; ++i) s = s + s; string t = s;
+               int same = 0; for (int i = 0; i < 100; ++i) if (s == t) ++same;"#,
+        )
+        .unwrap_err();
+    assert!(err.to_string().contains("step limit"), "{err}");
+}

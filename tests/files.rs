@@ -612,3 +612,24 @@ fn limit_flags_hold_at_their_extremes() {
     assert!(help.contains("[default: 512M]"), "{help}");
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// `-o /dev/stdout` with standard output redirected to a file writes into that file in place:
+/// renaming over it would leave the shell's descriptor on an unlinked file.
+#[test]
+fn a_descriptor_path_to_a_regular_file_is_written_in_place() {
+    use std::os::unix::fs::MetadataExt;
+    let dir = scratch("descriptor");
+    let target = dir.join("redirected.png");
+    fs::write(&target, "old contents, longer than nothing").unwrap();
+    let inode = fs::metadata(&target).unwrap().ino();
+    let out = fs::OpenOptions::new().write(true).open(&target).unwrap();
+    let mut child = spawn(
+        &dir,
+        &["-e", "draw((0,0)--(1,1));", "-o", "/dev/stdout"],
+        Stdio::null(),
+        Stdio::from(out),
+    );
+    assert!(wait(&mut child, Duration::from_secs(20), "dq").success());
+    assert_eq!(fs::metadata(&target).unwrap().ino(), inode, "the same file");
+    assert!(is_png(&target), "the picture is in the redirected file");
+}

@@ -135,6 +135,13 @@ impl Machine {
         b: Value,
     ) -> Result<Value, RtError> {
         match op {
+            // Comparing strings or arrays walks them.
+            _ if op.is_comparison() => {
+                let steps = work(&a).saturating_add(work(&b));
+                if steps > 0 {
+                    self.charge(steps)?;
+                }
+            }
             BinOp::Concat => {
                 let n = weight(&a).saturating_add(weight(&b));
                 // The text is built, then copied into its shared form.

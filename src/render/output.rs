@@ -74,9 +74,14 @@ impl OutputFile {
                 if meta.is_dir() {
                     return Err(fail("it is a directory".into()));
                 }
-                if !meta.is_file() {
+                // A device, a FIFO, or a descriptor named through /dev or /proc
+                // (`-o /dev/stdout` with standard output redirected to a file): written in
+                // place, since replacing it would unlink the file the descriptor holds.
+                let descriptor = path.starts_with("/dev/") || path.starts_with("/proc/");
+                if !meta.is_file() || descriptor {
                     let file = OpenOptions::new()
                         .write(true)
+                        .truncate(meta.is_file())
                         .open(path)
                         .map_err(|e| fail(e.to_string()))?;
                     return Ok(OutputFile {
