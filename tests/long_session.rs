@@ -63,8 +63,10 @@ fn first_and_last_tenth(mut step: impl FnMut(usize)) -> (Stretch, Stretch) {
 fn assert_constant_cost(what: &str, first: &Stretch, last: &Stretch) {
     let tenth = (inputs() / 10) as isize;
     eprintln!("{what}: first tenth {first:?}, last tenth {last:?}");
+    // Thrice, not twice: the tests of this file share two cores, and one may still run in
+    // the first tenth of another and be done by its last (a growing cost grows without end).
     assert!(
-        last.time < first.time * 2,
+        last.time < first.time * 3,
         "{what}: the last tenth took {:?}, the first {:?}",
         last.time,
         first.time
