@@ -20,6 +20,7 @@ DQ: compute with dual numbers, quaternions and dual quaternions, and draw the sc
 motions they describe.
 
   dq FILE.dq            check, then run FILE.dq; if it drew anything, write FILE.png here
+                        (FILE.asy: the same)
   dq FILE.dq -o OUT.png the same, picture to OUT.png (OUT.svg: as SVG)
   dq check FILE.dq      report every error in FILE.dq; run nothing
   dq -e 'CODE'          run CODE as a script

@@ -105,6 +105,18 @@ fn is_png(path: &Path) -> bool {
 }
 
 #[test]
+fn an_asymptote_script_runs_and_its_picture_is_named_after_it() {
+    let dir = scratch("asy-picture");
+    fs::create_dir_all(dir.join("figures")).unwrap();
+    fs::write(dir.join("figures/fig.asy"), DRAWS).unwrap();
+    let r = dq(&dir, &["figures/fig.asy"]);
+    assert_eq!(r.code(), 0, "{}", r.stderr);
+    // As for a .dq script: FILE.png, in the current directory.
+    assert!(is_png(&dir.join("fig.png")));
+    assert_eq!(names(&dir), ["fig.png", "figures"]);
+}
+
+#[test]
 fn a_script_named_like_its_picture_is_left_intact() {
     let dir = scratch("script-png");
     fs::write(dir.join("s.png"), DRAWS).unwrap();

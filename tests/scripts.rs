@@ -1,5 +1,5 @@
-//! Runs every `tests/scripts/NAME.dq` with the real `dq` binary and compares its standard
-//! output with `NAME.out`, exactly.
+//! Runs every `tests/scripts/NAME.dq` (or `NAME.asy`, run the same way) with the real `dq`
+//! binary and compares its standard output with `NAME.out`, exactly.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -18,7 +18,12 @@ fn scratch(name: &str) -> PathBuf {
 
 fn run_script(name: &str) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scripts");
-    let script = root.join(format!("{name}.dq"));
+    let dq_script = root.join(format!("{name}.dq"));
+    let script = if dq_script.exists() {
+        dq_script
+    } else {
+        root.join(format!("{name}.asy"))
+    };
     let expected =
         std::fs::read_to_string(root.join(format!("{name}.out"))).expect("expected output");
     let out = dq()
@@ -30,7 +35,8 @@ fn run_script(name: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success(),
-        "{name}.dq failed ({:?}):\n{stderr}",
+        "{} failed ({:?}):\n{stderr}",
+        script.display(),
         out.status
     );
     if stdout != expected {
@@ -42,7 +48,7 @@ fn run_script(name: &str) {
             .map(|(i, (a, b))| format!("line {}: got {a:?}, expected {b:?}", i + 1))
             .collect();
         panic!(
-            "{name}.dq: output differs ({} lines vs {} expected)\n{}\n--- full output ---\n{stdout}",
+            "{name}: output differs ({} lines vs {} expected)\n{}\n--- full output ---\n{stdout}",
             stdout.lines().count(),
             expected.lines().count(),
             diff.join("\n")
@@ -64,5 +70,6 @@ scripts!(
     functions,
     formulas,
     imports,
-    closures
+    closures,
+    asymptote_file,
 );
