@@ -64,6 +64,11 @@ impl SessionFiles {
         self.0.borrow_mut().max_source = bytes;
     }
 
+    /// The current bound of [`SessionFiles::set_max_source`].
+    pub fn max_source(&self) -> usize {
+        self.0.borrow().max_source
+    }
+
     /// Reads a script or an import: a regular file of at most the size limit, as UTF-8 text.
     /// The error says why not, without the path (the caller names the file).
     pub fn read_source(&self, path: &Path) -> Result<String, String> {

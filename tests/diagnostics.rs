@@ -21,12 +21,17 @@ fn errors_dir() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/errors"))
 }
 
-/// Runs tests/errors/NAME.dq and snapshots "exit status, stdout, stderr".
+/// Runs tests/errors/NAME.dq (or NAME.asy) and snapshots "exit status, stdout, stderr".
 fn snapshot(name: &str, expected_status: i32) {
-    let (status, stdout, stderr) = dq_in(errors_dir(), &[&format!("{name}.dq")]);
+    let script = if errors_dir().join(format!("{name}.dq")).exists() {
+        format!("{name}.dq")
+    } else {
+        format!("{name}.asy")
+    };
+    let (status, stdout, stderr) = dq_in(errors_dir(), &[&script]);
     assert_eq!(
         status, expected_status,
-        "exit status of {name}.dq; stderr:\n{stderr}"
+        "exit status of {script}; stderr:\n{stderr}"
     );
     assert!(!stderr.contains("panicked"), "{stderr}");
     insta::assert_snapshot!(
@@ -60,6 +65,9 @@ cases! {
     cycle_a => 1,
     bad_import => 1,
     assign_to_function => 1,
+    include_missing => 1,
+    include_cycle_a => 1,
+    include_error_inside => 1,
 }
 
 #[test]

@@ -72,4 +72,5 @@ scripts!(
     imports,
     closures,
     asymptote_file,
+    includes,
 );

@@ -6,7 +6,8 @@
 //! and the checker's state; the rest is one concern to a file:
 //! - `session`: [`Session`], its global tables and the mark/commit/rollback undo log;
 //! - `scope`: scopes, name lookup, captures, suggestions, type names;
-//! - `statements`, `functions`, `import`: statements, function declarations and lambdas, imports;
+//! - `statements`, `functions`, `import`: statements, function declarations and lambdas,
+//!   imports and includes;
 //! - `expressions`: expressions and the depth limit; `coerce`: implicit widening;
 //! - `calls`, `overloads`: calls, and choosing among overloads (with its errors);
 //! - `operators`: unary and binary operators and constant folding; `assign`: assignment;
@@ -54,7 +55,10 @@ pub struct Checker<'s> {
     session: &'s mut Session,
     diags: Vec<Diagnostic>,
     fns: Vec<FnCtx>,
+    /// The files being imported or included, outermost first (the root file too).
     import_stack: Vec<PathBuf>,
+    /// The bytes of text `include` has brought in so far.
+    included_bytes: usize,
     /// Expression nesting, to end pathological input with an error instead of a stack overflow.
     depth: usize,
     /// Whether an expression was too deep already: one error says it (its operands at the
@@ -108,6 +112,7 @@ impl<'s> Checker<'s> {
                 loop_depth: 0,
             }],
             import_stack: Vec::new(),
+            included_bytes: 0,
             depth: 0,
             too_deep: false,
             declared: HashMap::new(),

@@ -53,7 +53,8 @@ impl Walker<'_> {
             | StmtKind::Break
             | StmtKind::Continue
             | StmtKind::Typedef { .. }
-            | StmtKind::Import(_) => {}
+            | StmtKind::Import(_)
+            | StmtKind::Include { .. } => {}
             StmtKind::Expr(e) => self.expr(e),
             StmtKind::VarDecl { vars, .. } => {
                 for v in vars {

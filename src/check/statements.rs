@@ -234,6 +234,7 @@ impl<'s> Checker<'s> {
                 );
             }
             StmtKind::Import(imp) => self.import(imp, span, out),
+            StmtKind::Include { path, span: pspan } => self.include(path, *pspan, span, out),
         }
     }
 

@@ -62,6 +62,8 @@ pub enum Token {
     Using,
     #[token("import")]
     Import,
+    #[token("include")]
+    Include,
     #[token("new")]
     New,
     #[token("var")]
@@ -167,7 +169,7 @@ pub enum Token {
 /// Every keyword, for completion.
 pub const KEYWORDS: &[&str] = &[
     "if", "else", "while", "do", "for", "break", "continue", "return", "typedef", "using",
-    "import", "new", "var", "true", "false", "cycle",
+    "import", "include", "new", "var", "true", "false", "cycle",
 ];
 
 fn block_comment(lex: &mut logos::Lexer<Token>) -> FilterResult<(), LexError> {
@@ -342,6 +344,7 @@ impl fmt::Display for Token {
             Token::Typedef => "typedef",
             Token::Using => "using",
             Token::Import => "import",
+            Token::Include => "include",
             Token::New => "new",
             Token::Var => "var",
             Token::True => "true",

@@ -1028,6 +1028,10 @@ fn parsers() -> Parsers {
         )))
         .then_ignore(semi())
         .map(StmtKind::Import);
+    let include = just(Token::Include)
+        .ignore_then(select! { Token::Str(path) = e => (path, sp(e.span())) })
+        .then_ignore(semi())
+        .map(|(path, span)| StmtKind::Include { path, span });
 
     let paren_cond = expr
         .clone()
@@ -1143,6 +1147,7 @@ fn parsers() -> Parsers {
         typedef.boxed(),
         using.boxed(),
         import.boxed(),
+        include.boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
         expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),

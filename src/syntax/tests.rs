@@ -176,6 +176,7 @@ fn st(s: &Stmt) -> String {
         StmtKind::Typedef { name, ty: t } => format!("(typedef {} {})", name.name, ty(t)),
         StmtKind::Import(Import::Module(m)) => format!("(import {})", m.name),
         StmtKind::Import(Import::File { path, .. }) => format!("(import {path:?})"),
+        StmtKind::Include { path, .. } => format!("(include {path:?})"),
     }
 }
 
@@ -227,13 +228,13 @@ fn real(r: f64) -> Token {
 fn lex_keywords() {
     use Token::*;
     assert_eq!(
-        toks("if else while do for break continue return typedef using import new var true false cycle"),
+        toks("if else while do for break continue return typedef using import include new var true false cycle"),
         vec![
-            If, Else, While, Do, For, Break, Continue, Return, Typedef, Using, Import, New, Var,
-            True, False, Cycle
+            If, Else, While, Do, For, Break, Continue, Return, Typedef, Using, Import, Include,
+            New, Var, True, False, Cycle
         ]
     );
-    assert_eq!(keywords().len(), 16);
+    assert_eq!(keywords().len(), 17);
     assert_eq!(toks("iffy new_ x"), vec![id("iffy"), id("new_"), id("x")]);
 }
 
@@ -623,6 +624,7 @@ fn imports() {
     assert_eq!(p("import three;"), "(import three)");
     assert_eq!(p("import graph3;"), "(import graph3)");
     assert_eq!(p("import \"lib.dq\";"), "(import \"lib.dq\")");
+    assert_eq!(p("include \"config.asy\";"), "(include \"config.asy\")");
 }
 
 #[test]
