@@ -68,6 +68,8 @@ cases! {
     include_missing => 1,
     include_cycle_a => 1,
     include_error_inside => 1,
+    tan_undefined => 1,
+    asin_degrees_domain => 1,
 }
 
 #[test]

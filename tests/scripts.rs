@@ -73,4 +73,5 @@ scripts!(
     closures,
     asymptote_file,
     includes,
+    degree_trig,
 );

@@ -5,6 +5,7 @@
 mod algebra;
 mod convert;
 mod core;
+mod degrees;
 mod draw;
 
 use crate::eval::{Machine, RtError};
