@@ -70,6 +70,9 @@ cases! {
     include_error_inside => 1,
     tan_undefined => 1,
     asin_degrees_domain => 1,
+    cast_missing => 1,
+    cast_not_a_type => 1,
+    cast_sign => 1,
 }
 
 #[test]

@@ -74,4 +74,5 @@ scripts!(
     asymptote_file,
     includes,
     degree_trig,
+    casts,
 );

@@ -75,7 +75,7 @@ impl<'s> Checker<'s> {
         }
     }
 
-    fn check_arg(&mut self, a: &ast::Arg) -> ArgVal {
+    pub(super) fn check_arg(&mut self, a: &ast::Arg) -> ArgVal {
         if let ExprKind::Name(id) = &a.value.kind {
             let groups = self.lookup(&id.name);
             let shadowed = groups
@@ -218,7 +218,7 @@ impl<'s> Checker<'s> {
             .collect()
     }
 
-    fn finish_call(
+    pub(super) fn finish_call(
         &mut self,
         chosen: (Binding, Rc<Signature>, Vec<Slot>, u32),
         args: Vec<(Option<ast::Ident>, ArgVal, Span)>,

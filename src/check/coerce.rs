@@ -1,9 +1,13 @@
-//! Implicit widening: the conversion steps from one type to another, folded on constants.
+//! Implicit widening: the conversion steps from one type to another, folded on constants;
+//! and casts `(T) e`, which are widenings or the conversion functions named after a type.
 
+use super::calls::ArgVal;
 use super::ir::{Conversion, Ex, ExKind};
+use super::scope::Meaning;
 use super::{err, ex, Checker};
-use crate::syntax::ast::Span;
+use crate::syntax::ast::{self, Expr, ExprKind, Span, TypeExpr, TypeExprKind};
 use crate::types::Type;
+use crate::value::Value;
 
 impl<'s> Checker<'s> {
     /// Widens `x` of type `from` to `to`, or reports why it cannot be.
@@ -61,6 +65,112 @@ impl<'s> Checker<'s> {
                 x
             }
         }
+    }
+}
+
+impl<'s> Checker<'s> {
+    /// Whether `name` names a type here (a built-in one or a typedef).
+    fn names_type(&self, name: &str) -> bool {
+        Type::from_name(name).is_some()
+            || self
+                .lookup(name)
+                .iter()
+                .flatten()
+                .any(|b| matches!(b.meaning, Meaning::Type))
+    }
+
+    /// `(T) e` and `(T)(e)`: `e` widened to T, or converted by the function named after T
+    /// (`(dual) x` is `dual(x)`, `(string) n` is `string(n)`). `(f)(args)` with `f` no type
+    /// is the call of `f`; `(T)(a, b)` casts the pair (a, b).
+    pub(super) fn cast(
+        &mut self,
+        ty: &TypeExpr,
+        args: &[ast::Arg],
+        parenthesised: bool,
+        span: Span,
+    ) -> (Ex, Type) {
+        let failed = (ex(ExKind::Const(Value::Void), span), Type::Error);
+        if let TypeExprKind::Named(id) = &ty.kind {
+            if !self.names_type(&id.name) {
+                if parenthesised {
+                    let callee = Expr {
+                        kind: ExprKind::Name(id.clone()),
+                        span: id.span,
+                    };
+                    return self.call(&callee, args, span);
+                }
+                self.diags.push(
+                    err(id.span, format!("`{}` is not a type", id.name))
+                        .with_note("`(T) x` is a cast: T must name a type"),
+                );
+                return failed;
+            }
+        }
+        let to = self.resolve_type(ty);
+        let tuple;
+        let arg = match args {
+            [a] if a.name.is_none() => a,
+            [_, _] | [_, _, _] if args.iter().all(|a| a.name.is_none()) => {
+                let items = args.iter().map(|a| a.value.clone()).collect();
+                let whole = args[0].span.to(args[args.len() - 1].span);
+                tuple = ast::Arg {
+                    name: None,
+                    value: Expr {
+                        kind: ExprKind::Tuple(items),
+                        span: whole,
+                    },
+                    span: whole,
+                };
+                &tuple
+            }
+            _ => {
+                self.diags.push(err(
+                    span,
+                    format!("a cast to {to} takes one value, as in `({to})(x)`"),
+                ));
+                return failed;
+            }
+        };
+        let value = self.check_arg(arg);
+        if let ArgVal::Ready(x, from) = &value {
+            if *from == Type::Error || to == Type::Error {
+                return failed;
+            }
+            if literal_cost(x, from, &to).is_some() {
+                let ArgVal::Ready(x, from) = value else {
+                    return failed;
+                };
+                let s = x.span;
+                return (self.coerce(x, &from, &to, s, "by the cast"), to);
+            }
+        }
+        // An explicit conversion: the one-argument functions named after the type.
+        let name = to.to_string();
+        let cands: Vec<_> = self
+            .lookup(&name)
+            .into_iter()
+            .flatten()
+            .filter_map(|b| match &b.meaning {
+                Meaning::Function { sig, .. } | Meaning::Builtin { sig, .. } if sig.ret == to => {
+                    let sig = sig.clone();
+                    Some((b, sig))
+                }
+                _ => None,
+            })
+            .collect();
+        let from = Self::arg_type_name(&value);
+        let checked = vec![(None, value, arg.value.span)];
+        if let Some(chosen) = self.try_overloads(&cands, &checked) {
+            return self.finish_call(chosen, checked, span);
+        }
+        self.diags.push(
+            err(arg.value.span, format!("there is no cast from {from} to {to}"))
+                .with_label(format!("this is {from}"))
+                .with_note(format!(
+                    "a cast widens (int to real, real to dual, …) or calls a conversion named after the type (`dual(x)`, `quat(v)`, `string(x)`); none takes {from} to {to}"
+                )),
+        );
+        failed
     }
 }
 

@@ -251,6 +251,11 @@ impl<'s> Checker<'s> {
                 (k(ExKind::Ternary(Box::new(c), Box::new(a), Box::new(b))), t)
             }
             ExprKind::Call { callee, args } => self.call(callee, args, span),
+            ExprKind::Cast {
+                ty,
+                args,
+                parenthesised,
+            } => self.cast(ty, args, *parenthesised, span),
             ExprKind::Index { target, index } => {
                 let (a, at) = self.expr(target, None);
                 let (i, it) = self.expr(index, Some(&Type::Int));

@@ -1,6 +1,6 @@
 //! Syntactic pre-scans the checker needs before it walks a function body.
 
-use crate::syntax::ast::{Expr, ExprKind, FunctionDef, Param, Stmt, StmtKind};
+use crate::syntax::ast::{Expr, ExprKind, FunctionDef, Param, Stmt, StmtKind, TypeExprKind};
 use std::collections::HashSet;
 use std::rc::Rc;
 
@@ -170,6 +170,13 @@ impl Walker<'_> {
                 }
                 ExprKind::Call { callee, args } => {
                     stack.push(callee);
+                    stack.extend(args.iter().map(|a| &a.value));
+                }
+                ExprKind::Cast { ty, args, .. } => {
+                    // `(f)(x)` with `f` no type is a call of `f`: its name counts.
+                    if let (true, TypeExprKind::Named(id)) = (self.inside, &ty.kind) {
+                        self.out.insert(id.name.clone());
+                    }
                     stack.extend(args.iter().map(|a| &a.value));
                 }
                 ExprKind::Field { target, .. } => stack.push(target),

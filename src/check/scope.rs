@@ -245,6 +245,18 @@ impl<'s> Checker<'s> {
     }
 
     pub(super) fn unknown_name(&mut self, id: &ast::Ident) {
+        if Type::from_name(&id.name).is_some() {
+            // `(real) -1` is `real - 1`, as in Asymptote: say how to cast.
+            let name = &id.name;
+            self.diags.push(
+                err(id.span, format!("`{name}` is a type, not a value"))
+                    .with_label("a type name")
+                    .with_note(format!(
+                        "to cast, write `({name})(x)`; after `({name})` a sign subtracts, so write `({name})(-x)`"
+                    )),
+            );
+            return;
+        }
         let mut d = err(id.span, format!("unknown name `{}`", id.name))
             .with_label("not declared here or in any enclosing scope");
         match self.declared.get(&id.name) {

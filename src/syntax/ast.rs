@@ -219,6 +219,14 @@ pub enum ExprKind {
         callee: Box<Expr>,
         args: Vec<Arg>,
     },
+    /// `(T) e` (one argument, `parenthesised` false) or `(T)(args)` (`parenthesised` true): a
+    /// cast when `T` names a type; otherwise `(f)(args)` is the call of `f` (the checker
+    /// decides, the parser cannot tell type names from others).
+    Cast {
+        ty: TypeExpr,
+        args: Vec<Arg>,
+        parenthesised: bool,
+    },
     Index {
         target: Box<Expr>,
         index: Box<Expr>,

@@ -686,18 +686,6 @@ fn parsers() -> Parsers {
     }
     .map_with(move |k, e| mk(k, sp(e.span())));
 
-    let atom = choice((
-        literal,
-        ident.clone().map(|id| {
-            let span = id.span;
-            mk(ExprKind::Name(id), span)
-        }),
-        paren_expr,
-        array_lit,
-        new_expr,
-    ))
-    .labelled("expression")
-    .boxed();
 
     let arg = choice((
         ident
@@ -742,7 +730,39 @@ fn parsers() -> Parsers {
                 (Token::LBrace, Token::RBrace),
             ],
             |_| Vec::new(),
-        )));
+        )))
+        .boxed();
+    // `(T)(args)`: a cast when T names a type, else the call of T (the checker decides).
+    let paren_type = ty
+        .clone()
+        .delimited_by(just(Token::LParen), just(Token::RParen))
+        .boxed();
+    let cast_call = paren_type
+        .clone()
+        .then(call_args.clone())
+        .map_with(move |(ty, args), e| {
+            mk(
+                ExprKind::Cast {
+                    ty,
+                    args,
+                    parenthesised: true,
+                },
+                sp(e.span()),
+            )
+        });
+    let atom = choice((
+        literal,
+        cast_call,
+        ident.clone().map(|id| {
+            let span = id.span;
+            mk(ExprKind::Name(id), span)
+        }),
+        paren_expr,
+        array_lit,
+        new_expr,
+    ))
+    .labelled("expression")
+    .boxed();
     let index = expr
         .clone()
         .delimited_by(just(Token::LBracket), just(Token::RBracket))
@@ -792,8 +812,27 @@ fn parsers() -> Parsers {
         mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
     };
 
+    // `(T) e`: the prefix cast, only before what can start an operand but not continue an
+    // expression (so `(x) - 1` stays a subtraction, as in Asymptote); `(T)(e)` is `cast_call`.
+    let operand_start = any()
+        .filter(|t: &Token| {
+            matches!(
+                t,
+                Token::Number(_)
+                    | Token::Str(_)
+                    | Token::True
+                    | Token::False
+                    | Token::Cycle
+                    | Token::Ident(_)
+                    | Token::LBrace
+                    | Token::New
+            )
+        })
+        .rewind();
+    let prefix_cast = paren_type.clone().then_ignore(operand_start);
+
     let pratt = atom.pratt((
-        postfix(13, call_args, move |l: Expr, args, e| {
+        postfix(14, call_args, move |l: Expr, args, e| {
             mk(
                 ExprKind::Call {
                     callee: bx(l),
@@ -802,7 +841,7 @@ fn parsers() -> Parsers {
                 sp(e.span()),
             )
         }),
-        postfix(13, index, move |l: Expr, i, e| {
+        postfix(14, index, move |l: Expr, i, e| {
             mk(
                 ExprKind::Index {
                     target: bx(l),
@@ -811,7 +850,7 @@ fn parsers() -> Parsers {
                 sp(e.span()),
             )
         }),
-        postfix(13, field, move |l: Expr, f, e| {
+        postfix(14, field, move |l: Expr, f, e| {
             mk(
                 ExprKind::Field {
                     target: bx(l),
@@ -820,12 +859,29 @@ fn parsers() -> Parsers {
                 sp(e.span()),
             )
         }),
-        postfix(13, postfix_incdec, move |l: Expr, increment, e| {
+        postfix(14, postfix_incdec, move |l: Expr, increment, e| {
             mk(
                 ExprKind::IncDec {
                     increment,
                     prefix: false,
                     target: bx(l),
+                },
+                sp(e.span()),
+            )
+        }),
+        // Tighter than `^` and looser than calls: `(int)x^2` is `((int)x)^2`, `(real)f(x)` casts
+        // f(x), as in Asymptote.
+        prefix(13, prefix_cast, move |ty, value: Expr, e| {
+            let span = value.span;
+            mk(
+                ExprKind::Cast {
+                    ty,
+                    args: vec![Arg {
+                        name: None,
+                        value,
+                        span,
+                    }],
+                    parenthesised: false,
                 },
                 sp(e.span()),
             )

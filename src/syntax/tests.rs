@@ -70,6 +70,18 @@ fn ex(e: &Expr) -> String {
             then,
             otherwise,
         } => format!("(? {} {} {})", ex(cond), ex(then), ex(otherwise)),
+        ExprKind::Cast {
+            ty: t,
+            args,
+            parenthesised,
+        } => {
+            let mut s = format!("(cast{} {}", if *parenthesised { "()" } else { "" }, ty(t));
+            for a in args {
+                s.push(' ');
+                s.push_str(&ex(&a.value));
+            }
+            s + ")"
+        }
         ExprKind::Call { callee, args } => {
             let mut s = format!("(call {}", ex(callee));
             for a in args {
@@ -804,4 +816,23 @@ fn random_bytes_do_not_panic() {
         let _ = parse_expression(&src, 0);
         let _ = is_incomplete(&src);
     }
+}
+
+#[test]
+fn casts() {
+    // `(T) e` binds tighter than `^` and looser than calls, fields and indexing.
+    assert_eq!(p("(real)x^2;"), p("((real)x)^2;"));
+    assert_eq!(p("(real) f(x).y;"), "(cast real (. (call f x) y));");
+    assert_eq!(p("(int) 2.5 * 2;"), p("((int)2.5) * 2;"));
+    assert_eq!(p("(real) x;"), "(cast real x);");
+    assert_eq!(p("(real[]) a;"), "(cast real[] a);");
+    // `(T)(args)`: the checker decides between a cast and a call.
+    assert_eq!(p("(real)(x);"), "(cast() real x);");
+    assert_eq!(p("(f)(1, 2);"), "(cast() f 1 2);");
+    // A sign after `(x)` is the binary operator, as in Asymptote.
+    assert_eq!(p("(x) - 1;"), p("x - 1;"));
+    assert_eq!(p("(x) + y;"), p("x + y;"));
+    // A parenthesised expression that is no type name is not a cast.
+    assert_eq!(p("(a + b)(c);"), "(call (+ a b) c);");
+    assert_eq!(p("(a[1])(c);"), "(call (idx a 1) c);");
 }
