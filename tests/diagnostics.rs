@@ -73,6 +73,7 @@ cases! {
     cast_missing => 1,
     cast_not_a_type => 1,
     cast_sign => 1,
+    redeclare_clash => 1,
 }
 
 #[test]

@@ -75,4 +75,5 @@ scripts!(
     includes,
     degree_trig,
     casts,
+    redeclaration,
 );

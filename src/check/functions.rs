@@ -40,6 +40,7 @@ impl<'s> Checker<'s> {
         let sig = Rc::new(self.signature_of(def, name.name.clone()));
         let level = self.level();
         let boxed = self.in_cell(&name.name);
+        self.forget_redeclared(name, Some(&sig));
         self.check_redeclaration(name, Some(&sig));
         let ty = sig.function_type();
         let slot = self.alloc_slot(&ty);

@@ -115,10 +115,22 @@ impl<'s> Checker<'s> {
             .push(binding);
     }
 
-    /// A second declaration of a name in one scope is an error (except the REPL, where it
-    /// replaces the first, and function overloads with different parameter types).
-    pub(super) fn check_redeclaration(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
-        let redeclare = self.session.allow_redeclare && self.session.scopes.len() == 2;
+    /// A variable declared again in its scope, or a function declared again with the same
+    /// parameter types, is a new one that takes the name from here on, as in Asymptote: the
+    /// old one leaves the scope's table, and code checked before (a closure that captured the
+    /// old variable) keeps it. Called before the declaration; any other clash is reported by
+    /// [`Self::check_redeclaration`] as the new one is declared.
+    pub(super) fn forget_redeclared(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
+        self.replace_in_scope(name, |b| match (&b.meaning, sig) {
+            (Meaning::Var { .. }, None) => true,
+            (Meaning::Function { sig: old, .. }, Some(new)) => same_params(old, new),
+            _ => false,
+        });
+    }
+
+    /// Takes the bindings of `name` that `replaced` says out of the innermost scope (logged,
+    /// so that a failed check puts them back).
+    fn replace_in_scope(&mut self, name: &ast::Ident, replaced: impl Fn(&Binding) -> bool) {
         let logging = self.session.logging();
         let scope = self
             .session
@@ -128,40 +140,63 @@ impl<'s> Checker<'s> {
         let Some(list) = scope.names.get_mut(&name.name) else {
             return;
         };
-        if redeclare {
-            let replaced = |b: &Binding| match (&b.meaning, sig) {
+        if list.iter().any(&replaced) {
+            if logging {
+                let old = list.clone();
+                self.session
+                    .undo
+                    .push(Undo::Replaced(name.name.clone(), old));
+            }
+            list.retain(|b| !replaced(b));
+        }
+    }
+
+    /// A second declaration of a name in one scope is an error (except the REPL, where it
+    /// replaces the first, and function overloads with different parameter types).
+    pub(super) fn check_redeclaration(&mut self, name: &ast::Ident, sig: Option<&Signature>) {
+        if self.session.allow_redeclare && self.session.scopes.len() == 2 {
+            self.replace_in_scope(name, |b| match (&b.meaning, sig) {
                 (Meaning::Function { sig: old, .. }, Some(new)) => {
                     old.function_type() == new.function_type()
                 }
                 _ => true,
-            };
-            if list.iter().any(replaced) {
-                if logging {
-                    let old = list.clone();
-                    self.session
-                        .undo
-                        .push(Undo::Replaced(name.name.clone(), old));
-                }
-                list.retain(|b| !replaced(b));
-            }
+            });
             return;
         }
-        let clash = list.iter().any(|b| match (&b.meaning, sig) {
-            (Meaning::Function { sig: old, .. }, Some(new)) => old
-                .params
-                .iter()
-                .map(|p| &p.ty)
-                .eq(new.params.iter().map(|p| &p.ty)),
-            (Meaning::Function { .. }, None) | (Meaning::Var { .. }, _) | (Meaning::Type, _) => {
-                true
+        let scope = self
+            .session
+            .scopes
+            .last_mut()
+            .expect("a scope is always open");
+        let Some(list) = scope.names.get_mut(&name.name) else {
+            return;
+        };
+        let clash = list.iter().find_map(|b| match (&b.meaning, sig) {
+            (Meaning::Function { sig: old, .. }, Some(new)) => {
+                same_params(old, new).then_some("a function")
             }
-            (Meaning::Builtin { .. }, _) => false,
+            (Meaning::Function { .. }, None) => Some("a function"),
+            (Meaning::Var { .. }, _) => Some("a variable"),
+            (Meaning::Type, _) => Some("a type"),
+            (Meaning::Builtin { .. }, _) => None,
         });
-        if clash {
-            self.diags.push(err(
+        if let Some(old) = clash {
+            let mut d = err(
                 name.span,
                 format!("`{}` is already declared in this scope", name.name),
-            ));
+            );
+            let other = match (old, sig) {
+                ("a variable", Some(_)) => Some("a function"),
+                ("a function", None) => Some("a variable or a type"),
+                _ => None,
+            };
+            if let Some(other) = other {
+                d = d.with_note(format!(
+                    "`{}` is {old} in this scope, and DQ gives a name one kind of meaning in a scope: not also {other} (Asymptote allows both)",
+                    name.name
+                ));
+            }
+            self.diags.push(d);
         }
     }
 
@@ -310,6 +345,11 @@ impl<'s> Checker<'s> {
             }
         }
     }
+}
+
+/// Whether two signatures take the same parameter types (and so cannot overload).
+fn same_params(a: &Signature, b: &Signature) -> bool {
+    a.params.iter().map(|p| &p.ty).eq(b.params.iter().map(|p| &p.ty))
 }
 
 pub(super) fn place_of(level: usize, slot: u32, boxed: bool) -> Place {

@@ -90,6 +90,8 @@ impl<'s> Checker<'s> {
                         self.diags
                             .push(err(v.name.span, "a variable cannot have type void"));
                     }
+                    // Declared again in this scope: a new variable, as in Asymptote.
+                    self.forget_redeclared(&v.name, None);
                     let place = self.declare_var(&v.name, ty);
                     out.push(st(StKind::Declare(place, init)));
                 }
