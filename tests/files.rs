@@ -117,6 +117,33 @@ fn an_asymptote_script_runs_and_its_picture_is_named_after_it() {
 }
 
 #[test]
+fn included_text_is_bounded_like_one_source() {
+    // Each level includes the next twice: 2^40 copies of the last file, were it not bounded.
+    let dir = scratch("include-doubling");
+    for level in 0..40 {
+        let next = format!("l{}.asy", level + 1);
+        let text = format!("include \"{next}\";\ninclude \"{next}\";\n");
+        fs::write(dir.join(format!("l{level}.asy")), text).unwrap();
+    }
+    fs::write(dir.join("l40.asy"), "int n = 1;\n").unwrap();
+    let start = Instant::now();
+    let r = dq(&dir, &["--max-source", "64K", "l0.asy"]);
+    assert_eq!(r.code(), 1, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("the included text together is larger than the limit of 64 KiB"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn a_script_named_like_its_picture_is_left_intact() {
     let dir = scratch("script-png");
     fs::write(dir.join("s.png"), DRAWS).unwrap();

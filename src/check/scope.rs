@@ -349,7 +349,10 @@ impl<'s> Checker<'s> {
 
 /// Whether two signatures take the same parameter types (and so cannot overload).
 fn same_params(a: &Signature, b: &Signature) -> bool {
-    a.params.iter().map(|p| &p.ty).eq(b.params.iter().map(|p| &p.ty))
+    a.params
+        .iter()
+        .map(|p| &p.ty)
+        .eq(b.params.iter().map(|p| &p.ty))
 }
 
 pub(super) fn place_of(level: usize, slot: u32, boxed: bool) -> Place {

@@ -111,11 +111,24 @@ mod tests {
     fn multiples_of_90_are_exact() {
         for k in -12i32..=12 {
             let deg = 90.0 * k as f64;
-            let (s, c) = [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0)][k.rem_euclid(4) as usize];
-            assert_eq!(sin_deg(deg).unwrap().to_bits(), f64::to_bits(s), "Sin({deg})");
-            assert_eq!(cos_deg(deg).unwrap().to_bits(), f64::to_bits(c), "Cos({deg})");
+            let (s, c) =
+                [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0)][k.rem_euclid(4) as usize];
+            assert_eq!(
+                sin_deg(deg).unwrap().to_bits(),
+                f64::to_bits(s),
+                "Sin({deg})"
+            );
+            assert_eq!(
+                cos_deg(deg).unwrap().to_bits(),
+                f64::to_bits(c),
+                "Cos({deg})"
+            );
             if k % 2 == 0 {
-                assert_eq!(tan_deg(deg).unwrap().to_bits(), 0f64.to_bits(), "Tan({deg})");
+                assert_eq!(
+                    tan_deg(deg).unwrap().to_bits(),
+                    0f64.to_bits(),
+                    "Tan({deg})"
+                );
             } else {
                 assert!(tan_deg(deg).is_err(), "Tan({deg})");
             }
@@ -151,8 +164,14 @@ mod tests {
         for i in -100..=100 {
             let deg = i as f64 * 7.3;
             let rad = deg.to_radians();
-            assert!((sin_deg(deg).unwrap() - rad.sin()).abs() < 1e-14, "Sin({deg})");
-            assert!((cos_deg(deg).unwrap() - rad.cos()).abs() < 1e-14, "Cos({deg})");
+            assert!(
+                (sin_deg(deg).unwrap() - rad.sin()).abs() < 1e-14,
+                "Sin({deg})"
+            );
+            assert!(
+                (cos_deg(deg).unwrap() - rad.cos()).abs() < 1e-14,
+                "Cos({deg})"
+            );
         }
         // 1e10° is 27777777 turns and 280°: Sin(280°) = -cos(10°).
         let expected = -(10f64.to_radians().cos());

@@ -130,7 +130,10 @@ pub enum StmtKind {
     /// `import three;` (a module name, accepted and ignored) or `import "lib.dq";` (a file).
     Import(Import),
     /// `include "file";`: the file's text, checked as if written here (top level only).
-    Include { path: Rc<str>, span: Span },
+    Include {
+        path: Rc<str>,
+        span: Span,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -686,7 +686,6 @@ fn parsers() -> Parsers {
     }
     .map_with(move |k, e| mk(k, sp(e.span())));
 
-
     let arg = choice((
         ident
             .clone()
