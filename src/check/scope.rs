@@ -83,13 +83,25 @@ impl<'s> Checker<'s> {
 
     /// Declares a variable in the innermost scope and returns where it lives.
     pub(super) fn declare_var(&mut self, name: &ast::Ident, ty: Type) -> Place {
+        let replaced = self.check_redeclaration(name, None);
+        self.declare_var_replacing(name, ty, replaced)
+    }
+
+    /// Declares a variable that takes the name from `replaced` (the global slot and type of
+    /// the variable a redeclaration forgot, if any). An unreferenced replaced variable of the
+    /// same type gives the new one its slot: nothing can tell the two apart any more (no
+    /// function refers to the old one), and a long REPL session of redeclarations does not
+    /// grow.
+    pub(super) fn declare_var_replacing(
+        &mut self,
+        name: &ast::Ident,
+        ty: Type,
+        replaced: Option<(u32, Type)>,
+    ) -> Place {
         let level = self.level();
         let boxed = self.in_cell(&name.name);
-        let replaced = self.check_redeclaration(name, None);
-        // A REPL redeclaration of a variable that no function refers to, with the same type,
-        // takes over its slot: nothing can tell the old variable from the new one.
         let reused = replaced.filter(|(slot, old)| {
-            *old == ty && !boxed && !self.session.referenced_globals.contains(slot)
+            *old == ty && level == 0 && !boxed && !self.session.referenced_globals.contains(slot)
         });
         let slot = match reused {
             Some((slot, _)) => slot,
@@ -123,40 +135,50 @@ impl<'s> Checker<'s> {
             .push(binding);
     }
 
-    /// A second declaration of a name in one scope is an error (except the REPL, where it
-    /// replaces the first, and function overloads with different parameter types). Returns
-    /// the global slot and type of a top-level variable that a REPL redeclaration replaced.
-    pub(super) fn check_redeclaration(
+    /// A variable declared again in its scope, or a function declared again with the same
+    /// parameter types, is a new one that takes the name from here on, as in Asymptote: the
+    /// old one leaves the scope's table, and code checked before (a closure that captured the
+    /// old variable) keeps it. Called before the declaration; any other clash is reported by
+    /// [`Self::check_redeclaration`] as the new one is declared.
+    pub(super) fn forget_redeclared(
         &mut self,
         name: &ast::Ident,
         sig: Option<&Signature>,
     ) -> Option<(u32, Type)> {
-        let redeclare = self.session.allow_redeclare && self.session.scopes.len() == 2;
+        self.replace_in_scope(name, |b| match (&b.meaning, sig) {
+            (Meaning::Var { .. }, None) => true,
+            (Meaning::Function { sig: old, .. }, Some(new)) => same_params(old, new),
+            _ => false,
+        })
+    }
+
+    /// Takes the bindings of `name` that `replaced` says out of the innermost scope (logged,
+    /// so that a failed check puts them back); returns the global slot and type of a plain
+    /// global variable among them.
+    fn replace_in_scope(
+        &mut self,
+        name: &ast::Ident,
+        replaced: impl Fn(&Binding) -> bool,
+    ) -> Option<(u32, Type)> {
         let logging = self.session.logging();
         let scope = self
             .session
             .scopes
             .last_mut()
             .expect("a scope is always open");
-        let Some(list) = scope.names.get_mut(&name.name) else {
-            return None;
-        };
-        if redeclare {
-            let replaced = |b: &Binding| match (&b.meaning, sig) {
-                (Meaning::Function { sig: old, .. }, Some(new)) => {
-                    old.function_type() == new.function_type()
-                }
-                _ => true,
-            };
-            let mut var = None;
-            if list.iter().any(replaced) {
-                if logging {
-                    let old = list.clone();
-                    self.session
-                        .undo
-                        .push(Undo::Replaced(name.name.clone(), old));
-                }
-                var = list.iter().find_map(|b| match b.meaning {
+        let list = scope.names.get_mut(&name.name)?;
+        let mut var = None;
+        if list.iter().any(&replaced) {
+            if logging {
+                let old = list.clone();
+                self.session
+                    .undo
+                    .push(Undo::Replaced(name.name.clone(), old));
+            }
+            var = list
+                .iter()
+                .filter(|b| replaced(b))
+                .find_map(|b| match b.meaning {
                     Meaning::Var {
                         level: 0,
                         slot,
@@ -164,26 +186,58 @@ impl<'s> Checker<'s> {
                     } => Some((slot, b.ty.clone())),
                     _ => None,
                 });
-                list.retain(|b| !replaced(b));
-            }
-            return var;
+            list.retain(|b| !replaced(b));
         }
-        let clash = list.iter().any(|b| match (&b.meaning, sig) {
-            (Meaning::Function { sig: old, .. }, Some(new)) => old
-                .params
-                .iter()
-                .map(|p| &p.ty)
-                .eq(new.params.iter().map(|p| &p.ty)),
-            (Meaning::Function { .. }, None) | (Meaning::Var { .. }, _) | (Meaning::Type, _) => {
-                true
+        var
+    }
+
+    /// A second declaration of a name in one scope is an error (except the REPL, where it
+    /// replaces the first, and function overloads with different parameter types).
+    pub(super) fn check_redeclaration(
+        &mut self,
+        name: &ast::Ident,
+        sig: Option<&Signature>,
+    ) -> Option<(u32, Type)> {
+        if self.session.allow_redeclare && self.session.scopes.len() == 2 {
+            return self.replace_in_scope(name, |b| match (&b.meaning, sig) {
+                (Meaning::Function { sig: old, .. }, Some(new)) => {
+                    old.function_type() == new.function_type()
+                }
+                _ => true,
+            });
+        }
+        let scope = self
+            .session
+            .scopes
+            .last_mut()
+            .expect("a scope is always open");
+        let list = scope.names.get_mut(&name.name)?;
+        let clash = list.iter().find_map(|b| match (&b.meaning, sig) {
+            (Meaning::Function { sig: old, .. }, Some(new)) => {
+                same_params(old, new).then_some("a function")
             }
-            (Meaning::Builtin { .. }, _) => false,
+            (Meaning::Function { .. }, None) => Some("a function"),
+            (Meaning::Var { .. }, _) => Some("a variable"),
+            (Meaning::Type, _) => Some("a type"),
+            (Meaning::Builtin { .. }, _) => None,
         });
-        if clash {
-            self.diags.push(err(
+        if let Some(old) = clash {
+            let mut d = err(
                 name.span,
                 format!("`{}` is already declared in this scope", name.name),
-            ));
+            );
+            let other = match (old, sig) {
+                ("a variable", Some(_)) => Some("a function"),
+                ("a function", None) => Some("a variable or a type"),
+                _ => None,
+            };
+            if let Some(other) = other {
+                d = d.with_note(format!(
+                    "`{}` is {old} in this scope, and DQ gives a name one kind of meaning in a scope: not also {other} (Asymptote allows both)",
+                    name.name
+                ));
+            }
+            self.diags.push(d);
         }
         None
     }
@@ -272,6 +326,18 @@ impl<'s> Checker<'s> {
     }
 
     pub(super) fn unknown_name(&mut self, id: &ast::Ident) {
+        if Type::from_name(&id.name).is_some() {
+            // `(real) -1` is `real - 1`, as in Asymptote: say how to cast.
+            let name = &id.name;
+            self.diags.push(
+                err(id.span, format!("`{name}` is a type, not a value"))
+                    .with_label("a type name")
+                    .with_note(format!(
+                        "to cast, write `({name})(x)`; after `({name})` a sign subtracts, so write `({name})(-x)`"
+                    )),
+            );
+            return;
+        }
         let mut d = err(id.span, format!("unknown name `{}`", id.name))
             .with_label("not declared here or in any enclosing scope");
         match self.declared.get(&id.name) {
@@ -325,6 +391,14 @@ impl<'s> Checker<'s> {
             }
         }
     }
+}
+
+/// Whether two signatures take the same parameter types (and so cannot overload).
+fn same_params(a: &Signature, b: &Signature) -> bool {
+    a.params
+        .iter()
+        .map(|p| &p.ty)
+        .eq(b.params.iter().map(|p| &p.ty))
 }
 
 pub(super) fn place_of(level: usize, slot: u32, boxed: bool) -> Place {

@@ -90,7 +90,10 @@ impl<'s> Checker<'s> {
                         self.diags
                             .push(err(v.name.span, "a variable cannot have type void"));
                     }
-                    let place = self.declare_var(&v.name, ty);
+                    // Declared again in this scope: a new variable, as in Asymptote.
+                    let forgotten = self.forget_redeclared(&v.name, None);
+                    let replaced = self.check_redeclaration(&v.name, None).or(forgotten);
+                    let place = self.declare_var_replacing(&v.name, ty, replaced);
                     out.push(st(StKind::Declare(place, init)));
                 }
             }
@@ -234,6 +237,7 @@ impl<'s> Checker<'s> {
                 );
             }
             StmtKind::Import(imp) => self.import(imp, span, out),
+            StmtKind::Include { path, span: pspan } => self.include(path, *pspan, span, out),
         }
     }
 

@@ -129,6 +129,11 @@ pub enum StmtKind {
     },
     /// `import three;` (a module name, accepted and ignored) or `import "lib.dq";` (a file).
     Import(Import),
+    /// `include "file";`: the file's text, checked as if written here (top level only).
+    Include {
+        path: Rc<str>,
+        span: Span,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -216,6 +221,14 @@ pub enum ExprKind {
     Call {
         callee: Box<Expr>,
         args: Vec<Arg>,
+    },
+    /// `(T) e` (one argument, `parenthesised` false) or `(T)(args)` (`parenthesised` true): a
+    /// cast when `T` names a type; otherwise `(f)(args)` is the call of `f` (the checker
+    /// decides, the parser cannot tell type names from others).
+    Cast {
+        ty: TypeExpr,
+        args: Vec<Arg>,
+        parenthesised: bool,
     },
     Index {
         target: Box<Expr>,
