@@ -26,3 +26,8 @@ for (int i = 0; i < 2; ++i) { int z = i; int z = z + 5; write(z); }
 // Different parameter types still overload.
 real f(int n) { return -n; }
 write(f(2), f(2.0));
+// Unreferenced, of the same type: the new variable starts from the old value.
+int c = 1;
+int c = c + 1;
+int c = 10c;
+write(c);
