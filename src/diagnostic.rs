@@ -163,7 +163,7 @@ fn shifted(shifts: &[(usize, usize)], offset: usize) -> usize {
 const LONGEST_TEXT: usize = 2000;
 
 /// `text` with control characters escaped (`\u{1b}`, `\u{0}`), so that printing it cannot
-/// drive the terminal, and cut after [`LONGEST_TEXT`] bytes, saying how much was left out:
+/// drive the terminal, and cut after 2,000 bytes, saying how much was left out:
 /// for messages, labels and notes, which may quote the source or a script's string.
 pub fn escape_controls(text: &str) -> Cow<'_, str> {
     if text.len() > LONGEST_TEXT {

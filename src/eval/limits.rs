@@ -1,0 +1,113 @@
+//! The bounds of a run ([`Limits`]) and how the evaluator keeps to them: steps charged by
+//! cost, and the guard (interrupt, deadline, memory) asked every [`CHECK_EVERY`] steps.
+
+use super::{Machine, RtError};
+use crate::guard::{Guard, InterruptHandle};
+use std::time::Duration;
+
+/// How often (in steps) the evaluator asks its [`Guard`].
+pub(super) const CHECK_EVERY: u64 = 1024;
+
+/// The default memory budget of a run: with the interpreter's own needs it keeps a run
+/// under 1 GiB.
+pub const DEFAULT_MAX_MEMORY: usize = 512 << 20;
+
+/// Bounds that end a runaway script with a clear error.
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Loop iterations plus calls, and built-ins' work in proportion to its cost.
+    pub max_steps: Option<u64>,
+    /// The most bytes a run may hold (see [`crate::metered`]): `None` for no bound.
+    pub max_memory: Option<usize>,
+    pub max_call_depth: usize,
+    pub max_array_len: usize,
+    /// Bytes that `write` may print.
+    pub max_output: usize,
+    pub timeout: Option<Duration>,
+    /// Pictures `shipout` may write in one run.
+    pub max_files: usize,
+    /// Bytes of one script or import (which must be a regular file).
+    pub max_source: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_steps: None,
+            max_memory: Some(DEFAULT_MAX_MEMORY),
+            max_call_depth: 10_000,
+            max_array_len: 100_000_000,
+            max_output: usize::MAX,
+            timeout: None,
+            max_files: crate::files::DEFAULT_MAX_FILES,
+            max_source: crate::files::DEFAULT_MAX_SOURCE,
+        }
+    }
+}
+
+impl Machine {
+    #[inline]
+    pub(super) fn tick(&mut self) -> Result<(), RtError> {
+        self.charge(1)
+    }
+
+    /// Counts `cost` steps of work (a loop iteration or a call is one; a built-in charges in
+    /// proportion to what it does) against the step limit, and asks the guard (interrupt,
+    /// deadline, memory) whenever another 1024 steps have passed.
+    #[inline]
+    pub fn charge(&mut self, cost: u64) -> Result<(), RtError> {
+        self.steps = self.steps.saturating_add(cost);
+        if let Some(max) = self.limits.max_steps {
+            if self.steps > max {
+                return Err(RtError::new(format!(
+                    "step limit reached: more than {max} steps"
+                )));
+            }
+        }
+        if self.steps >= self.next_check {
+            self.checkpoint()?;
+        }
+        Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    pub(super) fn checkpoint(&mut self) -> Result<(), RtError> {
+        self.next_check = self.steps.saturating_add(CHECK_EVERY);
+        self.progress.set_steps(self.steps);
+        self.guard
+            .check()
+            .map_err(|stop| RtError::new(stop.to_string()))
+    }
+
+    /// Starts the bounds of a run (its clock and memory count) now; the interpreter calls it
+    /// before checking, so that the limits cover checking, running and writing the picture.
+    /// A pending interrupt from between runs is not this run's.
+    pub fn start_guard(&mut self) -> &Guard {
+        self.guard.interrupt_handle().take();
+        self.guard = Guard::start(
+            self.guard.interrupt_handle().clone(),
+            self.limits.timeout,
+            self.limits.max_memory,
+        );
+        &self.guard
+    }
+
+    /// The bounds of the current run, for built-ins and stages that work long.
+    pub fn guard(&self) -> &Guard {
+        &self.guard
+    }
+
+    /// Whether `bytes` more may be allocated for the script (a string, an array, points):
+    /// asked before an allocation whose size the script chose.
+    pub fn reserve(&self, bytes: usize) -> Result<(), RtError> {
+        self.guard
+            .reserve(bytes)
+            .map_err(|stop| RtError::new(stop.to_string()))
+    }
+
+    /// A handle that stops the run from another thread.
+    pub fn interrupt_handle(&self) -> InterruptHandle {
+        self.guard.interrupt_handle().clone()
+    }
+}
