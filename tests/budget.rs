@@ -279,3 +279,27 @@ fn comparing_long_strings_is_charged() {
         .unwrap_err();
     assert!(err.to_string().contains("step limit"), "{err}");
 }
+
+/// A built-in is charged for the arrays it walks: 100 sums of 10^5 elements are 625,000
+/// steps of work, though the loop has only 100 iterations.
+#[test]
+fn built_ins_over_arrays_are_charged() {
+    let mut dq = Interpreter::new();
+    dq.set_limits(Limits {
+        max_steps: Some(200_000),
+        ..Limits::default()
+    });
+    let err = dq
+        .run(
+            "sum.dq",
+            "real[] a = new real[100000]; real s = 0; for (int i = 0; i < 100; ++i) s += sum(a);",
+        )
+        .unwrap_err();
+    assert!(err.to_string().contains("step limit"), "{err}");
+    // Ten sums fit.
+    dq.run(
+        "sum.dq",
+        "real[] b = new real[100000]; real t = 0; for (int i = 0; i < 10; ++i) t += sum(b);",
+    )
+    .unwrap();
+}
