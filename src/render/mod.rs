@@ -33,8 +33,10 @@ mod along;
 mod arrowhead;
 pub mod axes;
 pub mod bounds;
+mod bsp;
 mod depth;
 mod encode;
+mod hidden;
 pub mod label;
 mod output;
 pub mod path;
@@ -45,6 +47,7 @@ mod prims;
 mod raster;
 mod resolution;
 mod scene;
+mod screen;
 mod seams;
 mod strokes;
 mod svg;
@@ -480,7 +483,7 @@ impl Picture {
     /// Rasterise the picture.
     pub fn render(&self) -> Result<tiny_skia::Pixmap, RenderError> {
         self.reporting(Stage::Preparing, || {
-            let (prims3, prims2) = self.primitives()?;
+            let (prims3, prims2) = self.primitives(hidden::Output::Raster)?;
             raster::render(&prims3, &prims2, &self.output())
         })
     }
@@ -493,7 +496,7 @@ impl Picture {
     /// (labels as glyph outlines, so no font is needed to view it).
     pub fn to_svg(&self) -> Result<String, RenderError> {
         self.reporting(Stage::Preparing, || {
-            let (prims3, prims2) = self.primitives()?;
+            let (prims3, prims2) = self.primitives(hidden::Output::Vector)?;
             svg::render(&prims3, &prims2, &self.output())
         })
     }
@@ -501,7 +504,7 @@ impl Picture {
     /// a page as many bp wide and high as the SVG is pixels (labels as glyph outlines).
     pub fn to_pdf(&self) -> Result<Vec<u8>, RenderError> {
         self.reporting(Stage::Preparing, || {
-            let (prims3, prims2) = self.primitives()?;
+            let (prims3, prims2) = self.primitives(hidden::Output::Vector)?;
             pdf::render(&prims3, &prims2, &self.output())
         })
     }

@@ -3,7 +3,7 @@
 //! need, is known.
 
 use super::{
-    arrowhead, bounds, dot_prim, far_to_near, flatten2, flatten3, label_prim, line_prims,
+    arrowhead, bounds, dot_prim, far_to_near, flatten2, flatten3, hidden, label_prim, line_prims,
     next_curve, projected_dir, raster, scene, scene_diagonal, surface_prims, view, Arrow, Item2,
     Item3, Picture, Prim, RenderError, SurfaceStyle, ITEMS_PER_CHECK,
 };
@@ -15,7 +15,10 @@ impl Picture {
     /// Arrow heads are sized in bp: the picture is first fitted without them, the paths with
     /// heads are then drawn again with them at the scale found, and once more if the heads
     /// change that scale by more than 1%.
-    pub(super) fn primitives(&self) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
+    pub(super) fn primitives(
+        &self,
+        output: hidden::Output,
+    ) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
         self.check_items()?;
         let guard = &self.guard;
         let frame = self.view().frame();
@@ -105,7 +108,11 @@ impl Picture {
             p3.extend(b.prims);
             labels3.extend(b.labels);
         }
-        let mut prims3 = far_to_near(p3, guard)?;
+        let depth = hidden::DepthMap {
+            perspective: frame.perspective,
+            dist: frame.dist,
+        };
+        let mut prims3 = hidden::order(far_to_near(p3, guard)?, depth, output, guard)?;
         prims3.extend(far_to_near(labels3, guard)?);
         let mut prims2: Vec<Prim> = built2.into_iter().flatten().collect();
         if let Some(k) = stretch {

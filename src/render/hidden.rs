@@ -1,0 +1,628 @@
+//! Visibility beyond the painter's order of centroids: the 3-D primitives put in an exact
+//! back-to-front order by a binary space partition (`bsp`), and for the vector formats
+//! the parts of curves and the dots that opaque faces hide removed outright.
+//!
+//! - PNG: the depth buffer already hides what is behind opaque faces, whatever the order;
+//!   what needs the order is translucency. When there are translucent faces, they, the
+//!   curves and the dots are ordered exactly, so a curve behind a translucent surface is
+//!   dimmed by it and one on it or in front is not.
+//! - SVG and PDF: every face is ordered exactly (faces that cut through each other are
+//!   split along their intersection); each curve segment is cut where it passes behind an
+//!   opaque face (at the face's projected edges, and where it goes through the face) and the
+//!   hidden parts are dropped, as are hidden dots. A vector picture of a 3-D scene is then a
+//!   true hidden-line drawing.
+//!
+//! Curves painted on a surface lie on it only to its faces' flatness: a thousandth of the
+//! scene's size counts as on it, as in the depth buffer. Visible curves are painted as late
+//! as the translucent faces after them allow (an opaque face painted later does not hide a
+//! visible curve, by the partition's order), so that a curve's pieces stay together and are
+//! stroked as one path.
+
+use super::bsp::{self, Fragment};
+use super::scene::{Piece, Prim};
+pub(crate) use super::screen::DepthMap;
+use super::screen::{behind, fan, plane_depth, tri_depth, Shape};
+use super::RenderError;
+use crate::algebra::{Vec2, Vec3};
+use crate::guard::Guard;
+use std::collections::HashMap;
+
+/// Which output the order is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Output {
+    Raster,
+    Vector,
+}
+
+/// What an item of the partition stands for.
+#[derive(Clone, Copy)]
+enum Source {
+    Face(usize),
+    /// Segment `k` (points k, k + 1) of line primitive `prim`.
+    Segment {
+        prim: usize,
+        k: usize,
+    },
+    Dot(usize),
+}
+
+/// The 3-D primitives (far to near, no labels) in an exact painting order for `output`.
+pub(crate) fn order(
+    prims: Vec<Prim>,
+    map: DepthMap,
+    output: Output,
+    guard: &Guard,
+) -> Result<Vec<Prim>, RenderError> {
+    let deep = |z: &[f64], n: usize| !z.is_empty() && z.len() == n;
+    let translucent = prims
+        .iter()
+        .any(|p| matches!(p, Prim::Face { pts, fill, z } if fill.a < 1.0 && deep(z, pts.len())));
+    let faces = prims
+        .iter()
+        .any(|p| matches!(p, Prim::Face { pts, z, .. } if deep(z, pts.len())));
+    let needed = match output {
+        Output::Raster => translucent,
+        Output::Vector => faces,
+    };
+    if !needed {
+        return Ok(prims);
+    }
+    // The partition's input, beside what each item stands for.
+    guard.reserve(prims.len().saturating_mul(4 * std::mem::size_of::<Prim>()))?;
+    let mut scene = bsp::Scene::default();
+    let mut sources: Vec<Source> = Vec::new();
+    let mut first: Vec<usize> = Vec::new();
+    let mut occluders = Occluders::default();
+    for (i, p) in prims.iter().enumerate() {
+        match p {
+            Prim::Face { pts, fill, z } if deep(z, pts.len()) => {
+                let s: Vec<Vec3> = pts.iter().zip(z).map(|(&q, &d)| map.screen(q, d)).collect();
+                if fill.a >= 1.0 && output == Output::Vector {
+                    occluders.add(&s);
+                }
+                if fill.a >= 1.0 && output == Output::Raster {
+                    // The depth buffer orders opaque faces: they go first, as they are.
+                    first.push(i);
+                    continue;
+                }
+                if fill.a >= 1.0 {
+                    scene.opaque.push(sources.len());
+                }
+                scene.faces.push((sources.len(), s));
+                sources.push(Source::Face(i));
+            }
+            Prim::Line { pts, z, .. } if deep(z, pts.len()) => {
+                for k in 0..pts.len() - 1 {
+                    let (a, b) = (map.screen(pts[k], z[k]), map.screen(pts[k + 1], z[k + 1]));
+                    scene.segments.push((sources.len(), a, b));
+                    sources.push(Source::Segment { prim: i, k });
+                }
+            }
+            Prim::Dot { at, z: Some(d), .. } => {
+                scene.points.push((sources.len(), map.screen(*at, *d)));
+                sources.push(Source::Dot(i));
+            }
+            _ => first.push(i),
+        }
+    }
+    let span = span(&scene);
+    let tol = bsp::Tolerance {
+        face: 1e-7 * span,
+        line: 1e-3 * span,
+    };
+    occluders.index(tol.line, guard)?;
+    let budget = 4 * (scene.faces.len() + scene.segments.len()) + 10_000;
+    let frags = bsp::order(scene, tol, budget, guard)?;
+    let mut out = Painting {
+        prims: &prims,
+        map,
+        out: first.iter().map(|&i| (prims[i].clone(), None)).collect(),
+        pending: Vec::new(),
+        tol: tol.line,
+    };
+    let mut segment_points: HashMap<usize, Vec<Vec3>> = HashMap::new();
+    for (n, frag) in frags.into_iter().enumerate() {
+        if n % 4096 == 0 {
+            guard.check()?;
+        }
+        match frag {
+            Fragment::Face { id, pts } => {
+                let Source::Face(i) = sources[id] else {
+                    continue;
+                };
+                out.face(i, &pts);
+            }
+            Fragment::Point { id } => {
+                let Source::Dot(i) = sources[id] else {
+                    continue;
+                };
+                if let Prim::Dot { at, z: Some(d), .. } = &prims[i] {
+                    if output == Output::Vector && occluders.hides(map.screen(*at, *d)) {
+                        continue;
+                    }
+                    let at = vec![map.screen(*at, *d)];
+                    out.pending.push(Waiting::new(prims[i].clone(), None, at));
+                }
+            }
+            Fragment::Segment { id, t0, t1 } => {
+                let Source::Segment { prim, k } = sources[id] else {
+                    continue;
+                };
+                let screen = segment_points
+                    .entry(prim)
+                    .or_insert_with(|| match &prims[prim] {
+                        Prim::Line { pts, z, .. } => {
+                            pts.iter().zip(z).map(|(&q, &d)| map.screen(q, d)).collect()
+                        }
+                        _ => Vec::new(),
+                    });
+                let (a, b) = (screen[k], screen[k + 1]);
+                if output == Output::Vector {
+                    for (u0, u1) in occluders.visible(at(a, b, t0), at(a, b, t1)) {
+                        let (s0, s1) = (t0 + (t1 - t0) * u0, t0 + (t1 - t0) * u1);
+                        // The ends of the fragment itself, exactly: its neighbours share them.
+                        let s0 = if u0 == 0.0 { t0 } else { s0 };
+                        let s1 = if u1 == 1.0 { t1 } else { s1 };
+                        out.segment(prim, k, s0, s1, a, b);
+                    }
+                } else {
+                    out.segment(prim, k, t0, t1, a, b);
+                }
+            }
+        }
+    }
+    out.flush_all();
+    Ok(renumber(out.out, &prims))
+}
+
+/// The point at parameter t of a segment (its ends exactly at 0 and 1).
+fn at(a: Vec3, b: Vec3, t: f64) -> Vec3 {
+    if t == 0.0 {
+        a
+    } else if t == 1.0 {
+        b
+    } else {
+        a + (b - a) * t
+    }
+}
+
+/// The largest extent of the scene along x, y or w.
+fn span(scene: &bsp::Scene) -> f64 {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    let mut add = |p: Vec3| {
+        for (k, v) in [p.x, p.y, p.z].into_iter().enumerate() {
+            if v.is_finite() {
+                lo[k] = lo[k].min(v);
+                hi[k] = hi[k].max(v);
+            }
+        }
+    };
+    scene.faces.iter().flat_map(|f| &f.1).for_each(|&p| add(p));
+    scene.segments.iter().for_each(|s| {
+        add(s.1);
+        add(s.2)
+    });
+    scene.points.iter().for_each(|p| add(p.1));
+    let s = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+    if s.is_finite() {
+        s
+    } else {
+        0.0
+    }
+}
+
+/// Where a line primitive's piece comes from: the primitive, and its first and last
+/// segment and parameter.
+#[derive(Clone, Copy, Debug)]
+struct Span {
+    prim: usize,
+    from: (usize, f64),
+    to: (usize, f64),
+}
+
+/// The painting being built: what is painted, and the curves and dots waiting to be painted
+/// as late as the translucent faces allow.
+struct Painting<'a> {
+    prims: &'a [Prim],
+    map: DepthMap,
+    out: Vec<(Prim, Option<Span>)>,
+    pending: Vec<Waiting>,
+    /// How far behind a face something may be and still count as on it.
+    tol: f64,
+}
+
+/// A curve's piece or a dot waiting to be painted, with its points in screen space.
+struct Waiting {
+    prim: Prim,
+    span: Option<Span>,
+    screen: Vec<Vec3>,
+    bbox: Box2,
+}
+
+impl Waiting {
+    fn new(prim: Prim, span: Option<Span>, screen: Vec<Vec3>) -> Waiting {
+        let bbox = bbox(screen.iter().map(|p| Vec2::new(p.x, p.y)));
+        Waiting {
+            prim,
+            span,
+            screen,
+            bbox,
+        }
+    }
+
+    /// Whether a translucent face through `face` (screen space) covers any of it from in
+    /// front: it must then be painted before the face.
+    fn behind(&self, face: &[Vec3], face_box: Box2, tol: f64) -> bool {
+        if !meets(face_box, self.bbox) {
+            return false;
+        }
+        match self.screen.as_slice() {
+            [p] => behind(Shape::Point(*p), Shape::Face(face), tol),
+            pts => pts
+                .windows(2)
+                .any(|s| behind(Shape::Segment(s[0], s[1]), Shape::Face(face), tol)),
+        }
+    }
+}
+
+impl Painting<'_> {
+    fn face(&mut self, i: usize, pts: &[Vec3]) {
+        let Prim::Face { fill, .. } = &self.prims[i] else {
+            return;
+        };
+        let face = Prim::Face {
+            pts: pts.iter().map(|p| Vec2::new(p.x, p.y)).collect(),
+            fill: *fill,
+            z: pts.iter().map(|p| self.map.z(p.z)).collect(),
+        };
+        if fill.a < 1.0 {
+            // What waits and lies behind this face is painted first (and all that waits
+            // before it, to keep their order); what lies on it or in front waits on.
+            let b = bbox(pts.iter().map(|p| Vec2::new(p.x, p.y)));
+            let tol = self.tol;
+            if let Some(last) = self.pending.iter().rposition(|w| w.behind(pts, b, tol)) {
+                let rest = self.pending.split_off(last + 1);
+                self.out
+                    .extend(self.pending.drain(..).map(|w| (w.prim, w.span)));
+                self.pending = rest;
+            }
+        }
+        self.out.push((face, None));
+    }
+
+    fn segment(&mut self, prim: usize, k: usize, t0: f64, t1: f64, a: Vec3, b: Vec3) {
+        if t1 <= t0 {
+            return;
+        }
+        let (p, q) = (at(a, b, t0), at(a, b, t1));
+        let (p2, q2) = (Vec2::new(p.x, p.y), Vec2::new(q.x, q.y));
+        // The continuation of the last waiting piece of the same line joins it.
+        if let Some(w) = self.pending.last_mut() {
+            if let (Prim::Line { pts, z, .. }, Some(span)) = (&mut w.prim, &mut w.span) {
+                if span.prim == prim && continues(span.to, (k, t0)) && pts.last() == Some(&p2) {
+                    pts.push(q2);
+                    z.push(self.map.z(q.z));
+                    span.to = (k, t1);
+                    w.screen.push(q);
+                    w.bbox = [
+                        w.bbox[0].min(q.x),
+                        w.bbox[1].min(q.y),
+                        w.bbox[2].max(q.x),
+                        w.bbox[3].max(q.y),
+                    ];
+                    return;
+                }
+            }
+        }
+        let Prim::Line {
+            style,
+            phase,
+            piece,
+            pts,
+            ..
+        } = &self.prims[prim]
+        else {
+            return;
+        };
+        let before: f64 = pts.windows(2).take(k).map(|w| (w[1] - w[0]).norm()).sum();
+        let phase = phase + before + t0 * (pts[k + 1] - pts[k]).norm();
+        let line = Prim::Line {
+            pts: vec![p2, q2],
+            style: style.clone(),
+            phase,
+            piece: *piece,
+            z: vec![self.map.z(p.z), self.map.z(q.z)],
+        };
+        let span = Span {
+            prim,
+            from: (k, t0),
+            to: (k, t1),
+        };
+        self.pending
+            .push(Waiting::new(line, Some(span), vec![p, q]));
+    }
+
+    fn flush_all(&mut self) {
+        self.out
+            .extend(self.pending.drain(..).map(|w| (w.prim, w.span)));
+    }
+}
+
+/// Whether a piece ending at (segment, t) is continued by one starting at `next`.
+fn continues((k, t): (usize, f64), next: (usize, f64)) -> bool {
+    (k == next.0 && t == next.1) || (k + 1 == next.0 && t == 1.0 && next.1 == 0.0)
+}
+
+/// The pieces of each curve numbered again along it (pieces that meet take consecutive
+/// numbers, a hidden gap skips one), so that the stroke pass joins exactly those that meet.
+fn renumber(out: Vec<(Prim, Option<Span>)>, prims: &[Prim]) -> Vec<Prim> {
+    let mut by_curve: HashMap<usize, Vec<(usize, usize, Span)>> = HashMap::new();
+    for (n, (p, span)) in out.iter().enumerate() {
+        if let (
+            Prim::Line {
+                piece: Some(piece), ..
+            },
+            Some(span),
+        ) = (p, span)
+        {
+            by_curve
+                .entry(piece.curve)
+                .or_default()
+                .push((piece.index, n, *span));
+        }
+    }
+    let mut index: Vec<Option<usize>> = vec![None; out.len()];
+    for pieces in by_curve.values_mut() {
+        pieces.sort_by(|a, b| {
+            (a.0, a.2.from.0)
+                .cmp(&(b.0, b.2.from.0))
+                .then(a.2.from.1.total_cmp(&b.2.from.1))
+        });
+        let mut next = 0;
+        let mut last: Option<(usize, Span)> = None;
+        for &(orig, n, span) in pieces.iter() {
+            let meets = last.is_some_and(|(o, s)| {
+                (o == orig && continues(s.to, span.from))
+                    || (o + 1 == orig && ends_line(prims, s) && span.from == (0, 0.0))
+            });
+            next += if meets { 1 } else { 2 };
+            index[n] = Some(next);
+            last = Some((orig, span));
+        }
+    }
+    out.into_iter()
+        .zip(index)
+        .map(|((mut p, _), i)| {
+            if let (
+                Prim::Line {
+                    piece: Some(piece), ..
+                },
+                Some(i),
+            ) = (&mut p, i)
+            {
+                *piece = Piece {
+                    curve: piece.curve,
+                    index: i,
+                };
+            }
+            p
+        })
+        .collect()
+}
+
+/// Whether a piece runs to the end of its line primitive.
+fn ends_line(prims: &[Prim], s: Span) -> bool {
+    matches!(&prims[s.prim], Prim::Line { pts, .. } if s.to == (pts.len() - 2, 1.0))
+}
+
+type Box2 = [f64; 4];
+
+fn bbox(pts: impl Iterator<Item = Vec2>) -> Box2 {
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for p in pts {
+        b = [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)];
+    }
+    b
+}
+
+/// Whether two boxes meet, each grown by a small margin for the ink around lines and dots.
+fn meets(a: Box2, b: Box2) -> bool {
+    let m = 0.02
+        * ((a[2] - a[0])
+            .max(a[3] - a[1])
+            .max(b[2] - b[0])
+            .max(b[3] - b[1]));
+    let m = if m.is_finite() { m } else { 0.0 };
+    a[0] <= b[2] + m && b[0] <= a[2] + m && a[1] <= b[3] + m && b[1] <= a[3] + m
+}
+
+/// The opaque faces, as triangles in screen space on a grid of cells, for asking what hides a
+/// point or a segment.
+#[derive(Default)]
+struct Occluders {
+    /// Triangles (a fan of each face) and their nearest depth.
+    tris: Vec<([Vec3; 3], f64)>,
+    origin: Vec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    cells: Vec<Vec<u32>>,
+    /// How far behind a face something may be and still show.
+    tol: f64,
+    /// Per triangle, the last query that looked at it (so each is looked at once).
+    seen: Vec<u32>,
+    query: u32,
+}
+
+impl Occluders {
+    fn add(&mut self, face: &[Vec3]) {
+        for t in fan(face) {
+            let area =
+                (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
+            if area.abs() > 1e-300
+                && t.iter()
+                    .all(|p| p.x.is_finite() && p.y.is_finite() && p.z.is_finite())
+            {
+                let near = t[0].z.min(t[1].z).min(t[2].z);
+                self.tris.push((t, near));
+            }
+        }
+    }
+
+    /// Files the triangles under the cells they may cover: about one triangle a cell.
+    fn index(&mut self, tol: f64, guard: &Guard) -> Result<(), RenderError> {
+        self.tol = tol;
+        if self.tris.is_empty() {
+            return Ok(());
+        }
+        let b = bbox(
+            self.tris
+                .iter()
+                .flat_map(|(t, _)| t.iter().map(|p| Vec2::new(p.x, p.y))),
+        );
+        let (w, h) = ((b[2] - b[0]).max(1e-300), (b[3] - b[1]).max(1e-300));
+        let n = self.tris.len() as f64;
+        let cell = (w * h / n).sqrt().max(w.max(h) / 4096.0);
+        self.origin = Vec2::new(b[0], b[1]);
+        self.cell = cell;
+        self.nx = ((w / cell).ceil() as usize).clamp(1, 4096);
+        self.ny = ((h / cell).ceil() as usize).clamp(1, 4096);
+        guard.reserve(
+            (self.nx * self.ny).saturating_mul(std::mem::size_of::<Vec<u32>>())
+                + self.tris.len().saturating_mul(4 * 4 + 4),
+        )?;
+        self.cells = vec![Vec::new(); self.nx * self.ny];
+        for (k, (t, _)) in self.tris.iter().enumerate() {
+            if k % 4096 == 0 {
+                guard.check()?;
+            }
+            let tb = bbox(t.iter().map(|p| Vec2::new(p.x, p.y)));
+            let (x0, y0, x1, y1) = self.cell_range(tb);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    self.cells[y * self.nx + x].push(k as u32);
+                }
+            }
+        }
+        self.seen = vec![0; self.tris.len()];
+        Ok(())
+    }
+
+    fn cell_range(&self, b: Box2) -> (usize, usize, usize, usize) {
+        let c =
+            |v: f64, o: f64, n: usize| (((v - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
+        (
+            c(b[0], self.origin.x, self.nx),
+            c(b[1], self.origin.y, self.ny),
+            c(b[2], self.origin.x, self.nx),
+            c(b[3], self.origin.y, self.ny),
+        )
+    }
+
+    /// The triangles whose cells meet box `b` and that reach nearer than `far`.
+    fn candidates(&mut self, b: Box2, far: f64) -> Vec<usize> {
+        if self.cells.is_empty() || !b.iter().all(|v| v.is_finite()) {
+            return Vec::new();
+        }
+        let (x0, y0, x1, y1) = self.cell_range(b);
+        self.query = self.query.wrapping_add(1);
+        if self.query == 0 {
+            self.seen.fill(0);
+            self.query = 1;
+        }
+        let mut out = Vec::new();
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                for &k in &self.cells[y * self.nx + x] {
+                    let k = k as usize;
+                    if self.seen[k] != self.query {
+                        self.seen[k] = self.query;
+                        if self.tris[k].1 < far - self.tol {
+                            out.push(k);
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether an opaque face is in front of point `p` (by more than the tolerance).
+    fn hides(&mut self, p: Vec3) -> bool {
+        let found = self.candidates([p.x, p.y, p.x, p.y], p.z);
+        found.iter().any(|&k| self.covers(k, p))
+    }
+
+    fn covers(&self, k: usize, p: Vec3) -> bool {
+        matches!(tri_depth(&self.tris[k].0, p.x, p.y), Some(w) if w < p.z - self.tol)
+    }
+
+    /// The parts of the segment from `a` to `b` that no opaque face hides, as parameter
+    /// intervals: cut where the segment crosses a triangle's projected edge or passes
+    /// through its plane, each part then tested at its middle.
+    fn visible(&mut self, a: Vec3, b: Vec3) -> Vec<(f64, f64)> {
+        let far = a.z.max(b.z);
+        let found = self.candidates(
+            [a.x.min(b.x), a.y.min(b.y), a.x.max(b.x), a.y.max(b.y)],
+            far,
+        );
+        if found.is_empty() {
+            return vec![(0.0, 1.0)];
+        }
+        let mut cuts = vec![0.0, 1.0];
+        let (a2, d2) = (Vec2::new(a.x, a.y), Vec2::new(b.x - a.x, b.y - a.y));
+        for &k in &found {
+            let t = &self.tris[k].0;
+            for e in 0..3 {
+                let (p, q) = (t[e], t[(e + 1) % 3]);
+                if let Some(u) =
+                    crossing(a2, d2, Vec2::new(p.x, p.y), Vec2::new(q.x - p.x, q.y - p.y))
+                {
+                    cuts.push(u);
+                }
+            }
+            // Where the segment's depth passes the triangle's (less the tolerance).
+            if let (Some(pa), Some(pb)) = (plane_depth(t, a.x, a.y), plane_depth(t, b.x, b.y)) {
+                let (g0, g1) = (a.z - pa - self.tol, b.z - pb - self.tol);
+                if (g0 > 0.0) != (g1 > 0.0) {
+                    let u = g0 / (g0 - g1);
+                    if u > 0.0 && u < 1.0 {
+                        cuts.push(u);
+                    }
+                }
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
+        let mut parts: Vec<(f64, f64)> = Vec::new();
+        for w in cuts.windows(2) {
+            let m = (w[0] + w[1]) / 2.0;
+            let p = a + (b - a) * m;
+            if found.iter().any(|&k| self.covers(k, p)) {
+                continue;
+            }
+            match parts.last_mut() {
+                Some(last) if last.1 == w[0] => last.1 = w[1],
+                _ => parts.push((w[0], w[1])),
+            }
+        }
+        parts
+    }
+}
+
+/// Where segment a + u·d crosses segment p + v·e, for u strictly between 0 and 1.
+fn crossing(a: Vec2, d: Vec2, p: Vec2, e: Vec2) -> Option<f64> {
+    let den = d.cross(e);
+    if den.abs() < 1e-300 {
+        return None;
+    }
+    let ap = p - a;
+    let u = ap.cross(e) / den;
+    let v = ap.cross(d) / den;
+    (u > 0.0 && u < 1.0 && (-1e-9..=1.0 + 1e-9).contains(&v)).then_some(u)
+}

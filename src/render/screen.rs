@@ -1,0 +1,228 @@
+//! Geometry in screen space: x and y as projected, and the depth `w` made affine (see
+//! [`DepthMap`]), so that depths interpolate linearly across a face's projection. What is
+//! nearer has the smaller `w`.
+
+use crate::algebra::{Vec2, Vec3};
+
+/// The depth made affine: `w = z` for an orthographic view; `w = d - d²/z` for a
+/// perspective one (eye at distance `d` from the target). The second is a projective
+/// function of the camera coordinates, so planes stay planes and depth is linear across a
+/// projected face; it equals z - d near the target, so tolerances keep their units.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DepthMap {
+    pub perspective: bool,
+    pub dist: f64,
+}
+
+impl DepthMap {
+    pub(crate) fn w(&self, z: f64) -> f64 {
+        if self.perspective {
+            self.dist - self.dist * self.dist / z
+        } else {
+            z
+        }
+    }
+    pub(crate) fn z(&self, w: f64) -> f64 {
+        if self.perspective {
+            self.dist * self.dist / (self.dist - w)
+        } else {
+            w
+        }
+    }
+    pub(crate) fn screen(&self, p: Vec2, z: f64) -> Vec3 {
+        Vec3::new(p.x, p.y, self.w(z))
+    }
+}
+
+/// The barycentric weights of (x, y) in a triangle's projection; `None` for a triangle seen
+/// edge on.
+pub(crate) fn barycentric(t: &[Vec3; 3], x: f64, y: f64) -> Option<[f64; 3]> {
+    let (a, b, c) = (t[0], t[1], t[2]);
+    let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if area.is_nan() || area.abs() <= 1e-300 {
+        return None;
+    }
+    let wa = ((b.x - x) * (c.y - y) - (b.y - y) * (c.x - x)) / area;
+    let wb = ((c.x - x) * (a.y - y) - (c.y - y) * (a.x - x)) / area;
+    Some([wa, wb, 1.0 - wa - wb])
+}
+
+/// The depth at (x, y) of the plane through a triangle.
+pub(crate) fn plane_depth(t: &[Vec3; 3], x: f64, y: f64) -> Option<f64> {
+    let w = barycentric(t, x, y)?;
+    Some(w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z)
+}
+
+/// The depth at (x, y) of a triangle, if the point is on it (its edges included).
+pub(crate) fn tri_depth(t: &[Vec3; 3], x: f64, y: f64) -> Option<f64> {
+    let w = barycentric(t, x, y)?;
+    const EDGE: f64 = -1e-9;
+    w.iter()
+        .all(|&v| v >= EDGE)
+        .then(|| w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z)
+}
+
+/// Over the part of the segment from `a` to `b` that lies on the triangle's projection, the
+/// least and greatest of (the segment's depth − the triangle's): `None` if no part does.
+/// The difference is linear along the segment, so its extremes are at the part's ends,
+/// which clipping by the three barycentric weights (affine along it) finds.
+pub(crate) fn gap_range(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<(f64, f64)> {
+    let (wa, wb) = (barycentric(t, a.x, a.y)?, barycentric(t, b.x, b.y)?);
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for k in 0..3 {
+        let (u, v) = (wa[k], wb[k]);
+        if u < 0.0 && v < 0.0 {
+            return None;
+        }
+        if u < 0.0 {
+            lo = lo.max(u / (u - v));
+        } else if v < 0.0 {
+            hi = hi.min(u / (u - v));
+        }
+    }
+    if lo > hi {
+        return None;
+    }
+    let gap = |s: f64| {
+        let p = a + (b - a) * s;
+        plane_depth(t, p.x, p.y).map(|w| p.z - w)
+    };
+    let (g0, g1) = (gap(lo)?, gap(hi)?);
+    Some((g0.min(g1), g0.max(g1)))
+}
+
+/// The triangles of a face's fan from its first point.
+pub(crate) fn fan(face: &[Vec3]) -> impl Iterator<Item = [Vec3; 3]> + '_ {
+    (1..face.len().saturating_sub(1)).map(move |i| [face[0], face[i], face[i + 1]])
+}
+
+/// Something in screen space: a face, a segment or a point.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Shape<'a> {
+    Face(&'a [Vec3]),
+    Segment(Vec3, Vec3),
+    Point(Vec3),
+}
+
+/// Whether part of `x` lies behind `y` (by more than `tol`) where their projections
+/// overlap. For two faces the depth difference is linear over each overlap of two of their
+/// triangles, a convex polygon whose corners lie on an edge of one inside the other: the
+/// edges of each, clipped to the other, find the extremes.
+pub(crate) fn behind(x: Shape, y: Shape, tol: f64) -> bool {
+    match (x, y) {
+        (Shape::Face(xf), Shape::Face(yf)) => fan(xf).any(|tx| {
+            fan(yf).any(|ty| {
+                let x_edges = (0..3).any(|e| {
+                    gap_range(&ty, tx[e], tx[(e + 1) % 3]).is_some_and(|(_, hi)| hi > tol)
+                });
+                x_edges
+                    || (0..3).any(|e| {
+                        gap_range(&tx, ty[e], ty[(e + 1) % 3]).is_some_and(|(lo, _)| lo < -tol)
+                    })
+            })
+        }),
+        (Shape::Segment(a, b), Shape::Face(yf)) => {
+            fan(yf).any(|t| gap_range(&t, a, b).is_some_and(|(_, hi)| hi > tol))
+        }
+        (Shape::Point(p), Shape::Face(yf)) => {
+            fan(yf).any(|t| tri_depth(&t, p.x, p.y).is_some_and(|w| p.z > w + tol))
+        }
+        (Shape::Face(xf), Shape::Segment(a, b)) => {
+            fan(xf).any(|t| gap_range(&t, a, b).is_some_and(|(lo, _)| lo < -tol))
+        }
+        (Shape::Face(xf), Shape::Point(p)) => {
+            fan(xf).any(|t| tri_depth(&t, p.x, p.y).is_some_and(|w| p.z < w - tol))
+        }
+        // Curves and dots do not hide one another.
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tri(w: [f64; 3]) -> [Vec3; 3] {
+        [
+            Vec3::new(0.0, 0.0, w[0]),
+            Vec3::new(4.0, 0.0, w[1]),
+            Vec3::new(0.0, 4.0, w[2]),
+        ]
+    }
+
+    #[test]
+    fn the_perspective_depth_keeps_planes_planar() {
+        // Three camera-space points on a plane, and the midpoint of two of them: in screen
+        // space the midpoint's depth must be the plane's there.
+        let m = DepthMap {
+            perspective: true,
+            dist: 5.0,
+        };
+        let cam = [
+            Vec3::new(1.0, 0.0, 4.0),
+            Vec3::new(-1.0, 2.0, 7.0),
+            Vec3::new(0.5, -1.0, 9.0),
+        ];
+        let screen = |p: Vec3| m.screen(Vec2::new(p.x * 5.0 / p.z, p.y * 5.0 / p.z), p.z);
+        let t = [screen(cam[0]), screen(cam[1]), screen(cam[2])];
+        let inside = (cam[0] + cam[1] + cam[2]) * (1.0 / 3.0);
+        let s = screen(inside);
+        let on_plane = plane_depth(&t, s.x, s.y).unwrap();
+        assert!((on_plane - s.z).abs() < 1e-12, "{on_plane} vs {}", s.z);
+        assert!((m.z(m.w(6.5)) - 6.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_gap_along_a_segment_is_found_at_the_ends_of_its_part_on_the_triangle() {
+        // The triangle at depth 1; the segment from (-2, 1) at depth 0 to (6, 1) at depth 8
+        // enters at x = 0 (depth 2) and leaves at x = 3 (depth 5).
+        let t = tri([1.0; 3]);
+        let (lo, hi) = gap_range(&t, Vec3::new(-2.0, 1.0, 0.0), Vec3::new(6.0, 1.0, 8.0)).unwrap();
+        assert!(
+            (lo - 1.0).abs() < 1e-12 && (hi - 4.0).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        assert!(gap_range(&t, Vec3::new(5.0, 5.0, 0.0), Vec3::new(6.0, 5.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn a_face_is_behind_another_only_where_they_overlap() {
+        let near = tri([1.0; 3]);
+        let far = tri([2.0; 3]);
+        assert!(behind(Shape::Face(&far), Shape::Face(&near), 1e-9));
+        assert!(!behind(Shape::Face(&near), Shape::Face(&far), 1e-9));
+        // Far, but beside it on screen: not behind.
+        let beside: Vec<Vec3> = far
+            .iter()
+            .map(|p| Vec3::new(p.x + 10.0, p.y, p.z))
+            .collect();
+        assert!(!behind(Shape::Face(&beside), Shape::Face(&near), 1e-9));
+        // Two faces sharing an edge, folding away from each other: neither is behind.
+        let a = [
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 1.0),
+        ];
+        let b = [
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.5, -1.0, 3.0),
+        ];
+        assert!(!behind(Shape::Face(&a), Shape::Face(&b), 1e-9));
+        assert!(!behind(Shape::Face(&b), Shape::Face(&a), 1e-9));
+        // A point and a segment behind a face, and in front of it.
+        assert!(behind(
+            Shape::Point(Vec3::new(1.0, 1.0, 3.0)),
+            Shape::Face(&near),
+            1e-9
+        ));
+        assert!(behind(
+            Shape::Face(&far),
+            Shape::Point(Vec3::new(1.0, 1.0, 0.0)),
+            1e-9
+        ));
+        let (a, b) = (Vec3::new(1.0, 1.0, 0.0), Vec3::new(2.0, 1.0, 0.5));
+        assert!(!behind(Shape::Segment(a, b), Shape::Face(&near), 1e-9));
+        assert!(behind(Shape::Face(&near), Shape::Segment(a, b), 1e-9));
+    }
+}
