@@ -310,3 +310,39 @@ fn a_dot_on_the_front_of_the_cylinder_shows_and_one_behind_it_does_not() {
         }
     }
 }
+
+#[test]
+fn a_curve_on_a_translucent_surface_is_not_dimmed_by_it() {
+    // A curve lying in the plane y = -0.5 of a half-opaque white surface: on it, not behind
+    // it, whichever is drawn first (the painter's order of centroids put it under some faces).
+    let camera = Vec3::new(0.4, -6.0, 0.8);
+    let plane = Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.x, -0.5, uv.y)),
+        Vec2::new(-1.2, -1.2),
+        Vec2::new(1.2, 1.2),
+        6,
+        6,
+    )
+    .unwrap();
+    let curve: Vec<Vec3> = (0..=60)
+        .map(|i| {
+            let x = -1.0 + i as f64 / 30.0;
+            Vec3::new(x, -0.5, 0.6 * (3.0 * x).sin())
+        })
+        .collect();
+    let mask = alone(camera, std::slice::from_ref(&curve));
+    for first in [false, true] {
+        let mut pic = frame(camera);
+        let white_half = Pen::color(named_color("white").unwrap()).combine(&Pen::opacity(0.5));
+        if first {
+            pic.draw_path3(&polyline(curve.clone()), &red_pen(), ArrowSpec::NONE);
+        }
+        pic.draw_surface(&plane, &white_half, None, false);
+        if !first {
+            pic.draw_path3(&polyline(curve.clone()), &red_pen(), ArrowSpec::NONE);
+        }
+        let seen = red_fraction(&pic.render().unwrap(), &mask);
+        eprintln!("curve on a translucent plane, first {first}: {seen:.3} undimmed");
+        assert!(seen >= 0.98, "first = {first}: {seen:.3} undimmed");
+    }
+}

@@ -21,7 +21,7 @@
 use super::bsp::{self, Fragment};
 use super::scene::{Piece, Prim};
 pub(crate) use super::screen::DepthMap;
-use super::screen::{behind, fan, plane_depth, tri_depth, Shape};
+use super::screen::{behind, fan, gap_range, plane_depth, tri_depth, Shape};
 use super::RenderError;
 use crate::algebra::{Vec2, Vec3};
 use crate::guard::Guard;
@@ -564,7 +564,9 @@ impl Occluders {
 
     /// The parts of the segment from `a` to `b` that no opaque face hides, as parameter
     /// intervals: cut where the segment crosses a triangle's projected edge or passes
-    /// through its plane, each part then tested at its middle.
+    /// through its plane, each part then tested at its middle. A segment that goes clearly
+    /// behind a triangle (beyond the tolerance) passes through it, and is hidden from where
+    /// it crosses its plane; one that stays within the tolerance lies on it and shows.
     fn visible(&mut self, a: Vec3, b: Vec3) -> Vec<(f64, f64)> {
         let far = a.z.max(b.z);
         let found = self.candidates(
@@ -575,6 +577,8 @@ impl Occluders {
             return vec![(0.0, 1.0)];
         }
         let mut cuts = vec![0.0, 1.0];
+        // Per candidate: whether the segment passes through it.
+        let mut through = Vec::with_capacity(found.len());
         let (a2, d2) = (Vec2::new(a.x, a.y), Vec2::new(b.x - a.x, b.y - a.y));
         for &k in &found {
             let t = &self.tris[k].0;
@@ -586,13 +590,18 @@ impl Occluders {
                     cuts.push(u);
                 }
             }
-            // Where the segment's depth passes the triangle's (less the tolerance).
+            let passes = gap_range(t, a, b).is_some_and(|(_, hi)| hi > self.tol);
+            through.push(passes);
+            // Where the segment's depth passes the triangle's plane (or the tolerance
+            // behind it).
             if let (Some(pa), Some(pb)) = (plane_depth(t, a.x, a.y), plane_depth(t, b.x, b.y)) {
-                let (g0, g1) = (a.z - pa - self.tol, b.z - pb - self.tol);
-                if (g0 > 0.0) != (g1 > 0.0) {
-                    let u = g0 / (g0 - g1);
-                    if u > 0.0 && u < 1.0 {
-                        cuts.push(u);
+                for level in [0.0, self.tol] {
+                    let (g0, g1) = (a.z - pa - level, b.z - pb - level);
+                    if (g0 > 0.0) != (g1 > 0.0) {
+                        let u = g0 / (g0 - g1);
+                        if u > 0.0 && u < 1.0 {
+                            cuts.push(u);
+                        }
                     }
                 }
             }
@@ -603,7 +612,11 @@ impl Occluders {
         for w in cuts.windows(2) {
             let m = (w[0] + w[1]) / 2.0;
             let p = a + (b - a) * m;
-            if found.iter().any(|&k| self.covers(k, p)) {
+            let hidden = found.iter().zip(&through).any(|(&k, &passes)| {
+                let level = if passes { 0.0 } else { self.tol };
+                tri_depth(&self.tris[k].0, p.x, p.y).is_some_and(|w| w < p.z - level)
+            });
+            if hidden {
                 continue;
             }
             match parts.last_mut() {
