@@ -16,6 +16,7 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("labels", 460, 240),
     ("arrows", 460, 230),
     ("arrows3", 300, 300),
+    ("hidden_lines", 400, 300),
 ];
 
 fn examples_dir() -> PathBuf {

@@ -10,13 +10,15 @@
 //! the projection's target lands at the 2-D origin, its right/up directions along x/y.
 //!
 //! # Depth
-//! A painter's algorithm over small primitives: surface faces (one polygon per grid quad),
-//! the faces of arrow heads' cones, curves cut into short polyline chunks and dots are each
-//! given the view depth of their centroid and painted far to near. Curves, mesh lines, heads
-//! and dots get a small bias towards the viewer so that lines lying on a surface stay
-//! visible. Labels are drawn last, on top, as Asymptote does. The chunks of a curve are
-//! joined again into one stroke wherever that order allows (`strokes`), and painted
-//! seamlessly where it does not (`seams`), so that a thick or translucent line has one
+//! Surface faces (one polygon per grid quad), the faces of arrow heads' cones, curves cut into
+//! short polyline chunks and dots are sorted far to near by the depth of their centroids
+//! (curves, mesh lines, heads and dots with a small bias towards the viewer). That order is
+//! then made exact where it matters (`hidden`, on a binary space partition in `bsp`): in the
+//! PNG, where a depth buffer (`depth`) hides what opaque faces hide, for the translucent faces,
+//! curves and dots; in SVG and PDF for everything, with the parts of curves and the dots that
+//! opaque faces hide cut away. Labels are drawn last, on top, as Asymptote does. The chunks
+//! of a curve are joined again into one stroke wherever the order allows (`strokes`), and
+//! painted seamlessly where it does not (`seams`), so that a thick or translucent line has one
 //! colour all along.
 //!
 //! # Fitting
