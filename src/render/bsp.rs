@@ -11,7 +11,7 @@
 //! the order given (the painter's order of centroids), so a pathological scene costs at
 //! most a bounded number of times its input.
 
-use super::screen::{behind, Shape};
+use super::screen::{behind, meets, Grid, Shape};
 use crate::algebra::Vec3;
 use crate::guard::{Guard, Stop};
 
@@ -515,7 +515,8 @@ impl Overlaps {
             ) + face_points.saturating_mul(std::mem::size_of::<Vec3>()),
         )?;
         let mut of: Vec<Option<Vec<u32>>> = vec![Some(Vec::new()); n];
-        let grid = Grid::new(&boxes, guard)?;
+        let just_boxes: Vec<[f64; 4]> = boxes.iter().map(|b| b.1).collect();
+        let grid = Grid::new(&just_boxes, guard)?;
         let mut seen = vec![u32::MAX; boxes.len()];
         for (q, &f) in faces.iter().enumerate() {
             if q % 1024 == 0 {
@@ -617,109 +618,6 @@ enum Geom {
     Point(Vec3),
 }
 
-fn meets(a: [f64; 4], b: [f64; 4]) -> bool {
-    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
-}
-
-/// Boxes filed under the cells of a uniform grid, about one a cell.
-struct Grid {
-    origin: (f64, f64),
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    cells: Vec<Vec<u32>>,
-    /// Boxes too large (or not finite) to file: met by every query.
-    everywhere: Vec<u32>,
-}
-
-/// The most cells one box is filed under.
-const MAX_CELLS: usize = 1024;
-
-impl Grid {
-    fn new(boxes: &[(usize, [f64; 4])], guard: &Guard) -> Result<Grid, Stop> {
-        let finite = |b: &[f64; 4]| b.iter().all(|v| v.is_finite());
-        let mut all = [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        for (_, b) in boxes.iter().filter(|(_, b)| finite(b)) {
-            all = [
-                all[0].min(b[0]),
-                all[1].min(b[1]),
-                all[2].max(b[2]),
-                all[3].max(b[3]),
-            ];
-        }
-        let (w, h) = ((all[2] - all[0]).max(1e-300), (all[3] - all[1]).max(1e-300));
-        let cell = (w * h / boxes.len().max(1) as f64)
-            .sqrt()
-            .max(w.max(h) / 2048.0);
-        let mut grid = Grid {
-            origin: (all[0], all[1]),
-            cell,
-            nx: ((w / cell).ceil() as usize).clamp(1, 2048),
-            ny: ((h / cell).ceil() as usize).clamp(1, 2048),
-            cells: Vec::new(),
-            everywhere: Vec::new(),
-        };
-        if !w.is_finite() || !h.is_finite() {
-            grid.nx = 1;
-            grid.ny = 1;
-        }
-        guard.reserve((grid.nx * grid.ny).saturating_mul(std::mem::size_of::<Vec<u32>>()))?;
-        grid.cells = vec![Vec::new(); grid.nx * grid.ny];
-        for (k, (_, b)) in boxes.iter().enumerate() {
-            match grid
-                .range(b)
-                .filter(|r| (r.2 - r.0 + 1) * (r.3 - r.1 + 1) <= MAX_CELLS)
-            {
-                Some((x0, y0, x1, y1)) => {
-                    for y in y0..=y1 {
-                        for x in x0..=x1 {
-                            grid.cells[y * grid.nx + x].push(k as u32);
-                        }
-                    }
-                }
-                None => grid.everywhere.push(k as u32),
-            }
-        }
-        guard.reserve(boxes.len().saturating_mul(8))?;
-        Ok(grid)
-    }
-
-    fn range(&self, b: &[f64; 4]) -> Option<(usize, usize, usize, usize)> {
-        if !b.iter().all(|v| v.is_finite()) {
-            return None;
-        }
-        let c =
-            |v: f64, o: f64, n: usize| (((v - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
-        Some((
-            c(b[0], self.origin.0, self.nx),
-            c(b[1], self.origin.1, self.ny),
-            c(b[2], self.origin.0, self.nx),
-            c(b[3], self.origin.1, self.ny),
-        ))
-    }
-
-    /// Calls `f` with each box filed where `b` may meet it (some more than once).
-    fn visit(&self, b: [f64; 4], mut f: impl FnMut(usize)) {
-        self.everywhere.iter().for_each(|&k| f(k as usize));
-        let Some((x0, y0, x1, y1)) = self.range(&b) else {
-            self.cells.iter().flatten().for_each(|&k| f(k as usize));
-            return;
-        };
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                self.cells[y * self.nx + x]
-                    .iter()
-                    .for_each(|&k| f(k as usize));
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -807,89 +705,6 @@ mod tests {
         };
         let out = order(scene, tol(), 100, &guard()).unwrap();
         assert_eq!(ids(&out), vec![5, 0, 1]);
-    }
-
-    /// The depth at (x, y) of a face (a fan of triangles), if it covers the point.
-    fn depth_at(pts: &[Vec3], x: f64, y: f64) -> Option<f64> {
-        for i in 1..pts.len() - 1 {
-            let (a, b, c) = (pts[0], pts[i], pts[i + 1]);
-            let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-            if area.abs() < 1e-12 {
-                continue;
-            }
-            let wa = ((b.x - x) * (c.y - y) - (b.y - y) * (c.x - x)) / area;
-            let wb = ((c.x - x) * (a.y - y) - (c.y - y) * (a.x - x)) / area;
-            let wc = 1.0 - wa - wb;
-            if wa > 1e-9 && wb > 1e-9 && wc > 1e-9 {
-                return Some(wa * a.z + wb * b.z + wc * c.z);
-            }
-        }
-        None
-    }
-
-    /// A small deterministic generator (the test needs no crate).
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
-
-    /// Sample points where the fragments covering them are not painted far to near (each
-    /// later one nearer or equal), or where the last painted is not the nearest input face.
-    fn misordered(out: &[Fragment], faces: &[(usize, Vec<Vec3>)]) -> usize {
-        let mut bad = 0;
-        for sx in 0..40 {
-            for sy in 0..40 {
-                let (x, y) = ((sx as f64 + 0.37) / 40.0, (sy as f64 + 0.61) / 40.0);
-                let depths: Vec<f64> = out
-                    .iter()
-                    .filter_map(|f| match f {
-                        Fragment::Face { pts, .. } => depth_at(pts, x, y),
-                        _ => None,
-                    })
-                    .collect();
-                let truth = faces
-                    .iter()
-                    .filter_map(|(_, p)| depth_at(p, x, y))
-                    .fold(f64::INFINITY, f64::min);
-                let ordered = depths.windows(2).all(|w| w[1] <= w[0] + 1e-9);
-                let nearest_last = depths.last().is_none_or(|&d| (d - truth).abs() < 1e-6);
-                if !(ordered && nearest_last) {
-                    bad += 1;
-                }
-            }
-        }
-        bad
-    }
-
-    #[test]
-    fn random_triangles_that_cut_through_each_other_are_painted_in_a_true_order() {
-        let mut rng = Lcg(7);
-        let mut wrong_by_id = 0;
-        for _ in 0..20 {
-            let faces: Vec<(usize, Vec<Vec3>)> = (0..12)
-                .map(|id| {
-                    let tri = (0..3)
-                        .map(|_| Vec3::new(rng.next(), rng.next(), rng.next() * 2.0))
-                        .collect();
-                    (id, tri)
-                })
-                .collect();
-            let scene = Scene {
-                faces: faces.clone(),
-                ..Scene::default()
-            };
-            let out = order(scene.clone(), tol(), 10_000, &guard()).unwrap();
-            assert_eq!(misordered(&out, &faces), 0);
-            // The oracle can tell: painted in the order given, the same faces are wrong.
-            wrong_by_id += misordered(&order(scene, tol(), 0, &guard()).unwrap(), &faces);
-        }
-        assert!(wrong_by_id > 0);
     }
 
     #[test]

@@ -19,6 +19,7 @@
 //! stroked as one path.
 
 use super::bsp::{self, Fragment};
+use super::occlusion;
 use super::scene::{Piece, Prim};
 pub(crate) use super::screen::DepthMap;
 use super::screen::{behind, fan, gap_range, plane_depth, tri_depth, Shape};
@@ -112,7 +113,7 @@ pub(crate) fn order(
     };
     occluders.index(tol.line, guard)?;
     let budget = 4 * (scene.faces.len() + scene.segments.len()) + 10_000;
-    let frags = bsp::order(scene, tol, budget, guard)?;
+    let frags = occlusion::order(scene, tol, budget, guard)?;
     let mut out = Painting {
         prims: &prims,
         map,

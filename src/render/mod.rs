@@ -40,6 +40,7 @@ mod depth;
 mod encode;
 mod hidden;
 pub mod label;
+mod occlusion;
 mod output;
 pub mod path;
 pub mod pathtime;

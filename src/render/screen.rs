@@ -3,6 +3,7 @@
 //! nearer has the smaller `w`.
 
 use crate::algebra::{Vec2, Vec3};
+use crate::guard::{Guard, Stop};
 
 /// The depth made affine: `w = z` for an orthographic view; `w = d - d²/z` for a
 /// perspective one (eye at distance `d` from the target). The second is a projective
@@ -135,6 +136,118 @@ pub(crate) fn behind(x: Shape, y: Shape, tol: f64) -> bool {
         }
         // Curves and dots do not hide one another.
         _ => false,
+    }
+}
+
+/// Whether two boxes (x0, y0, x1, y1) meet.
+pub(crate) fn meets(a: [f64; 4], b: [f64; 4]) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
+/// The box (x0, y0, x1, y1) round points' projections.
+pub(crate) fn bounds(pts: impl IntoIterator<Item = Vec3>) -> [f64; 4] {
+    pts.into_iter().fold(
+        [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY],
+        |b, p| [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)],
+    )
+}
+
+/// Boxes filed under the cells of a uniform grid, about one a cell.
+pub(crate) struct Grid {
+    origin: (f64, f64),
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    cells: Vec<Vec<u32>>,
+    /// Boxes too large (or not finite) to file: met by every query.
+    everywhere: Vec<u32>,
+}
+
+/// The most cells one box is filed under.
+const MAX_CELLS: usize = 1024;
+
+impl Grid {
+    pub(crate) fn new(boxes: &[[f64; 4]], guard: &Guard) -> Result<Grid, Stop> {
+        let finite = |b: &[f64; 4]| b.iter().all(|v| v.is_finite());
+        let mut all = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for b in boxes.iter().filter(|b| finite(b)) {
+            all = [
+                all[0].min(b[0]),
+                all[1].min(b[1]),
+                all[2].max(b[2]),
+                all[3].max(b[3]),
+            ];
+        }
+        let (w, h) = ((all[2] - all[0]).max(1e-300), (all[3] - all[1]).max(1e-300));
+        let cell = (w * h / boxes.len().max(1) as f64)
+            .sqrt()
+            .max(w.max(h) / 2048.0);
+        let mut grid = Grid {
+            origin: (all[0], all[1]),
+            cell,
+            nx: ((w / cell).ceil() as usize).clamp(1, 2048),
+            ny: ((h / cell).ceil() as usize).clamp(1, 2048),
+            cells: Vec::new(),
+            everywhere: Vec::new(),
+        };
+        if !w.is_finite() || !h.is_finite() {
+            grid.nx = 1;
+            grid.ny = 1;
+        }
+        guard.reserve((grid.nx * grid.ny).saturating_mul(std::mem::size_of::<Vec<u32>>()))?;
+        grid.cells = vec![Vec::new(); grid.nx * grid.ny];
+        for (k, b) in boxes.iter().enumerate() {
+            match grid
+                .range(b)
+                .filter(|r| (r.2 - r.0 + 1) * (r.3 - r.1 + 1) <= MAX_CELLS)
+            {
+                Some((x0, y0, x1, y1)) => {
+                    for y in y0..=y1 {
+                        for x in x0..=x1 {
+                            grid.cells[y * grid.nx + x].push(k as u32);
+                        }
+                    }
+                }
+                None => grid.everywhere.push(k as u32),
+            }
+        }
+        guard.reserve(boxes.len().saturating_mul(8))?;
+        Ok(grid)
+    }
+
+    fn range(&self, b: &[f64; 4]) -> Option<(usize, usize, usize, usize)> {
+        if !b.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let c =
+            |v: f64, o: f64, n: usize| (((v - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
+        Some((
+            c(b[0], self.origin.0, self.nx),
+            c(b[1], self.origin.1, self.ny),
+            c(b[2], self.origin.0, self.nx),
+            c(b[3], self.origin.1, self.ny),
+        ))
+    }
+
+    /// Calls `f` with the index of each box filed where `b` may meet it (some more than once).
+    pub(crate) fn visit(&self, b: [f64; 4], mut f: impl FnMut(usize)) {
+        self.everywhere.iter().for_each(|&k| f(k as usize));
+        let Some((x0, y0, x1, y1)) = self.range(&b) else {
+            self.cells.iter().flatten().for_each(|&k| f(k as usize));
+            return;
+        };
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                self.cells[y * self.nx + x]
+                    .iter()
+                    .for_each(|&k| f(k as usize));
+            }
+        }
     }
 }
 
