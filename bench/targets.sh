@@ -33,13 +33,6 @@ same_output() {
   fi
 }
 
-# Start-up, subtracted from each language's times below: DQ on a one-line script, Lua and
-# CPython on an empty program, an empty C program.
-dq0=$(best_us "$runs" "$dq" "$tmp/empty.dq")
-lua0=$(best_us "$runs" "$lua" -e '')
-py0=$(best_us "$runs" "$python" -c pass)
-c0=$(best_us "$runs" "$tmp/empty")
-
 ms() { awk -v us="$1" 'BEGIN { printf "%.1f", us / 1000 }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / (b > 0 ? b : 1) }'; }
 # verdict X OP LIMIT: whether X meets its target, X OP LIMIT (OP is <, <= or >=).
@@ -48,34 +41,55 @@ verdict() {
     ok = op == "<" ? x < lim : op == "<=" ? x <= lim : x >= lim
     printf "(target %s %s: %s)", op, lim, ok ? "met" : "not met" }'
 }
-# row NAME KIND LIMIT: times NAME.dq and the twins that exist, prints whole and net ms. KIND
-# names the target's ratio: lua (DQ/Lua <= LIMIT), c (DQ/C <= LIMIT), py (CPython/DQ >= LIMIT).
+
+# Start-up, subtracted from each language's times below: DQ on a one-line script, Lua and
+# CPython on an empty program, an empty C program. Each is "WALL CPU" in µs.
+read -r dq0 dq0_cpu <<< "$(best_us "$runs" "$dq" "$tmp/empty.dq")"
+read -r lua0 lua0_cpu <<< "$(best_us "$runs" "$lua" -e '')"
+read -r py0 py0_cpu <<< "$(best_us "$runs" "$python" -c pass)"
+read -r c0 c0_cpu <<< "$(best_us "$runs" "$tmp/empty")"
+
+# row NAME KIND LIMIT: times NAME.dq and the twins that exist; adds a line to the wall-time
+# table and one to the CPU-time table. KIND names the target's ratio: lua (DQ/Lua <= LIMIT),
+# c (DQ/C <= LIMIT), py (CPython/DQ >= LIMIT).
 row() {
-  local name=$1 kind=$2 limit=$3 d l="" p="" c="" cells="" r
+  local name=$1 kind=$2 limit=$3 d d_cpu l=0 l_cpu=0 p=0 p_cpu=0 c=0 c_cpu=0
   "$dq" "bench/$name.dq" > "$tmp/$name.out"
-  d=$(best_us "$runs" "$dq" "bench/$name.dq")
-  if [ -f "bench/$name.lua" ]; then same_output "$name" "$lua" "bench/$name.lua"; l=$(best_us "$runs" "$lua" "bench/$name.lua"); fi
-  if [ -f "bench/$name.py" ]; then same_output "$name" "$python" "bench/$name.py"; p=$(best_us "$runs" "$python" "bench/$name.py"); fi
+  read -r d d_cpu <<< "$(best_us "$runs" "$dq" "bench/$name.dq")"
+  if [ -f "bench/$name.lua" ]; then
+    same_output "$name" "$lua" "bench/$name.lua"
+    read -r l l_cpu <<< "$(best_us "$runs" "$lua" "bench/$name.lua")"
+  fi
+  if [ -f "bench/$name.py" ]; then
+    same_output "$name" "$python" "bench/$name.py"
+    read -r p p_cpu <<< "$(best_us "$runs" "$python" "bench/$name.py")"
+  fi
   if [ -f "bench/$name.c" ]; then
     gcc -O2 -o "$tmp/$name" "bench/$name.c" -lm
-    same_output "$name" "$tmp/$name"; c=$(best_us "$runs" "$tmp/$name")
+    same_output "$name" "$tmp/$name"
+    read -r c c_cpu <<< "$(best_us "$runs" "$tmp/$name")"
   fi
-  for pair in "$d:$dq0" "$l:$lua0" "$p:$py0" "$c:$c0"; do
-    local t=${pair%%:*} t0=${pair##*:}
-    if [ -n "$t" ]; then cells+=" $(ms "$t") / $(ms $((t - t0))) |"; else cells+=" — |"; fi
+  table_line "$name" "$kind" "$limit" "$d $dq0 $l $lua0 $p $py0 $c $c0" >> "$tmp/wall.md"
+  table_line "$name" "$kind" "$limit" "$d_cpu $dq0_cpu $l_cpu $lua0_cpu $p_cpu $py0_cpu $c_cpu $c0_cpu" >> "$tmp/cpu.md"
+}
+# table_line NAME KIND LIMIT "DQ DQ0 LUA LUA0 PY PY0 C C0": a Markdown table line, each cell the
+# whole time / the time net of start-up (0: no such twin), then the target's ratio of net times.
+table_line() {
+  local name=$1 kind=$2 limit=$3 cells="" r
+  local -a t
+  read -r -a t <<< "$4"
+  for k in 0 2 4 6; do
+    if [ "${t[k]}" -gt 0 ]; then cells+=" $(ms "${t[k]}") / $(ms $((t[k] - t[k + 1]))) |"; else cells+=" — |"; fi
   done
   case $kind in
-    lua) r=$(ratio $((d - dq0)) $((l - lua0))); r="DQ/Lua $r $(verdict "$r" "<=" "$limit")" ;;
-    c) r=$(ratio $((d - dq0)) $((c - c0))); r="DQ/C $r $(verdict "$r" "<=" "$limit")" ;;
-    py) r=$(ratio $((p - py0)) $((d - dq0))); r="CPython/DQ $r $(verdict "$r" ">=" "$limit")" ;;
+    lua) r=$(ratio $((t[0] - t[1])) $((t[2] - t[3]))); r="DQ/Lua $r $(verdict "$r" "<=" "$limit")" ;;
+    c) r=$(ratio $((t[0] - t[1])) $((t[6] - t[7]))); r="DQ/C $r $(verdict "$r" "<=" "$limit")" ;;
+    py) r=$(ratio $((t[4] - t[5])) $((t[0] - t[1]))); r="CPython/DQ $r $(verdict "$r" ">=" "$limit")" ;;
   esac
   echo "| $name |$cells $r |"
 }
 
 echo "best of $runs, $(uptime | sed 's/.*load/load/'); $("$lua" -v 2>&1 | cut -d' ' -f1-2), $("$python" --version), $(gcc --version | head -1)"
-echo "times in ms, whole process / net of that language's start-up (a Markdown table):"
-echo "| benchmark | DQ | Lua 5.4 | CPython | C, gcc -O2 | ratio of net times |"
-echo "|---|---:|---:|---:|---:|---|"
 row fib32 lua 1
 row fib32_if lua 1
 # Not in the issue's list, but it asks the same speed of every way of writing a function:
@@ -88,7 +102,19 @@ row arrays py 3
 # The generated program must check and run (it prints one number); then checking alone is timed.
 "$dq" check "$tmp/check10k.dq"
 "$dq" "$tmp/check10k.dq" >/dev/null
-chk=$(best_us "$runs" "$dq" check "$tmp/check10k.dq")
+read -r chk chk_cpu <<< "$(best_us "$runs" "$dq" check "$tmp/check10k.dq")"
+
+header="| benchmark | DQ | Lua 5.4 | CPython | C, gcc -O2 | ratio of net times |
+|---|---:|---:|---:|---:|---|"
+echo "Wall time in ms (the target's measure), whole process / net of that language's start-up:"
+echo "$header"
+cat "$tmp/wall.md"
 echo "start-up: DQ on a one-line script $(ms "$dq0") ms $(verdict "$(ms "$dq0")" "<" 5); Lua $(ms "$lua0"), CPython $(ms "$py0"), C $(ms "$c0")"
 echo "checking $(wc -l < "$tmp/check10k.dq") generated lines (bench/gen_check.py), dq check: $(ms "$chk") ms whole, $(ms $((chk - dq0))) ms net $(verdict "$(ms $((chk - dq0)))" "<" 100)"
+echo
+echo "CPU time (user + system, 1 ms resolution) in ms, whole / net; it moves less on a busy machine:"
+echo "$header"
+cat "$tmp/cpu.md"
+echo "start-up: DQ $(ms "$dq0_cpu") ms; Lua $(ms "$lua0_cpu"), CPython $(ms "$py0_cpu"), C $(ms "$c0_cpu")"
+echo "checking: $(ms "$chk_cpu") ms whole, $(ms $((chk_cpu - dq0_cpu))) ms net"
 echo "load after: $(uptime | sed 's/.*load average: //')"
