@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # Issue 13's speed targets, each program beside its twins in Lua 5.4, CPython and C (gcc -O2).
-# Usage: bench/targets.sh [runs]   (best of runs, default 5; builds target/release/dq if missing)
+# Usage: bench/targets.sh [runs [name…]]   (best of runs, default 5; builds target/release/dq if
+# missing). Names pick rows: fib32 fib32_if fib32_local fib32_closure screw2m kepler arrays check.
 # Every twin must print what the DQ script prints: the script stops at the first difference.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-5}
+shift || true
+only=" $* "
+# want NAME: whether NAME's row was asked for (every row when none was named).
+want() { [ "$only" = "  " ] || [[ $only == *" $1 "* ]]; }
 dq=target/release/dq
 [ -x "$dq" ] || cargo build --release --bin dq
 if ! command -v lua5.4 >/dev/null; then
@@ -54,6 +59,7 @@ read -r c0 c0_cpu <<< "$(best_us "$runs" "$tmp/empty")"
 # c (DQ/C <= LIMIT), py (CPython/DQ >= LIMIT).
 row() {
   local name=$1 kind=$2 limit=$3 d d_cpu l=0 l_cpu=0 p=0 p_cpu=0 c=0 c_cpu=0
+  want "$name" || return 0
   "$dq" "bench/$name.dq" > "$tmp/$name.out"
   read -r d d_cpu <<< "$(best_us "$runs" "$dq" "bench/$name.dq")"
   if [ -f "bench/$name.lua" ]; then
@@ -100,9 +106,12 @@ row kepler py 3
 row arrays py 3
 
 # The generated program must check and run (it prints one number); then checking alone is timed.
-"$dq" check "$tmp/check10k.dq"
-"$dq" "$tmp/check10k.dq" >/dev/null
-read -r chk chk_cpu <<< "$(best_us "$runs" "$dq" check "$tmp/check10k.dq")"
+if want check; then
+  "$dq" check "$tmp/check10k.dq"
+  "$dq" "$tmp/check10k.dq" >/dev/null
+  read -r chk chk_cpu <<< "$(best_us "$runs" "$dq" check "$tmp/check10k.dq")"
+fi
+touch "$tmp/wall.md" "$tmp/cpu.md"
 
 header="| benchmark | DQ | Lua 5.4 | CPython | C, gcc -O2 | ratio of net times |
 |---|---:|---:|---:|---:|---|"
@@ -110,11 +119,11 @@ echo "Wall time in ms (the target's measure), whole process / net of that langua
 echo "$header"
 cat "$tmp/wall.md"
 echo "start-up: DQ on a one-line script $(ms "$dq0") ms $(verdict "$(ms "$dq0")" "<" 5); Lua $(ms "$lua0"), CPython $(ms "$py0"), C $(ms "$c0")"
-echo "checking $(wc -l < "$tmp/check10k.dq") generated lines (bench/gen_check.py), dq check: $(ms "$chk") ms whole, $(ms $((chk - dq0))) ms net $(verdict "$(ms $((chk - dq0)))" "<" 100)"
+want check && echo "checking $(wc -l < "$tmp/check10k.dq") generated lines (bench/gen_check.py), dq check: $(ms "$chk") ms whole, $(ms $((chk - dq0))) ms net $(verdict "$(ms $((chk - dq0)))" "<" 100)"
 echo
 echo "CPU time (user + system, 1 ms resolution) in ms, whole / net; it moves less on a busy machine:"
 echo "$header"
 cat "$tmp/cpu.md"
 echo "start-up: DQ $(ms "$dq0_cpu") ms; Lua $(ms "$lua0_cpu"), CPython $(ms "$py0_cpu"), C $(ms "$c0_cpu")"
-echo "checking: $(ms "$chk_cpu") ms whole, $(ms $((chk_cpu - dq0_cpu))) ms net"
+want check && echo "checking: $(ms "$chk_cpu") ms whole, $(ms $((chk_cpu - dq0_cpu))) ms net"
 echo "load after: $(uptime | sed 's/.*load average: //')"
