@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 13's speed targets, each program beside its twins in Lua 5.4, CPython and C (gcc -O2).
-# Usage: bench/targets.sh [runs [name…]]   (best of runs, default 5; builds target/release/dq if
+# Usage: bench/targets.sh [runs [name…]]   (best of runs, default 5; builds the release dq if
 # missing). Names pick rows: fib32 fib32_if fib32_local fib32_closure screw2m kepler arrays check.
 # Every twin must print what the DQ script prints: the script stops at the first difference.
 set -euo pipefail
@@ -10,7 +10,7 @@ shift || true
 only=" $* "
 # want NAME: whether NAME's row was asked for (every row when none was named).
 want() { [ "$only" = "  " ] || [[ $only == *" $1 "* ]]; }
-dq=target/release/dq
+dq=${CARGO_TARGET_DIR:-target}/release/dq
 [ -x "$dq" ] || cargo build --release --bin dq
 if ! command -v lua5.4 >/dev/null; then
   echo "lua5.4 is missing: installing Debian's package (apt-get install -y lua5.4)" >&2
