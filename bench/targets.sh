@@ -10,6 +10,12 @@ shift || true
 only=" $* "
 # want NAME: whether NAME's row was asked for (every row when none was named).
 want() { [ "$only" = "  " ] || [[ $only == *" $1 "* ]]; }
+for name in "$@"; do
+  case $name in
+    fib32 | fib32_if | fib32_local | fib32_closure | screw2m | kepler | arrays | check) ;;
+    *) echo "targets.sh: no row '$name' (see the usage at the top of bench/targets.sh)" >&2; exit 2 ;;
+  esac
+done
 dq=${CARGO_TARGET_DIR:-target}/release/dq
 [ -x "$dq" ] || cargo build --release --bin dq
 if ! command -v lua5.4 >/dev/null; then
