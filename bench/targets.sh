@@ -122,14 +122,12 @@ touch "$tmp/wall.md" "$tmp/cpu.md"
 header="| benchmark | DQ | Lua 5.4 | CPython | C, gcc -O2 | ratio of net times |
 |---|---:|---:|---:|---:|---|"
 echo "Wall time in ms (the target's measure), whole process / net of that language's start-up:"
-echo "$header"
-cat "$tmp/wall.md"
+[ -s "$tmp/wall.md" ] && { echo "$header"; cat "$tmp/wall.md"; }
 echo "start-up: DQ on a one-line script $(ms "$dq0") ms $(verdict "$(ms "$dq0")" "<" 5); Lua $(ms "$lua0"), CPython $(ms "$py0"), C $(ms "$c0")"
 want check && echo "checking $(wc -l < "$tmp/check10k.dq") generated lines (bench/gen_check.py), dq check: $(ms "$chk") ms whole, $(ms $((chk - dq0))) ms net $(verdict "$(ms $((chk - dq0)))" "<" 100)"
 echo
 echo "CPU time (user + system, 1 ms resolution) in ms, whole / net; it moves less on a busy machine:"
-echo "$header"
-cat "$tmp/cpu.md"
+[ -s "$tmp/cpu.md" ] && { echo "$header"; cat "$tmp/cpu.md"; }
 echo "start-up: DQ $(ms "$dq0_cpu") ms; Lua $(ms "$lua0_cpu"), CPython $(ms "$py0_cpu"), C $(ms "$c0_cpu")"
 want check && echo "checking: $(ms "$chk_cpu") ms whole, $(ms $((chk_cpu - dq0_cpu))) ms net"
 echo "load after: $(uptime | sed 's/.*load average: //')"
