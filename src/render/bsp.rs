@@ -35,6 +35,10 @@ pub(crate) enum Fragment {
         id: usize,
         pts: Vec<Vec3>,
     },
+    /// Face `id` whole, as given.
+    WholeFace {
+        id: usize,
+    },
     /// The part of segment `id` from parameter `t0` to `t1` (0 and 1 are its ends).
     Segment {
         id: usize,
@@ -44,6 +48,19 @@ pub(crate) enum Fragment {
     Point {
         id: usize,
     },
+}
+
+#[cfg(test)]
+impl Fragment {
+    /// The id of the item it is (a piece of).
+    pub(crate) fn id(&self) -> usize {
+        match self {
+            Fragment::Face { id, .. }
+            | Fragment::WholeFace { id }
+            | Fragment::Segment { id, .. }
+            | Fragment::Point { id } => *id,
+        }
+    }
 }
 
 /// How close to a plane counts as on it: for faces (to rounding and flatness) and for
@@ -644,14 +661,7 @@ mod tests {
     }
 
     fn ids(frags: &[Fragment]) -> Vec<usize> {
-        frags
-            .iter()
-            .map(|f| match f {
-                Fragment::Face { id, .. }
-                | Fragment::Segment { id, .. }
-                | Fragment::Point { id } => *id,
-            })
-            .collect()
+        frags.iter().map(Fragment::id).collect()
     }
 
     #[test]

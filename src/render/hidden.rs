@@ -114,8 +114,18 @@ pub(crate) fn order(
     occluders.index(tol.line, guard)?;
     let budget = 4 * (scene.faces.len() + scene.segments.len()) + 10_000;
     let frags = occlusion::order(scene, tol, budget, guard)?;
+    // The faces moved out, to be painted whole where the order keeps them whole.
+    let mut prims = prims;
+    let mut whole: Vec<Option<Prim>> = Vec::with_capacity(sources.len());
+    for s in &sources {
+        whole.push(match *s {
+            Source::Face(i) => Some(std::mem::replace(&mut prims[i], PLACEHOLDER)),
+            _ => None,
+        });
+    }
     let mut out = Painting {
         prims: &prims,
+        whole,
         map,
         out: first.iter().map(|&i| (prims[i].clone(), None)).collect(),
         pending: Vec::new(),
@@ -127,12 +137,8 @@ pub(crate) fn order(
             guard.check()?;
         }
         match frag {
-            Fragment::Face { id, pts } => {
-                let Source::Face(i) = sources[id] else {
-                    continue;
-                };
-                out.face(i, &pts);
-            }
+            Fragment::Face { id, pts } => out.face(id, Some(&pts)),
+            Fragment::WholeFace { id } => out.face(id, None),
             Fragment::Point { id } => {
                 let Source::Dot(i) = sources[id] else {
                     continue;
@@ -175,6 +181,21 @@ pub(crate) fn order(
     out.flush_all();
     Ok(renumber(out.out, &prims))
 }
+
+/// What stands in a primitive's place once it has been moved out.
+const PLACEHOLDER: Prim = Prim::Dot {
+    at: Vec2::ZERO,
+    radius: 0.0,
+    color: super::scene::Rgba {
+        c: super::pen::Rgb {
+            r: 0.0,
+            g: 0.0,
+            b: 0.0,
+        },
+        a: 0.0,
+    },
+    z: None,
+};
 
 /// The point at parameter t of a segment (its ends exactly at 0 and 1).
 fn at(a: Vec3, b: Vec3, t: f64) -> Vec3 {
@@ -225,6 +246,8 @@ struct Span {
 /// as late as the translucent faces allow.
 struct Painting<'a> {
     prims: &'a [Prim],
+    /// By the partition's id, the faces as given (taken when painted whole).
+    whole: Vec<Option<Prim>>,
     map: DepthMap,
     out: Vec<(Prim, Option<Span>)>,
     pending: Vec<Waiting>,
@@ -267,21 +290,43 @@ impl Waiting {
 }
 
 impl Painting<'_> {
-    fn face(&mut self, i: usize, pts: &[Vec3]) {
-        let Prim::Face { fill, .. } = &self.prims[i] else {
+    /// Paints face `id` of the partition: a piece of it through `piece` (in screen space),
+    /// or the whole face.
+    fn face(&mut self, id: usize, piece: Option<&[Vec3]>) {
+        let Some(slot) = self.whole.get_mut(id) else {
             return;
         };
-        let face = Prim::Face {
-            pts: pts.iter().map(|p| Vec2::new(p.x, p.y)).collect(),
-            fill: *fill,
-            z: pts.iter().map(|p| self.map.z(p.z)).collect(),
+        let face = match piece {
+            Some(p) => match slot {
+                Some(Prim::Face { fill, .. }) => Prim::Face {
+                    pts: p.iter().map(|q| Vec2::new(q.x, q.y)).collect(),
+                    fill: *fill,
+                    z: p.iter().map(|q| self.map.z(q.z)).collect(),
+                },
+                _ => return,
+            },
+            None => match slot.take() {
+                Some(f) => f,
+                None => return,
+            },
+        };
+        let Prim::Face { pts, fill, z } = &face else {
+            return;
         };
         if fill.a < 1.0 {
             // What waits and lies behind this face is painted first (and all that waits
             // before it, to keep their order); what lies on it or in front waits on.
-            let b = bbox(pts.iter().map(|p| Vec2::new(p.x, p.y)));
+            let screen: Vec<Vec3> = match piece {
+                Some(p) => p.to_vec(),
+                None => pts
+                    .iter()
+                    .zip(z)
+                    .map(|(&q, &d)| self.map.screen(q, d))
+                    .collect(),
+            };
+            let b = bbox(screen.iter().map(|p| Vec2::new(p.x, p.y)));
             let tol = self.tol;
-            if let Some(last) = self.pending.iter().rposition(|w| w.behind(pts, b, tol)) {
+            if let Some(last) = self.pending.iter().rposition(|w| w.behind(&screen, b, tol)) {
                 let rest = self.pending.split_off(last + 1);
                 self.out
                     .extend(self.pending.drain(..).map(|w| (w.prim, w.span)));

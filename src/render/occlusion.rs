@@ -39,7 +39,9 @@ impl Item<'_> {
     /// The nearest and farthest depths.
     fn depths(&self) -> (f64, f64) {
         let range = |it: &mut dyn Iterator<Item = f64>| {
-            it.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| (lo.min(w), hi.max(w)))
+            it.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+                (lo.min(w), hi.max(w))
+            })
         };
         match *self {
             Item::Face(_, pts, _) => range(&mut pts.iter().map(|p| p.z)),
@@ -82,8 +84,18 @@ pub(crate) fn order(
         opaque[id] = true;
     }
     let mut items: Vec<Item> = Vec::new();
-    items.extend(scene.faces.iter().map(|(id, pts)| Item::Face(*id, pts, opaque[*id])));
-    items.extend(scene.segments.iter().map(|&(id, a, b)| Item::Segment(id, a, b)));
+    items.extend(
+        scene
+            .faces
+            .iter()
+            .map(|(id, pts)| Item::Face(*id, pts, opaque[*id])),
+    );
+    items.extend(
+        scene
+            .segments
+            .iter()
+            .map(|&(id, a, b)| Item::Segment(id, a, b)),
+    );
     items.extend(scene.points.iter().map(|&(id, p)| Item::Point(id, p)));
     let edges = occlusions(&items, tol, guard)?;
     let components = strongly_connected(&edges, guard)?;
@@ -94,13 +106,10 @@ pub(crate) fn order(
         if n % ITEMS_PER_CHECK == 0 {
             guard.check()?;
         }
-        let members = &components.members[c];
+        let members = components.members.get(c);
         if let [only] = members[..] {
-            out.push(match items[only] {
-                Item::Face(id, pts, _) => Fragment::Face {
-                    id,
-                    pts: pts.to_vec(),
-                },
+            out.push(match items[only as usize] {
+                Item::Face(id, ..) => Fragment::WholeFace { id },
                 Item::Segment(id, ..) => Fragment::Segment {
                     id,
                     t0: 0.0,
@@ -113,7 +122,7 @@ pub(crate) fn order(
         // A cycle: partitioned, its pieces in front of and behind one another.
         let mut part = Scene::default();
         for &k in members {
-            match items[k] {
+            match items[k as usize] {
                 Item::Face(id, pts, o) => {
                     part.faces.push((id, pts.to_vec()));
                     if o {
@@ -134,7 +143,7 @@ pub(crate) fn order(
 /// For each item, the items that must be painted after it: those in front of it where their
 /// projections overlap. Curves and dots are ordered against translucent faces only (what
 /// opaque faces hide is cut away, and curves do not hide one another).
-fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Vec<Vec<u32>>, Stop> {
+fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, Stop> {
     let boxes: Vec<[f64; 4]> = items
         .iter()
         .map(|it| match *it {
@@ -145,14 +154,14 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Vec<Vec<u
         .collect();
     let depths: Vec<(f64, f64)> = items.iter().map(Item::depths).collect();
     let grid = Grid::new(&boxes, guard)?;
-    guard.reserve(items.len().saturating_mul(std::mem::size_of::<Vec<u32>>() + 4))?;
-    let mut after: Vec<Vec<u32>> = vec![Vec::new(); items.len()];
+    guard.reserve(items.len().saturating_mul(8))?;
+    let mut pairs: Vec<(u32, u32)> = Vec::new();
     let mut seen = vec![u32::MAX; items.len()];
     let mut added = 0usize;
     for (a, item) in items.iter().enumerate() {
         if a % ITEMS_PER_CHECK == 0 {
             guard.check()?;
-            guard.reserve(added * 4)?;
+            guard.reserve(added * 16)?;
             added = 0;
         }
         grid.visit(boxes[a], |b| {
@@ -171,17 +180,19 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Vec<Vec<u
             if !relevant || !super::screen::meets(boxes[a], boxes[b]) {
                 return;
             }
-            let t = if item.is_face() && other.is_face() {
-                tol.face
-            } else {
-                tol.line
-            };
+            let both_faces = item.is_face() && other.is_face();
+            let t = if both_faces { tol.face } else { tol.line };
             let (ia, ib) = (depths[a], depths[b]);
+            // Faces that meet only along an edge (a surface's neighbours, unless folded at
+            // its outline) are settled by the separating axis alone.
+            if both_faces && !overlap(item, other) {
+                return;
+            }
             let (a_behind, b_behind) = if ia.0 > ib.1 + t {
                 // All of a is farther: it can only be behind b, where they overlap.
-                (overlap(item, other), false)
+                (both_faces || overlap(item, other), false)
             } else if ib.0 > ia.1 + t {
-                (false, overlap(item, other))
+                (false, both_faces || overlap(item, other))
             } else {
                 (
                     behind(item.shape(), other.shape(), t),
@@ -189,16 +200,50 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Vec<Vec<u
                 )
             };
             if a_behind {
-                after[a].push(b as u32);
+                pairs.push((a as u32, b as u32));
                 added += 1;
             }
             if b_behind {
-                after[b].push(a as u32);
+                pairs.push((b as u32, a as u32));
                 added += 1;
             }
         });
     }
-    Ok(after)
+    Ok(Lists::of(items.len(), &pairs))
+}
+
+/// Lists of node numbers for nodes 0..n, one after another in one vector.
+struct Lists {
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Lists {
+    /// The lists of successors of a graph's edges (from, to).
+    fn of(n: usize, pairs: &[(u32, u32)]) -> Lists {
+        let mut start = vec![0u32; n + 1];
+        for &(a, _) in pairs {
+            start[a as usize + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; pairs.len()];
+        for &(a, b) in pairs {
+            items[fill[a as usize] as usize] = b;
+            fill[a as usize] += 1;
+        }
+        Lists { start, items }
+    }
+
+    fn len(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    fn get(&self, k: usize) -> &[u32] {
+        &self.items[self.start[k] as usize..self.start[k + 1] as usize]
+    }
 }
 
 /// Whether two items' projections overlap in more than an edge or a point (for a face and a
@@ -209,7 +254,11 @@ fn overlap(x: &Item, y: &Item) -> bool {
     // would do, but a separating axis is cheaper for two faces.
     match (x, y) {
         (Item::Face(_, p, _), Item::Face(_, q, _)) => {
-            fan(p).any(|s| fan(q).any(|t| triangles_overlap(&s, &t)))
+            if convex(p) && convex(q) {
+                polygons_overlap(p, q)
+            } else {
+                fan(p).any(|s| fan(q).any(|t| polygons_overlap(&s, &t)))
+            }
         }
         _ => {
             let (near, far) = if x.depths().0 <= y.depths().0 {
@@ -222,30 +271,44 @@ fn overlap(x: &Item, y: &Item) -> bool {
     }
 }
 
-/// Whether two triangles' projections share interior points (the separating axis test: no
-/// edge of either separates them; touching along an edge does not count).
-fn triangles_overlap(s: &[Vec3; 3], t: &[Vec3; 3]) -> bool {
+/// Whether a polygon's projection is convex (every turn the same way, or none).
+fn convex(p: &[Vec3]) -> bool {
+    let n = p.len();
+    let (mut left, mut right) = (false, false);
+    for i in 0..n {
+        let (a, b, c) = (p[i], p[(i + 1) % n], p[(i + 2) % n]);
+        let turn = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+        left |= turn > 0.0;
+        right |= turn < 0.0;
+    }
+    !(left && right)
+}
+
+/// Whether two convex polygons' projections share interior points (the separating axis
+/// test: no edge of either separates them; touching along an edge does not count).
+fn polygons_overlap(s: &[Vec3], t: &[Vec3]) -> bool {
     let scale = s
         .iter()
         .chain(t)
         .map(|p| p.x.abs().max(p.y.abs()))
         .fold(0.0, f64::max);
     let eps = 1e-9 * scale.max(1e-300);
-    for tri in [s, t] {
-        for e in 0..3 {
-            let (a, b) = (tri[e], tri[(e + 1) % 3]);
+    for poly in [s, t] {
+        for e in 0..poly.len() {
+            let (a, b) = (poly[e], poly[(e + 1) % poly.len()]);
             let n = (a.y - b.y, b.x - a.x);
-            let project = |q: &[Vec3; 3]| {
-                q.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                    let v = n.0 * p.x + n.1 * p.y;
-                    (lo.min(v), hi.max(v))
-                })
-            };
-            let (ps, pt) = (project(s), project(t));
             let len = (n.0 * n.0 + n.1 * n.1).sqrt();
             if len == 0.0 {
                 continue;
             }
+            let project = |q: &[Vec3]| {
+                q.iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                        let v = n.0 * p.x + n.1 * p.y;
+                        (lo.min(v), hi.max(v))
+                    })
+            };
+            let (ps, pt) = (project(s), project(t));
             if ps.1 <= pt.0 + eps * len || pt.1 <= ps.0 + eps * len {
                 return false;
             }
@@ -257,19 +320,20 @@ fn triangles_overlap(s: &[Vec3; 3], t: &[Vec3; 3]) -> bool {
 /// The strongly connected components of a graph (Tarjan's algorithm, with an explicit
 /// stack), and each node's component.
 struct Components {
-    members: Vec<Vec<usize>>,
+    members: Lists,
     of: Vec<usize>,
 }
 
-fn strongly_connected(edges: &[Vec<u32>], guard: &Guard) -> Result<Components, Stop> {
+fn strongly_connected(edges: &Lists, guard: &Guard) -> Result<Components, Stop> {
     let n = edges.len();
     const NONE: usize = usize::MAX;
     let (mut index, mut low) = (vec![NONE; n], vec![0usize; n]);
     let mut on_stack = vec![false; n];
     let mut stack: Vec<usize> = Vec::new();
-    let mut components = Components {
-        members: Vec::new(),
-        of: vec![NONE; n],
+    let mut of = vec![NONE; n];
+    let mut members = Lists {
+        start: vec![0],
+        items: Vec::with_capacity(n),
     };
     let mut next = 0;
     // The depth-first walk: (node, the next of its edges to follow).
@@ -288,7 +352,7 @@ fn strongly_connected(edges: &[Vec<u32>], guard: &Guard) -> Result<Components, S
         stack.push(root);
         on_stack[root] = true;
         while let Some(&mut (v, ref mut e)) = walk.last_mut() {
-            if let Some(&w) = edges[v].get(*e) {
+            if let Some(&w) = edges.get(v).get(*e) {
                 *e += 1;
                 let w = w as usize;
                 if index[w] == NONE {
@@ -308,32 +372,31 @@ fn strongly_connected(edges: &[Vec<u32>], guard: &Guard) -> Result<Components, S
                 low[parent] = low[parent].min(low[v]);
             }
             if low[v] == index[v] {
-                let c = components.members.len();
-                let mut members = Vec::new();
+                let c = members.len();
                 while let Some(w) = stack.pop() {
                     on_stack[w] = false;
-                    components.of[w] = c;
-                    members.push(w);
+                    of[w] = c;
+                    members.items.push(w as u32);
                     if w == v {
                         break;
                     }
                 }
-                components.members.push(members);
+                members.start.push(members.items.len() as u32);
             }
         }
     }
-    Ok(components)
+    Ok(Components { members, of })
 }
 
 /// The components in an order that keeps every edge (Kahn's algorithm), among those free to
 /// go next the one with the first id.
-fn topological(edges: &[Vec<u32>], c: &Components, items: &[Item]) -> Vec<usize> {
+fn topological(edges: &Lists, c: &Components, items: &[Item]) -> Vec<usize> {
     let m = c.members.len();
     let mut first_id = vec![usize::MAX; m];
     let mut incoming = vec![0usize; m];
-    for (v, out) in edges.iter().enumerate() {
+    for v in 0..edges.len() {
         first_id[c.of[v]] = first_id[c.of[v]].min(items[v].id());
-        for &w in out {
+        for &w in edges.get(v) {
             if c.of[w as usize] != c.of[v] {
                 incoming[c.of[w as usize]] += 1;
             }
@@ -346,8 +409,8 @@ fn topological(edges: &[Vec<u32>], c: &Components, items: &[Item]) -> Vec<usize>
     let mut order = Vec::with_capacity(m);
     while let Some(Reverse((_, k))) = ready.pop() {
         order.push(k);
-        for &v in &c.members[k] {
-            for &w in &edges[v] {
+        for &v in c.members.get(k) {
+            for &w in edges.get(v as usize) {
                 let cw = c.of[w as usize];
                 if cw != k {
                     incoming[cw] -= 1;
@@ -387,21 +450,18 @@ mod tests {
     }
 
     fn ids(frags: &[Fragment]) -> Vec<usize> {
-        frags
-            .iter()
-            .map(|f| match f {
-                Fragment::Face { id, .. } | Fragment::Segment { id, .. } | Fragment::Point { id } => {
-                    *id
-                }
-            })
-            .collect()
+        frags.iter().map(Fragment::id).collect()
     }
 
     #[test]
     fn what_is_behind_is_painted_first_and_the_rest_in_the_order_given() {
         // 0 and 2 overlap, 2 behind 0; 1 is beside them.
         let scene = Scene {
-            faces: vec![(0, square(0.0, 1.0)), (1, square(5.0, 9.0)), (2, square(0.5, 2.0))],
+            faces: vec![
+                (0, square(0.0, 1.0)),
+                (1, square(5.0, 9.0)),
+                (2, square(0.5, 2.0)),
+            ],
             ..Scene::default()
         };
         let out = order(scene, tol(), 100, &guard()).unwrap();
@@ -411,11 +471,15 @@ mod tests {
     #[test]
     fn faces_sharing_an_edge_do_not_occlude_each_other() {
         let (s, t) = (square(0.0, 1.0), square(1.0, 5.0));
-        assert!(!triangles_overlap(&[s[0], s[1], s[2]], &[t[0], t[1], t[2]]));
-        assert!(triangles_overlap(
+        assert!(!polygons_overlap(&s, &t));
+        assert!(!polygons_overlap(&[s[0], s[1], s[2]], &[t[0], t[1], t[2]]));
+        assert!(polygons_overlap(
             &[s[0], s[1], s[2]],
             &[s[0], Vec3::new(0.5, 0.0, 0.0), s[2]]
         ));
+        // A bow tie (a folded quad) is not convex.
+        assert!(convex(&s));
+        assert!(!convex(&[s[0], s[2], s[1], s[3]]));
     }
 
     #[test]
@@ -434,8 +498,14 @@ mod tests {
         };
         let out = order(scene, tol(), 100, &guard()).unwrap();
         // Each face split once, the segment once (or more) where it passes through them.
-        let faces = out.iter().filter(|f| matches!(f, Fragment::Face { .. })).count();
-        let segments = out.iter().filter(|f| matches!(f, Fragment::Segment { .. })).count();
+        let faces = out
+            .iter()
+            .filter(|f| matches!(f, Fragment::Face { .. } | Fragment::WholeFace { .. }))
+            .count();
+        let segments = out
+            .iter()
+            .filter(|f| matches!(f, Fragment::Segment { .. }))
+            .count();
         assert!(faces >= 3, "{out:?}");
         assert!(segments >= 2, "{out:?}");
     }
@@ -481,6 +551,7 @@ mod tests {
                     .iter()
                     .filter_map(|f| match f {
                         Fragment::Face { pts, .. } => depth_at(pts, x, y),
+                        Fragment::WholeFace { id } => depth_at(&faces[*id].1, x, y),
                         _ => None,
                     })
                     .collect();
@@ -526,7 +597,7 @@ mod tests {
     #[test]
     fn tarjan_finds_the_cycles() {
         // 0 → 1 → 2 → 0, 2 → 3.
-        let edges = vec![vec![1], vec![2], vec![0, 3], vec![]];
+        let edges = Lists::of(4, &[(0, 1), (1, 2), (2, 0), (2, 3)]);
         let c = strongly_connected(&edges, &guard()).unwrap();
         assert_eq!(c.members.len(), 2);
         assert_eq!(c.of[0], c.of[1]);

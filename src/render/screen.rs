@@ -147,7 +147,12 @@ pub(crate) fn meets(a: [f64; 4], b: [f64; 4]) -> bool {
 /// The box (x0, y0, x1, y1) round points' projections.
 pub(crate) fn bounds(pts: impl IntoIterator<Item = Vec3>) -> [f64; 4] {
     pts.into_iter().fold(
-        [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY],
+        [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ],
         |b, p| [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)],
     )
 }
