@@ -31,9 +31,13 @@ fn corners() -> Vec<Vec3> {
 }
 
 fn frame(camera: Vec3) -> Picture {
+    frame_in(Projection::orthographic(camera))
+}
+
+fn frame_in(projection: Projection) -> Picture {
     let mut pic = Picture::new();
     pic.set_size(200.0, 200.0);
-    pic.projection = Projection::orthographic(camera);
+    pic.projection = projection;
     let white = Pen::color(named_color("white").unwrap());
     for p in corners() {
         pic.dot3(p, &white);
@@ -88,7 +92,17 @@ fn scene(
     curves: &[Vec<Vec3>],
     first: bool,
 ) -> String {
-    let mut pic = frame(camera);
+    scene_in(Projection::orthographic(camera), surface, curves, first)
+}
+
+/// [`scene`] in any projection.
+fn scene_in(
+    projection: Projection,
+    surface: Option<(&Surface, &Pen)>,
+    curves: &[Vec<Vec3>],
+    first: bool,
+) -> String {
+    let mut pic = frame_in(projection);
     let draw_curves = |pic: &mut Picture| {
         for c in curves {
             pic.draw_path3(&polyline(c), &red_pen(), ArrowSpec::NONE);
@@ -155,6 +169,30 @@ fn a_ruling_on_the_back_of_an_opaque_cylinder_is_removed() {
         let k = kept(CAMERA, &cylinder(), &[ruling(t)], false);
         eprintln!("back ruling at {t:.2}: {:.4} removed", 1.0 - k);
         assert!(k < 1e-3, "t = {t}: {k:.4} kept");
+    }
+}
+
+#[test]
+fn in_perspective_a_front_ruling_is_kept_and_a_back_one_removed() {
+    // The depth made affine (w = d - d²/z) keeps planes planar: the same cuts as in an
+    // orthographic view, with the eye close enough for the perspective to be strong. Level
+    // with the cylinder's middle, no sight line reaches its back through an open end.
+    let view = Projection::perspective(Vec3::new(1.0, -4.0, 0.0));
+    let kept_in = |t: f64| {
+        let r = [ruling(t)];
+        let whole = length(&strokes(&scene_in(view, None, &r, false), RED));
+        let svg = scene_in(view, Some((&cylinder(), &grey())), &r, false);
+        length(&strokes(&svg, RED)) / whole
+    };
+    for t in [-PI / 2.0, -PI / 2.0 + 0.5] {
+        let k = kept_in(t);
+        eprintln!("perspective, front ruling at {t:.2}: {k:.4} kept");
+        assert!((k - 1.0).abs() < 1e-3, "t = {t}: {k:.4}");
+    }
+    for t in [PI / 2.0, PI / 2.0 + 0.5] {
+        let k = kept_in(t);
+        eprintln!("perspective, back ruling at {t:.2}: {k:.4} kept");
+        assert!(k < 1e-3, "t = {t}: {k:.4}");
     }
 }
 
