@@ -63,17 +63,18 @@ fn strokes(svg: &str, colour: &str) -> Vec<(usize, Vec<Vec2>)> {
         .enumerate()
         .filter(|(_, l)| l.starts_with("<path") && attr(l, "stroke") == Some(colour))
         .filter(|(_, l)| attr(l, "fill") == Some("none"))
-        .map(|(n, l)| {
-            let d = attr(l, "d").unwrap();
-            let pts = d
-                .split(['M', 'L'])
-                .filter(|s| !s.is_empty())
-                .map(|s| {
-                    let v: Vec<f64> = s.split(' ').map(|x| x.parse().unwrap()).collect();
-                    Vec2::new(v[0], v[1])
-                })
-                .collect();
-            (n, pts)
+        .map(|(n, l)| (n, path_points(attr(l, "d").unwrap())))
+        .collect()
+}
+
+/// The points of SVG path data made of M, L (and a closing Z).
+fn path_points(d: &str) -> Vec<Vec2> {
+    d.trim_end_matches('Z')
+        .split(['M', 'L'])
+        .filter(|s| !s.is_empty())
+        .map(|s| {
+            let v: Vec<f64> = s.split(' ').map(|x| x.parse().unwrap()).collect();
+            Vec2::new(v[0], v[1])
         })
         .collect()
 }
@@ -236,18 +237,7 @@ fn translucent_fills(svg: &str) -> Vec<(usize, Vec<Vec2>)> {
     svg.lines()
         .enumerate()
         .filter(|(_, l)| l.starts_with("<path") && attr(l, "fill-opacity").is_some())
-        .map(|(n, l)| {
-            let d = attr(l, "d").unwrap().trim_end_matches('Z');
-            let pts = d
-                .split(['M', 'L'])
-                .filter(|s| !s.is_empty())
-                .map(|s| {
-                    let v: Vec<f64> = s.split(' ').map(|x| x.parse().unwrap()).collect();
-                    Vec2::new(v[0], v[1])
-                })
-                .collect();
-            (n, pts)
-        })
+        .map(|(n, l)| (n, path_points(attr(l, "d").unwrap())))
         .collect()
 }
 

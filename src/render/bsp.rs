@@ -11,7 +11,7 @@
 //! the order given (the painter's order of centroids), so a pathological scene costs at
 //! most a bounded number of times its input.
 
-use super::screen::{behind, meets, Grid, Shape};
+use super::screen::{behind, bounds, meets, Grid, Shape};
 use crate::algebra::Vec3;
 use crate::guard::{Guard, Stop};
 
@@ -482,29 +482,17 @@ impl Overlaps {
     fn of(scene: &Scene, guard: &Guard) -> Result<Overlaps, Stop> {
         let mut n = 0;
         let mut boxes: Vec<(usize, [f64; 4])> = Vec::new();
-        let bounds = |pts: &mut dyn Iterator<Item = Vec3>| {
-            let mut b = [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ];
-            for p in pts {
-                b = [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)];
-            }
-            b
-        };
         let mut opaque = vec![false; 0];
         let mut faces = Vec::with_capacity(scene.faces.len());
         for (id, pts) in &scene.faces {
             faces.push(boxes.len());
-            boxes.push((*id, bounds(&mut pts.iter().copied())));
+            boxes.push((*id, bounds(pts.iter().copied())));
         }
         for (id, a, b) in &scene.segments {
-            boxes.push((*id, bounds(&mut [*a, *b].into_iter())));
+            boxes.push((*id, bounds([*a, *b])));
         }
         for (id, p) in &scene.points {
-            boxes.push((*id, bounds(&mut std::iter::once(*p))));
+            boxes.push((*id, bounds([*p])));
         }
         for &(id, _) in &boxes {
             n = n.max(id + 1);

@@ -22,7 +22,9 @@ use super::bsp::{self, Fragment};
 use super::occlusion;
 use super::scene::{Piece, Prim};
 pub(crate) use super::screen::DepthMap;
-use super::screen::{behind, fan, gap_range, plane_depth, tri_depth, Shape};
+use super::screen::{
+    barycentric, behind, bounds, fan, gap_range, plane_depth, tri_depth, Grid, Shape,
+};
 use super::RenderError;
 use crate::algebra::{Vec2, Vec3};
 use crate::guard::Guard;
@@ -265,7 +267,7 @@ struct Waiting {
 
 impl Waiting {
     fn new(prim: Prim, span: Option<Span>, screen: Vec<Vec3>) -> Waiting {
-        let bbox = bbox(screen.iter().map(|p| Vec2::new(p.x, p.y)));
+        let bbox = bounds(screen.iter().copied());
         Waiting {
             prim,
             span,
@@ -324,7 +326,7 @@ impl Painting<'_> {
                     .map(|(&q, &d)| self.map.screen(q, d))
                     .collect(),
             };
-            let b = bbox(screen.iter().map(|p| Vec2::new(p.x, p.y)));
+            let b = bounds(screen.iter().copied());
             let tol = self.tol;
             if let Some(last) = self.pending.iter().rposition(|w| w.behind(&screen, b, tol)) {
                 let rest = self.pending.split_off(last + 1);
@@ -463,19 +465,6 @@ fn ends_line(prims: &[Prim], s: Span) -> bool {
 
 type Box2 = [f64; 4];
 
-fn bbox(pts: impl Iterator<Item = Vec2>) -> Box2 {
-    let mut b = [
-        f64::INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::NEG_INFINITY,
-    ];
-    for p in pts {
-        b = [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)];
-    }
-    b
-}
-
 /// Whether two boxes meet, each grown by a small margin for the ink around lines and dots.
 fn meets(a: Box2, b: Box2) -> bool {
     let m = 0.02
@@ -493,11 +482,8 @@ fn meets(a: Box2, b: Box2) -> bool {
 struct Occluders {
     /// Triangles (a fan of each face) and their nearest depth.
     tris: Vec<([Vec3; 3], f64)>,
-    origin: Vec2,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    cells: Vec<Vec<u32>>,
+    /// The triangles' boxes, filed.
+    grid: Option<Grid>,
     /// How far behind a face something may be and still show.
     tol: f64,
     /// Per triangle, the last query that looked at it (so each is looked at once).
@@ -508,93 +494,51 @@ struct Occluders {
 impl Occluders {
     fn add(&mut self, face: &[Vec3]) {
         for t in fan(face) {
-            let area =
-                (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x);
-            if area.abs() > 1e-300
-                && t.iter()
-                    .all(|p| p.x.is_finite() && p.y.is_finite() && p.z.is_finite())
-            {
+            let finite = t
+                .iter()
+                .all(|p| p.x.is_finite() && p.y.is_finite() && p.z.is_finite());
+            if finite && barycentric(&t, t[0].x, t[0].y).is_some() {
                 let near = t[0].z.min(t[1].z).min(t[2].z);
                 self.tris.push((t, near));
             }
         }
     }
 
-    /// Files the triangles under the cells they may cover: about one triangle a cell.
+    /// Files the triangles under the cells of a grid: about one triangle a cell.
     fn index(&mut self, tol: f64, guard: &Guard) -> Result<(), RenderError> {
         self.tol = tol;
         if self.tris.is_empty() {
             return Ok(());
         }
-        let b = bbox(
-            self.tris
-                .iter()
-                .flat_map(|(t, _)| t.iter().map(|p| Vec2::new(p.x, p.y))),
-        );
-        let (w, h) = ((b[2] - b[0]).max(1e-300), (b[3] - b[1]).max(1e-300));
-        let n = self.tris.len() as f64;
-        let cell = (w * h / n).sqrt().max(w.max(h) / 4096.0);
-        self.origin = Vec2::new(b[0], b[1]);
-        self.cell = cell;
-        self.nx = ((w / cell).ceil() as usize).clamp(1, 4096);
-        self.ny = ((h / cell).ceil() as usize).clamp(1, 4096);
-        guard.reserve(
-            (self.nx * self.ny).saturating_mul(std::mem::size_of::<Vec<u32>>())
-                + self.tris.len().saturating_mul(4 * 4 + 4),
-        )?;
-        self.cells = vec![Vec::new(); self.nx * self.ny];
-        for (k, (t, _)) in self.tris.iter().enumerate() {
-            if k % 4096 == 0 {
-                guard.check()?;
-            }
-            let tb = bbox(t.iter().map(|p| Vec2::new(p.x, p.y)));
-            let (x0, y0, x1, y1) = self.cell_range(tb);
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    self.cells[y * self.nx + x].push(k as u32);
-                }
-            }
-        }
+        let boxes: Vec<Box2> = self.tris.iter().map(|(t, _)| bounds(*t)).collect();
+        self.grid = Some(Grid::new(&boxes, guard)?);
         self.seen = vec![0; self.tris.len()];
         Ok(())
     }
 
-    fn cell_range(&self, b: Box2) -> (usize, usize, usize, usize) {
-        let c =
-            |v: f64, o: f64, n: usize| (((v - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
-        (
-            c(b[0], self.origin.x, self.nx),
-            c(b[1], self.origin.y, self.ny),
-            c(b[2], self.origin.x, self.nx),
-            c(b[3], self.origin.y, self.ny),
-        )
-    }
-
-    /// The triangles whose cells meet box `b` and that reach nearer than `far`.
+    /// The triangles filed where box `b` is and that reach nearer than `far`.
     fn candidates(&mut self, b: Box2, far: f64) -> Vec<usize> {
-        if self.cells.is_empty() || !b.iter().all(|v| v.is_finite()) {
+        let Some(grid) = &self.grid else {
+            return Vec::new();
+        };
+        if !b.iter().all(|v| v.is_finite()) {
             return Vec::new();
         }
-        let (x0, y0, x1, y1) = self.cell_range(b);
         self.query = self.query.wrapping_add(1);
         if self.query == 0 {
             self.seen.fill(0);
             self.query = 1;
         }
         let mut out = Vec::new();
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                for &k in &self.cells[y * self.nx + x] {
-                    let k = k as usize;
-                    if self.seen[k] != self.query {
-                        self.seen[k] = self.query;
-                        if self.tris[k].1 < far - self.tol {
-                            out.push(k);
-                        }
-                    }
+        let (seen, query, tris, tol) = (&mut self.seen, self.query, &self.tris, self.tol);
+        grid.visit(b, |k| {
+            if seen[k] != query {
+                seen[k] = query;
+                if tris[k].1 < far - tol {
+                    out.push(k);
                 }
             }
-        }
+        });
         out
     }
 
