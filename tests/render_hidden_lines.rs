@@ -30,10 +30,6 @@ fn corners() -> Vec<Vec3> {
         .collect()
 }
 
-fn frame(camera: Vec3) -> Picture {
-    frame_in(Projection::orthographic(camera))
-}
-
 fn frame_in(projection: Projection) -> Picture {
     let mut pic = Picture::new();
     pic.set_size(200.0, 200.0);
