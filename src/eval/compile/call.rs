@@ -1,0 +1,414 @@
+//! Functions and calls: a function's body compiled once, to a closure returning its result
+//! plain when its type is `int`, `real`, `dualquat` or `bool`; arguments pushed onto the
+//! value stack, frames entered and left, built-ins called with their argument values.
+
+use super::operand::Plain;
+use super::{Compiled, Compiler, Flow, Repr, ValFn};
+use crate::algebra::DualQuat;
+use crate::check::ir::{Ex, ExKind, FunctionIr, Place, St, StKind};
+use crate::eval::{Cell, Closure, Machine, RtError};
+use crate::syntax::ast::Span;
+use crate::value::Value;
+use std::rc::Rc;
+
+/// A user function, compiled.
+pub struct Code {
+    pub(in crate::eval) func: Rc<FunctionIr>,
+    /// The defaulted parameters with their defaults, run in the callee's frame.
+    defaults: Vec<(usize, ValFn)>,
+    body: Body,
+}
+
+/// A function body, by the type of its result.
+pub(in crate::eval) enum Body {
+    Int(Compiled<i64>),
+    Real(Compiled<f64>),
+    DualQuat(Compiled<DualQuat>),
+    Bool(Compiled<bool>),
+    Value(ValFn),
+}
+
+impl Body {
+    fn run_value(&self, m: &mut Machine) -> Result<Value, RtError> {
+        match self {
+            Body::Int(f) => f(m).map(Value::Int),
+            Body::Real(f) => f(m).map(Value::Real),
+            Body::DualQuat(f) => f(m).map(Value::DualQuat),
+            Body::Bool(f) => f(m).map(Value::Bool),
+            Body::Value(f) => f(m),
+        }
+    }
+}
+
+/// A result type a call returns: a plain one straight from a body of that type.
+pub(super) trait Returns: Sized + 'static {
+    const NAME: &'static str;
+    fn run(body: &Body, m: &mut Machine) -> Result<Self, RtError>;
+    fn from_result(v: Value) -> Option<Self>;
+}
+
+macro_rules! returns_plain {
+    ($t:ty, $variant:ident, $name:literal) => {
+        impl Returns for $t {
+            const NAME: &'static str = $name;
+            #[inline(always)]
+            fn run(body: &Body, m: &mut Machine) -> Result<$t, RtError> {
+                match body {
+                    Body::$variant(f) => f(m),
+                    other => {
+                        let v = other.run_value(m)?;
+                        <$t as Plain>::from_value(&v).ok_or_else(|| {
+                            RtError::new(concat!(
+                                "internal error: a ",
+                                $name,
+                                " function returned another type"
+                            ))
+                        })
+                    }
+                }
+            }
+            fn from_result(v: Value) -> Option<$t> {
+                <$t as Plain>::from_value(&v)
+            }
+        }
+    };
+}
+returns_plain!(i64, Int, "int");
+returns_plain!(f64, Real, "real");
+returns_plain!(DualQuat, DualQuat, "dualquat");
+returns_plain!(bool, Bool, "bool");
+
+impl Returns for Value {
+    const NAME: &'static str = "value";
+    #[inline(always)]
+    fn run(body: &Body, m: &mut Machine) -> Result<Value, RtError> {
+        body.run_value(m)
+    }
+    fn from_result(v: Value) -> Option<Value> {
+        Some(v)
+    }
+}
+
+/// Compiles a function: its defaults and its body, for the result type it declares.
+pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
+    let ret = Repr::of_type(&func.ret);
+    let mut c = Compiler::new(ret);
+    let defaults = func
+        .defaults
+        .iter()
+        .map(|(i, d)| (*i, c.value(d)))
+        .collect();
+    let body = match &func.body[..] {
+        // A body of one `return e;` is its expression.
+        [St {
+            kind: StKind::Return(Some(e)),
+            ..
+        }] => match ret {
+            Repr::Int => Body::Int(c.int(e)),
+            Repr::Real => Body::Real(c.real(e)),
+            Repr::DualQuat => Body::DualQuat(c.dualquat(e)),
+            Repr::Bool => Body::Bool(c.bool(e)),
+            Repr::Value => Body::Value(c.value(e)),
+        },
+        body => {
+            let block = c.block(body);
+            match ret {
+                Repr::Int => Body::Int(returning(block, |m| m.returned.int)),
+                Repr::Real => Body::Real(returning(block, |m| m.returned.real)),
+                Repr::DualQuat => Body::DualQuat(returning(block, |m| m.returned.dualquat)),
+                Repr::Bool => Body::Bool(returning(block, |m| m.returned.bool)),
+                Repr::Value => Body::Value(Box::new(move |m| match block(m)? {
+                    Flow::Return => Ok(std::mem::take(&mut m.returned.value)),
+                    _ => Ok(Value::Void),
+                })),
+            }
+        }
+    };
+    Rc::new(Code {
+        func: func.clone(),
+        defaults,
+        body,
+    })
+}
+
+/// A body of statements whose `return` leaves a plain result in its register.
+fn returning<T: Plain>(block: Compiled<Flow>, register: fn(&Machine) -> T) -> Compiled<T> {
+    Box::new(move |m| match block(m)? {
+        Flow::Return => Ok(register(m)),
+        _ => Err(RtError::new(format!(
+            "internal error: {} function ended without a return",
+            T::NAME
+        ))),
+    })
+}
+
+/// An argument of a call: pushed onto the value stack (an int written straight into its
+/// slot), or left to its default.
+enum Arg {
+    Int(Compiled<i64>),
+    Value(ValFn),
+    Missing,
+}
+
+impl Compiler {
+    fn argument(&mut self, a: &Option<Ex>) -> Arg {
+        match a {
+            Some(e) if Repr::of(e) == Repr::Int => Arg::Int(self.int(e)),
+            Some(e) => Arg::Value(self.value(e)),
+            None => Arg::Missing,
+        }
+    }
+
+    /// The closure a call calls. A named function is a variable: it is read in place, and
+    /// the call keeps its own reference in case the body reassigns the variable.
+    fn callee(&mut self, callee: &Ex) -> Compiled<Rc<Closure>> {
+        let span = callee.span;
+        let no_function =
+            move || RtError::new("this function variable holds no function yet").at(span);
+        match &callee.kind {
+            ExKind::Load(Place::Local(s)) => {
+                let s = *s as usize;
+                Box::new(move |m| match m.stack.get(m.base + s) {
+                    Some(Value::Function(c)) => Ok(c.clone()),
+                    _ => Err(no_function()),
+                })
+            }
+            ExKind::Load(Place::Global(s)) => {
+                let s = *s as usize;
+                Box::new(move |m| match m.globals.get(s) {
+                    Some(Value::Function(c)) => Ok(c.clone()),
+                    _ => Err(no_function()),
+                })
+            }
+            _ => {
+                let f = self.value(callee);
+                Box::new(move |m| match f(m)? {
+                    Value::Function(c) => Ok(c),
+                    _ => Err(no_function()),
+                })
+            }
+        }
+    }
+
+    /// A call of a function value, its result of type `T` (a user function of that type
+    /// returns it plain).
+    pub(super) fn call<T: Returns>(
+        &mut self,
+        callee: &Ex,
+        args: &[Option<Ex>],
+        span: Span,
+    ) -> Compiled<T> {
+        let callee = self.callee(callee);
+        let args: Vec<Arg> = args.iter().map(|a| self.argument(a)).collect();
+        // The common call of one argument, without the loop.
+        if let [arg] = &args[..] {
+            if let Arg::Int(_) = arg {
+                let Some(Arg::Int(a)) = args.into_iter().next() else {
+                    unreachable!("matched above")
+                };
+                return Box::new(move |m| {
+                    let closure = callee(m)?;
+                    match &*closure {
+                        Closure::User { code, captures } => {
+                            let n = a(m)?;
+                            let base = m.stack.len();
+                            m.stack.push_int(n);
+                            invoke(m, code, captures, base, span, T::run)
+                        }
+                        _ => {
+                            let n = a(m)?;
+                            let base = m.stack.len();
+                            m.stack.push_int(n);
+                            call_other::<T>(m, &closure, &[true], base, span)
+                        }
+                    }
+                });
+            }
+        }
+        let present: Vec<bool> = args.iter().map(|a| !matches!(a, Arg::Missing)).collect();
+        Box::new(move |m| {
+            let closure = callee(m)?;
+            let base = push_args(m, &args)?;
+            match &*closure {
+                Closure::User { code, captures } => invoke(m, code, captures, base, span, T::run),
+                _ => call_other::<T>(m, &closure, &present, base, span),
+            }
+        })
+    }
+
+    /// A built-in called directly, with its argument values.
+    pub(super) fn call_builtin(&mut self, id: u32, args: &[Ex], span: Span) -> ValFn {
+        let args: Vec<ValFn> = args.iter().map(|a| self.value(a)).collect();
+        super::guarded(Box::new(move |m| {
+            let mut buf = m.arg_pool.pop().unwrap_or_default();
+            for a in &args {
+                match a(m) {
+                    Ok(v) => buf.push(v),
+                    Err(err) => {
+                        buf.clear();
+                        m.arg_pool.push(buf);
+                        return Err(err);
+                    }
+                }
+            }
+            let result = m.call_builtin(id, &buf);
+            buf.clear();
+            m.arg_pool.push(buf);
+            result.map_err(|err| err.at(span))
+        }))
+    }
+}
+
+/// Evaluates a call's arguments onto the stack (a missing one, to be defaulted, as `Void`);
+/// returns where they start. On an error the stack is as before.
+#[inline(always)]
+fn push_args(m: &mut Machine, args: &[Arg]) -> Result<usize, RtError> {
+    let base = m.stack.len();
+    for a in args {
+        let pushed = match a {
+            Arg::Int(f) => f(m).map(|n| m.stack.push_int(n)),
+            Arg::Value(f) => f(m).map(|v| m.stack.push(v)),
+            Arg::Missing => {
+                m.stack.push(Value::Void);
+                Ok(())
+            }
+        };
+        if let Err(err) = pushed {
+            m.stack.truncate(base);
+            return Err(err);
+        }
+    }
+    Ok(base)
+}
+
+/// A built-in (or a built-in with bound arguments) called through a function value, its
+/// arguments already on the stack from `base` (`present` says which were given).
+fn call_other<T: Returns>(
+    m: &mut Machine,
+    closure: &Closure,
+    present: &[bool],
+    base: usize,
+    span: Span,
+) -> Result<T, RtError> {
+    let mut vals: Vec<Value> = match closure {
+        Closure::Partial { bound, .. } => bound.to_vec(),
+        _ => Vec::with_capacity(present.len()),
+    };
+    for (i, given) in present.iter().enumerate() {
+        if *given {
+            vals.push(std::mem::take(&mut m.stack[base + i]));
+        }
+    }
+    m.stack.truncate(base);
+    let result = match closure {
+        Closure::Builtin { id, .. } | Closure::Partial { id, .. } => {
+            m.call_builtin(*id, &vals).map_err(|e| e.at(span))?
+        }
+        Closure::User { .. } => {
+            return Err(RtError::new("internal error: a user function called as a built-in"))
+        }
+    };
+    T::from_result(result).ok_or_else(|| {
+        RtError::new(format!(
+            "internal error: a {} call returned another type",
+            T::NAME
+        ))
+        .at(span)
+    })
+}
+
+/// Runs a user function whose arguments are on the stack from `base`: enters its frame
+/// (the depth limit, a step), fills its defaults, runs its body by `run`, leaves the frame.
+#[inline(always)]
+pub(in crate::eval) fn invoke<R>(
+    m: &mut Machine,
+    code: &Code,
+    captures: &Rc<[Cell]>,
+    base: usize,
+    span: Span,
+    run: fn(&Body, &mut Machine) -> Result<R, RtError>,
+) -> Result<R, RtError> {
+    if let Err(err) = m.enter(span) {
+        m.stack.truncate(base);
+        return Err(err);
+    }
+    let func = &code.func;
+    let frame_end = base + func.frame_size.max(func.arity);
+    m.stack.extend_to(frame_end);
+    let saved_base = std::mem::replace(&mut m.base, base);
+    // A function that captures nothing reads no captures: it runs with the caller's.
+    let saved_captures =
+        (!captures.is_empty()).then(|| std::mem::replace(&mut m.captures, captures.clone()));
+    let mut result = if m.low_on_stack() {
+        m.grow(|m| run_body(m, code, run))
+    } else {
+        run_body(m, code, run)
+    };
+    m.base = saved_base;
+    if let Some(c) = saved_captures {
+        m.captures = c;
+    }
+    m.stack.truncate(base);
+    m.depth -= 1;
+    if let Err(err) = &mut result {
+        err.trace.push(span);
+    }
+    result
+}
+
+#[inline(always)]
+fn run_body<R>(
+    m: &mut Machine,
+    code: &Code,
+    run: fn(&Body, &mut Machine) -> Result<R, RtError>,
+) -> Result<R, RtError> {
+    if !code.defaults.is_empty() || !code.func.boxed_params.is_empty() {
+        prepare_frame(m, code)?;
+    }
+    run(&code.body, m)
+}
+
+/// Fills defaulted parameters and moves captured ones into cells.
+fn prepare_frame(m: &mut Machine, code: &Code) -> Result<(), RtError> {
+    for (i, d) in &code.defaults {
+        if matches!(m.stack.get(m.base + i), Some(Value::Void)) {
+            let v = d(m)?;
+            m.stack[m.base + i] = v;
+        }
+    }
+    for &p in &code.func.boxed_params {
+        let slot = m.base + p as usize;
+        let v = std::mem::take(&mut m.stack[slot]);
+        m.stack[slot] = Value::Cell(Rc::new(std::cell::RefCell::new(v)));
+    }
+    Ok(())
+}
+
+impl Machine {
+    /// Calls a function value with argument values (for built-ins such as `diff` and
+    /// `surface` that call back into the script).
+    pub(crate) fn call_value(
+        &mut self,
+        f: &Value,
+        args: &[Value],
+        span: Span,
+    ) -> Result<Value, RtError> {
+        let Value::Function(closure) = f else {
+            return Err(RtError::new("this function variable holds no function yet").at(span));
+        };
+        match &**closure {
+            Closure::User { code, captures } => {
+                let base = self.stack.len();
+                for a in args {
+                    self.stack.push(a.clone());
+                }
+                invoke(self, code, captures, base, span, Value::run)
+            }
+            Closure::Builtin { id, .. } => self.call_builtin(*id, args).map_err(|e| e.at(span)),
+            Closure::Partial { id, bound, .. } => {
+                let vals: Vec<Value> = bound.iter().chain(args).cloned().collect();
+                self.call_builtin(*id, &vals).map_err(|e| e.at(span))
+            }
+        }
+    }
+}
