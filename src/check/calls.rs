@@ -207,6 +207,7 @@ impl<'s> Checker<'s> {
                         ExKind::CallValue {
                             callee: Box::new(f),
                             args,
+                            ret: sig.ret.clone(),
                         },
                         span,
                     ),
@@ -298,6 +299,7 @@ impl<'s> Checker<'s> {
                         ExKind::CallValue {
                             callee: Box::new(callee),
                             args: built,
+                            ret: ret.clone(),
                         },
                         span,
                     ),

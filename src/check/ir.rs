@@ -231,10 +231,12 @@ pub enum ExKind {
         args: Vec<Ex>,
     },
     /// A user function or closure value called with every parameter's value or, for a
-    /// parameter left to its default, `None`.
+    /// parameter left to its default, `None`; `ret` is its result type, so that a call of an
+    /// `int` function runs plain wherever its result goes.
     CallValue {
         callee: Box<Ex>,
         args: Vec<Option<Ex>>,
+        ret: Type,
     },
     /// A built-in as a function value.
     BuiltinValue(u32),

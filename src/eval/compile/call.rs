@@ -3,9 +3,9 @@
 //! value stack, frames entered and left, built-ins called with their argument values.
 
 use super::operand::Plain;
-use super::{Compiled, Compiler, Flow, Repr, ValFn};
+use super::{Compiled, Compiler, Repr, ValFn};
 use crate::algebra::DualQuat;
-use crate::check::ir::{Ex, ExKind, FunctionIr, Place, St, StKind};
+use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
 use crate::eval::{Cell, Closure, Machine, RtError};
 use crate::syntax::ast::Span;
 use crate::value::Value;
@@ -98,47 +98,17 @@ pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
         .iter()
         .map(|(i, d)| (*i, c.value(d)))
         .collect();
-    let body = match &func.body[..] {
-        // A body of one `return e;` is its expression.
-        [St {
-            kind: StKind::Return(Some(e)),
-            ..
-        }] => match ret {
-            Repr::Int => Body::Int(c.int(e)),
-            Repr::Real => Body::Real(c.real(e)),
-            Repr::DualQuat => Body::DualQuat(c.dualquat(e)),
-            Repr::Bool => Body::Bool(c.bool(e)),
-            Repr::Value => Body::Value(c.value(e)),
-        },
-        body => {
-            let block = c.block(body);
-            match ret {
-                Repr::Int => Body::Int(returning(block, |m| m.returned.int)),
-                Repr::Real => Body::Real(returning(block, |m| m.returned.real)),
-                Repr::DualQuat => Body::DualQuat(returning(block, |m| m.returned.dualquat)),
-                Repr::Bool => Body::Bool(returning(block, |m| m.returned.bool)),
-                Repr::Value => Body::Value(Box::new(move |m| match block(m)? {
-                    Flow::Return => Ok(std::mem::take(&mut m.returned.value)),
-                    _ => Ok(Value::Void),
-                })),
-            }
-        }
+    let body = match ret {
+        Repr::Int => Body::Int(c.body(&func.body)),
+        Repr::Real => Body::Real(c.body(&func.body)),
+        Repr::DualQuat => Body::DualQuat(c.body(&func.body)),
+        Repr::Bool => Body::Bool(c.body(&func.body)),
+        Repr::Value => Body::Value(c.body(&func.body)),
     };
     Rc::new(Code {
         func: func.clone(),
         defaults,
         body,
-    })
-}
-
-/// A body of statements whose `return` leaves a plain result in its register.
-fn returning<T: Plain>(block: Compiled<Flow>, register: fn(&Machine) -> T) -> Compiled<T> {
-    Box::new(move |m| match block(m)? {
-        Flow::Return => Ok(register(m)),
-        _ => Err(RtError::new(format!(
-            "internal error: {} function ended without a return",
-            T::NAME
-        ))),
     })
 }
 

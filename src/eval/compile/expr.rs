@@ -119,7 +119,7 @@ impl Compiler {
                 })
             }
             ExKind::CallBuiltin { id, args } => self.call_builtin(*id, args, span),
-            ExKind::CallValue { callee, args } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
             ExKind::Index { array, index } => {
                 let (a, i, index_span) = (self.array(array), self.int(index), index.span);
                 Box::new(move |m| {

@@ -4,14 +4,17 @@
 //! [`BoolFn`], …) and by the kind of its operands (a constant or a variable's slot is read in
 //! place, `i < n` and `n - 1` are single closures), so nothing is decided again as it runs.
 //!
-//! Here: the closure types, what the compiler knows of a node's result, the stack guards. Apart:
-//! operands read in place and the fused arithmetic (`operand`), typed expressions (`typed`),
-//! boxed expressions (`expr`), statements (`stmt`), functions and calls (`call`).
+//! Here: the closure types, what the compiler knows of a node's result, the stack guards.
+//! Apart: operands read in place and the fused arithmetic (`operand`), typed expressions
+//! (`typed`), boxed expressions (`expr`), statements (`stmt`), fused statements (`fused`),
+//! function bodies for their result (`tail`), functions and calls (`call`).
 
 mod call;
 mod expr;
+mod fused;
 mod operand;
 mod stmt;
+mod tail;
 mod typed;
 
 use super::{Machine, RtError};
@@ -94,6 +97,7 @@ impl Repr {
             ExKind::And(..) | ExKind::Or(..) | ExKind::Unary(UnOp::Not, _) => Repr::Bool,
             ExKind::Convert(Conversion::IntToReal, _) => Repr::Real,
             ExKind::ArrayLength(_) => Repr::Int,
+            ExKind::CallValue { ret, .. } => Repr::of_type(ret),
             ExKind::Store(_, v) => Repr::of(v),
             ExKind::Ternary(_, a, b) => match (Repr::of(a), Repr::of(b)) {
                 (x, y) if x == y => x,

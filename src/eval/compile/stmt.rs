@@ -28,7 +28,7 @@ impl Compiler {
         }
     }
 
-    fn statement(&mut self, st: &St) -> StFn {
+    pub(super) fn statement(&mut self, st: &St) -> StFn {
         self.nest(|c| c.statement_node(st))
     }
 
@@ -91,6 +91,11 @@ impl Compiler {
                 step,
                 body,
             } => {
+                if let Some(fused) =
+                    self.fused_counting_loop(init, cond.as_ref(), step, body, span)
+                {
+                    return fused;
+                }
                 let init: Vec<StFn> = init.iter().map(|s| self.statement(s)).collect();
                 let cond = cond.as_ref().map(|c| self.bool(c));
                 let step = self.steps(step);
@@ -218,7 +223,10 @@ impl Compiler {
             return match Repr::of(value) {
                 Repr::Int => self.store_plain(place, |c| c.int(value)),
                 Repr::Real => self.store_plain(place, |c| c.real(value)),
-                Repr::DualQuat => self.store_plain(place, |c| c.dualquat(value)),
+                Repr::DualQuat => match self.fused_dualquat_store(place, value) {
+                    Some(fused) => fused,
+                    None => self.store_plain(place, |c| c.dualquat(value)),
+                },
                 Repr::Bool => self.store_plain(place, |c| c.bool(value)),
                 Repr::Value => {
                     let f = self.value(value);

@@ -80,7 +80,7 @@ impl Compiler {
                     })
                 })
             }
-            ExKind::CallValue { callee, args } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
             ExKind::ArrayLength(x) => {
                 let x = self.value(x);
                 Box::new(move |m| match x(m)? {
@@ -133,7 +133,7 @@ impl Compiler {
                 let x = self.real(x);
                 Box::new(move |m| Ok(-x(m)?))
             }
-            ExKind::CallValue { callee, args } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
             ExKind::Store(place, v) => {
                 let v = self.real(v);
                 store(*place, v)
@@ -173,7 +173,7 @@ impl Compiler {
                 let x = self.dualquat(x);
                 Box::new(move |m| Ok(-x(m)?))
             }
-            ExKind::CallValue { callee, args } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
             ExKind::Store(place, v) => {
                 let v = self.dualquat(v);
                 store(*place, v)
@@ -219,7 +219,7 @@ impl Compiler {
                 let (c, a, b) = (self.bool(c), self.bool(a), self.bool(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
-            ExKind::CallValue { callee, args } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
             ExKind::Store(place, v) => {
                 let v = self.bool(v);
                 store(*place, v)
