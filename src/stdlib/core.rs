@@ -107,8 +107,14 @@ fn sum_values(a: &Array) -> Result<Value, RtError> {
     for v in items.iter() {
         acc = Some(match acc {
             None => v.clone(),
-            Some(x) => crate::eval::binary(crate::check::ir::BinOp::Add, x, v.clone())
-                .map_err(RtError::new)?,
+            // Ints and reals added in place; anything else (and an int overflow, for its
+            // message) through the operator.
+            Some(acc) => match (acc, v) {
+                (Value::Int(x), Value::Int(y)) if x.checked_add(*y).is_some() => Value::Int(x + y),
+                (Value::Real(x), Value::Real(y)) => Value::Real(x + y),
+                (x, _) => crate::eval::binary(crate::check::ir::BinOp::Add, x, v.clone())
+                    .map_err(RtError::new)?,
+            },
         });
     }
     Ok(acc.unwrap_or(Value::Int(0)))

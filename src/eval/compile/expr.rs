@@ -50,6 +50,9 @@ impl Compiler {
 
     fn boxed_node(&mut self, e: &Ex) -> ValFn {
         let span = e.span;
+        if let Some(element) = self.index_in_slot::<Value>(e) {
+            return element;
+        }
         match &e.kind {
             ExKind::Const(v) => {
                 let v = v.clone();

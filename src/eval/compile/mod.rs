@@ -7,11 +7,13 @@
 //! Here: the closure types, what the compiler knows of a node's result, the stack guards.
 //! Apart: operands read in place and the fused arithmetic (`operand`), typed expressions
 //! (`typed`), boxed expressions (`expr`), statements (`stmt`), fused statements (`fused`),
+//! array elements in their variable's slot (`index`),
 //! function bodies for their result (`tail`), functions and calls (`call`).
 
 mod call;
 mod expr;
 mod fused;
+mod index;
 mod operand;
 mod stmt;
 mod tail;

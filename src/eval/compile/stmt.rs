@@ -238,6 +238,12 @@ impl Compiler {
                 }
             };
         }
+        if let Some(fused) = self
+            .store_index_in_slot(e)
+            .or_else(|| self.push_in_slot(e))
+        {
+            return fused;
+        }
         match Repr::of(e) {
             Repr::Int => ignore(self.int(e)),
             Repr::Real => ignore(self.real(e)),

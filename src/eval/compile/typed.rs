@@ -58,6 +58,9 @@ impl Compiler {
 
     fn int_node(&mut self, e: &Ex) -> IntFn {
         let span = e.span;
+        if let Some(element) = self.index_in_slot::<i64>(e) {
+            return element;
+        }
         match &e.kind {
             ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
                 let (a, b) = (self.int_operand(a), self.int_operand(b));
@@ -112,6 +115,9 @@ impl Compiler {
 
     fn real_node(&mut self, e: &Ex) -> RealFn {
         let span = e.span;
+        if let Some(element) = self.index_in_slot::<f64>(e) {
+            return element;
+        }
         match &e.kind {
             ExKind::Unboxed(Unboxed::Real, op, a, b) if !op.is_comparison() => {
                 let (a, b) = (self.real_operand(a), self.real_operand(b));
@@ -156,6 +162,9 @@ impl Compiler {
 
     fn dualquat_node(&mut self, e: &Ex) -> DqFn {
         let span = e.span;
+        if let Some(element) = self.index_in_slot::<DualQuat>(e) {
+            return element;
+        }
         match &e.kind {
             ExKind::Unboxed(Unboxed::DualQuat, op, a, b) if !op.is_comparison() => {
                 let (a, b) = (self.dualquat_operand(a), self.dualquat_operand(b));

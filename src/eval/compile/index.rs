@@ -1,0 +1,151 @@
+//! Array elements read and written with the array left in its variable's slot: `a[i]`,
+//! `a[i] = v;` and `a.push(v);` on an array variable borrow the array where it is, with no
+//! copy of the array's handle (and, for an `int` or `real` element, no boxed result).
+//!
+//! The array is read after the index (and the value), not before as the program says; that
+//! is the same only if those cannot change the variable, so these shapes are used only where
+//! the index and the value are pure (constants, variables, arithmetic and reads of them).
+
+use super::operand::Plain;
+use super::{not_a, Compiled, Compiler, Flow, StFn};
+use crate::check::ir::{Ex, ExKind, Place};
+use crate::eval::{index_error, Machine, RtError};
+use crate::syntax::ast::Span;
+use crate::value::{Array, Value};
+
+/// An element type: a plain one unwrapped, or the value itself.
+pub(super) trait Element: Sized + 'static {
+    const NAME: &'static str;
+    fn of(v: &Value) -> Option<Self>;
+}
+
+impl<T: Plain> Element for T {
+    const NAME: &'static str = T::NAME;
+    #[inline(always)]
+    fn of(v: &Value) -> Option<T> {
+        T::from_value(v)
+    }
+}
+
+impl Element for Value {
+    const NAME: &'static str = "a value";
+    #[inline(always)]
+    fn of(v: &Value) -> Option<Value> {
+        Some(v.clone())
+    }
+}
+
+/// Whether evaluating `e` changes no variable (it may still fail: an index out of range).
+fn pure(e: &Ex, depth: u32) -> bool {
+    if depth > 8 {
+        return false;
+    }
+    match &e.kind {
+        ExKind::Const(_) | ExKind::Load(_) => true,
+        ExKind::Unboxed(_, _, a, b) | ExKind::Binary(_, a, b) => {
+            pure(a, depth + 1) && pure(b, depth + 1)
+        }
+        ExKind::Index { array, index } => pure(array, depth + 1) && pure(index, depth + 1),
+        ExKind::Convert(_, x) | ExKind::Unary(_, x) | ExKind::ArrayLength(x) => {
+            pure(x, depth + 1)
+        }
+        _ => false,
+    }
+}
+
+/// The array variable's slot, if the array expression is a variable in one.
+fn slot_of(e: &Ex) -> Option<Place> {
+    match e.kind {
+        ExKind::Load(p @ (Place::Local(_) | Place::Global(_))) => Some(p),
+        _ => None,
+    }
+}
+
+/// The array in a variable's slot.
+#[inline(always)]
+fn array_in(m: &Machine, place: Place, span: Span) -> Result<&Array, RtError> {
+    let slot = match place {
+        Place::Local(s) => m.stack.get(m.base + s as usize),
+        Place::Global(s) => m.globals.get(s as usize),
+        _ => None,
+    };
+    match slot {
+        Some(Value::Array(a)) => Ok(a),
+        _ => Err(not_a("an array", span)),
+    }
+}
+
+impl Compiler {
+    /// `a[i]` with `a` an array variable and `i` pure.
+    pub(super) fn index_in_slot<T: Element>(&mut self, e: &Ex) -> Option<Compiled<T>> {
+        let ExKind::Index { array, index } = &e.kind else {
+            return None;
+        };
+        let place = slot_of(array)?;
+        if !pure(index, 0) {
+            return None;
+        }
+        let (span, array_span, index_span) = (e.span, array.span, index.span);
+        let i = self.int(index);
+        Some(Box::new(move |m| {
+            let i = i(m)?;
+            let items = array_in(m, place, array_span)?.borrow();
+            match usize::try_from(i).ok().and_then(|i| items.get(i)) {
+                Some(v) => T::of(v).ok_or_else(|| not_a(T::NAME, span)),
+                None => Err(index_error(i, items.len()).at(index_span)),
+            }
+        }))
+    }
+
+    /// The statement `a[i] = v;` with `a` an array variable, `i` and `v` pure.
+    pub(super) fn store_index_in_slot(&mut self, e: &Ex) -> Option<StFn> {
+        let ExKind::StoreIndex {
+            array,
+            index,
+            value,
+        } = &e.kind
+        else {
+            return None;
+        };
+        let place = slot_of(array)?;
+        if !pure(index, 0) || !pure(value, 0) {
+            return None;
+        }
+        let (array_span, index_span) = (array.span, index.span);
+        let (i, v) = (self.int(index), self.value(value));
+        Some(Box::new(move |m| {
+            let i = i(m)?;
+            let v = v(m)?;
+            let mut items = array_in(m, place, array_span)?.borrow_mut();
+            let len = items.len();
+            match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
+                Some(slot) => *slot = v,
+                None => return Err(index_error(i, len).at(index_span)),
+            }
+            Ok(Flow::Normal)
+        }))
+    }
+
+    /// The statement `a.push(v);` with `a` an array variable and `v` pure.
+    pub(super) fn push_in_slot(&mut self, e: &Ex) -> Option<StFn> {
+        let ExKind::ArrayPush(array, value) = &e.kind else {
+            return None;
+        };
+        let place = slot_of(array)?;
+        if !pure(value, 0) {
+            return None;
+        }
+        let (span, array_span) = (e.span, array.span);
+        let v = self.value(value);
+        Some(Box::new(move |m| {
+            let v = v(m)?;
+            let (len, capacity) = {
+                let items = array_in(m, place, array_span)?.borrow();
+                (items.len(), items.capacity())
+            };
+            m.check_push(len, capacity).map_err(|err| err.at(span))?;
+            array_in(m, place, array_span)?.borrow_mut().push(v);
+            Ok(Flow::Normal)
+        }))
+    }
+}
