@@ -214,6 +214,26 @@ pub(super) fn int_op<A: Src<i64>, B: Src<i64>>(a: A, b: B, op: BinOp, span: Span
         BinOp::Add => checked!(checked_add),
         BinOp::Sub => checked!(checked_sub),
         BinOp::Mul => checked!(checked_mul),
+        // By a positive divisor, the floored quotient and remainder are the Euclidean ones;
+        // any other divisor (zero, negative) takes the general path and its messages.
+        BinOp::Mod => Box::new(move |m| {
+            let x = a.get(m)?;
+            let y = b.get(m)?;
+            if y > 0 {
+                Ok(x.rem_euclid(y))
+            } else {
+                int_slow(op, x, y, span)
+            }
+        }),
+        BinOp::IntDiv => Box::new(move |m| {
+            let x = a.get(m)?;
+            let y = b.get(m)?;
+            if y > 0 {
+                Ok(x.div_euclid(y))
+            } else {
+                int_slow(op, x, y, span)
+            }
+        }),
         _ => Box::new(move |m| {
             let x = a.get(m)?;
             let y = b.get(m)?;
