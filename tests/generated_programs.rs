@@ -61,7 +61,8 @@ struct Var {
 #[derive(Clone, Debug)]
 struct Func {
     name: String,
-    ret: Ty,
+    /// `None` for a void function.
+    ret: Option<Ty>,
     params: Vec<Ty>,
 }
 
@@ -74,6 +75,10 @@ struct Gen<'a> {
     funcs: Vec<Func>,
     fresh: usize,
     out: String,
+    /// Inside how many loops the statement being made is (for `break` and `continue`).
+    loops: u32,
+    /// The result type of the function being made, if one is (for early `return`s).
+    returning: Option<Option<Ty>>,
 }
 
 impl<'a> Gen<'a> {
@@ -85,6 +90,8 @@ impl<'a> Gen<'a> {
             funcs: Vec::new(),
             fresh: 0,
             out: String::new(),
+            loops: 0,
+            returning: None,
         }
     }
 
@@ -129,7 +136,7 @@ impl<'a> Gen<'a> {
             return self.leaf(ty);
         }
         let d = depth - 1;
-        match self.pick(8) {
+        match self.pick(9) {
             0 | 1 => self.leaf(ty),
             2 => {
                 let narrower = ty.narrower();
@@ -142,7 +149,12 @@ impl<'a> Gen<'a> {
             }
             3 => {
                 // A call of an earlier function returning this type.
-                let fs: Vec<Func> = self.funcs.iter().filter(|f| f.ret == ty).cloned().collect();
+                let fs: Vec<Func> = self
+                    .funcs
+                    .iter()
+                    .filter(|f| f.ret == Some(ty))
+                    .cloned()
+                    .collect();
                 if fs.is_empty() {
                     return self.leaf(ty);
                 }
@@ -165,6 +177,16 @@ impl<'a> Gen<'a> {
                 let a = self.exact(ty, d);
                 let b = self.exact(ty, d);
                 format!("({c} ? {a} : {b})")
+            }
+            6 => {
+                // An assignment as an expression.
+                match self.var_of(ty, false) {
+                    Some(v) => {
+                        let e = self.expr(ty, d);
+                        format!("({v} = {e})")
+                    }
+                    None => self.leaf(ty),
+                }
             }
             _ => self.operation(ty, d, false),
         }
@@ -210,6 +232,9 @@ impl<'a> Gen<'a> {
                 if self.pick(6) == 0 {
                     return format!("-({})", self.expr(ty, d));
                 }
+                if self.pick(8) == 0 {
+                    return format!("floor({})", self.exact(Ty::Real, d));
+                }
                 format!("({} {op} {})", self.expr(ty, d), self.expr(ty, d))
             }
             Ty::Real => match self.pick(6) {
@@ -220,6 +245,10 @@ impl<'a> Gen<'a> {
                     format!("abs({})", self.exact(t, d))
                 }
                 3 => format!("-({})", self.first(ty, d, exact)),
+                4 if self.pick(2) == 0 => match self.var_of(Ty::Quat, false) {
+                    Some(q) => format!("{q}.{}", ["w", "x", "y", "z"][self.pick(4)]),
+                    None => self.real_literal(),
+                },
                 _ => {
                     let op = ["+", "-", "*", "/"][self.pick(4)];
                     format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
@@ -261,6 +290,13 @@ impl<'a> Gen<'a> {
                 ),
                 1 => format!("dagger({})", self.exact(ty, d)),
                 2 => format!("motor({}, {})", self.exact(Ty::Dual, d), self.exact(ty, d)),
+                3 if self.pick(3) == 0 => format!("-({})", self.first(ty, d, exact)),
+                4 if self.pick(3) == 0 => format!(
+                    "point(({}, {}, {}))",
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d),
+                    self.expr(Ty::Real, d)
+                ),
                 _ => {
                     let op = ["+", "-", "*"][self.pick(3)];
                     format!("({} {op} {})", self.first(ty, d, exact), self.expr(ty, d))
@@ -343,7 +379,7 @@ impl<'a> Gen<'a> {
         let choice = if depth == 0 {
             self.pick(4)
         } else {
-            self.pick(10)
+            self.pick(19)
         };
         match choice {
             0 | 1 => {
@@ -412,7 +448,9 @@ impl<'a> Gen<'a> {
                     ty: Ty::Int,
                     array: false,
                 });
+                self.loops += 1;
                 self.block(indent, depth);
+                self.loops -= 1;
                 self.vars.pop();
                 self.line(indent, "}");
             }
@@ -422,7 +460,9 @@ impl<'a> Gen<'a> {
                 self.line(indent, &format!("int {w} = 0;"));
                 self.line(indent, &format!("while ({w} < {k}) {{"));
                 self.line(indent + 1, &format!("++{w};"));
+                self.loops += 1;
                 self.block(indent, depth);
+                self.loops -= 1;
                 self.line(indent, "}");
                 self.vars.push(Var {
                     name: w,
@@ -445,6 +485,145 @@ impl<'a> Gen<'a> {
                     self.line(indent, ";");
                 }
             }
+            10 => {
+                // A compound assignment to a number variable, or a field of a quat one.
+                let ty = [Ty::Int, Ty::Real][self.pick(2)];
+                if let Some(v) = self.var_of(ty, false) {
+                    let text = match self.pick(4) {
+                        0 => format!("++{v};"),
+                        1 => format!("{v}--;"),
+                        _ => {
+                            let op = ["+=", "-=", "*="][self.pick(3)];
+                            format!("{v} {op} {};", self.expr(ty, 1))
+                        }
+                    };
+                    self.line(indent, &text);
+                } else if let Some(q) = self.var_of(Ty::Quat, false) {
+                    let e = self.expr(Ty::Real, 1);
+                    self.line(indent, &format!("{q}.x = {e};"));
+                } else {
+                    self.line(indent, ";");
+                }
+            }
+            11 => {
+                let d = self.fresh("d");
+                let k = 1 + self.pick(4);
+                self.line(indent, &format!("int {d} = 0;"));
+                self.line(indent, "do {");
+                self.line(indent + 1, &format!("++{d};"));
+                self.loops += 1;
+                self.block(indent, depth);
+                self.loops -= 1;
+                self.line(indent, &format!("}} while ({d} < {k});"));
+            }
+            12 => {
+                let ty = Ty::NUMBERS[self.pick(5)];
+                match self.var_of(ty, true) {
+                    Some(a) => {
+                        let x = self.fresh("x");
+                        self.line(indent, &format!("for ({} {x} : {a}) {{", ty.name()));
+                        self.vars.push(Var {
+                            name: x,
+                            ty,
+                            array: false,
+                        });
+                        self.loops += 1;
+                        self.block(indent, depth);
+                        self.loops -= 1;
+                        self.vars.pop();
+                        self.line(indent, "}");
+                    }
+                    None => {
+                        let name = self.fresh("a");
+                        let k = self.pick(4);
+                        self.line(indent, &format!("{}[] {name} = new {}[{k}];", ty.name(), ty.name()));
+                        self.vars.push(Var {
+                            name,
+                            ty,
+                            array: true,
+                        });
+                    }
+                }
+            }
+            13 if self.loops > 0 => {
+                let c = self.expr(Ty::Bool, 1);
+                let jump = match (self.pick(3), self.returning) {
+                    // A `return` from inside a loop.
+                    (0, Some(Some(ty))) => format!("return {}", self.expr(ty, 1)),
+                    (0, Some(None)) => "return".to_string(),
+                    (1, _) => "break".to_string(),
+                    _ => "continue".to_string(),
+                };
+                self.line(indent, &format!("if ({c}) {jump};"));
+            }
+            14 => {
+                // Array methods and element updates.
+                let ty = [Ty::Int, Ty::Real][self.pick(2)];
+                match self.var_of(ty, true) {
+                    Some(a) => match self.pick(4) {
+                        0 | 3 => {
+                            let i = self.expr(Ty::Int, 1);
+                            let e = self.expr(ty, 1);
+                            self.line(indent, &format!("{a}[{i}] += {e};"));
+                        }
+                        1 => self.line(indent, &format!("write({a}.pop());")),
+                        _ => {
+                            let b = self.var_of(ty, true).unwrap_or_else(|| a.clone());
+                            self.line(indent, &format!("{a}.append({b});"));
+                        }
+                    },
+                    None => {
+                        let x = self.expr(Ty::Real, 1);
+                        let y = self.expr(Ty::Real, 1);
+                        self.line(indent, &format!("write(({x}, {y}), ({x}, {y}, {x}));"));
+                    }
+                }
+            }
+            15 if self.returning.is_some() => {
+                let c = self.expr(Ty::Bool, 1);
+                let returning = self.returning;
+                match returning {
+                    Some(Some(ty)) => {
+                        let e = self.expr(ty, 2);
+                        self.line(indent, &format!("if ({c}) return {e};"));
+                    }
+                    _ => self.line(indent, &format!("if ({c}) return;")),
+                }
+            }
+            16 => {
+                // A call for its effect.
+                if self.funcs.is_empty() {
+                    self.line(indent, ";");
+                } else {
+                    let n = self.funcs.len();
+                    let k = self.pick(n);
+                    let f = self.funcs[k].clone();
+                    let args: Vec<String> = f.params.iter().map(|&p| self.expr(p, 1)).collect();
+                    self.line(indent, &format!("{}({});", f.name, args.join(", ")));
+                }
+            }
+            17 => {
+                // A built-in as a function value.
+                let f = ["sin", "cos", "sqrt"][self.pick(3)];
+                let e = self.expr(Ty::Real, 1);
+                let h = self.fresh("h");
+                self.line(indent, &format!("RealFn {h} = {f}; write({h}({e}));"));
+            }
+            18 => {
+                // The screw motion's shape: a product of dual quaternion variables, stored.
+                match self.var_of(Ty::DualQuat, false) {
+                    Some(v) => {
+                        let a = self.var_of(Ty::DualQuat, false).unwrap_or_else(|| v.clone());
+                        let b = self.var_of(Ty::DualQuat, false).unwrap_or_else(|| v.clone());
+                        if self.pick(2) == 0 {
+                            self.line(indent, &format!("{v} = {a} * {v} * {b};"));
+                        } else {
+                            self.line(indent, &format!("{v} = {a} * {b};"));
+                        }
+                    }
+                    None => self.line(indent, ";"),
+                }
+            }
             _ => {
                 let e = self.expr(Ty::Int, 2);
                 self.line(indent, &format!("assert({e} == {e});"));
@@ -454,11 +633,17 @@ impl<'a> Gen<'a> {
 
     /// A function over its parameters only, at top level.
     fn function(&mut self) {
-        let ret = Ty::NUMBERS[self.pick(5)];
+        // Mostly a number, sometimes a bool or nothing.
+        let ret = match self.pick(7) {
+            5 => Some(Ty::Bool),
+            6 => None,
+            n => Some(Ty::NUMBERS[n]),
+        };
         let nparams = self.pick(3);
         let params: Vec<Ty> = (0..nparams).map(|_| Ty::VALUES[self.pick(6)]).collect();
         let name = self.fresh("f");
         let saved = std::mem::take(&mut self.vars);
+        let saved_loops = std::mem::replace(&mut self.loops, 0);
         let mut decl = Vec::new();
         for &p in &params {
             let pname = self.fresh("p");
@@ -469,17 +654,39 @@ impl<'a> Gen<'a> {
                 array: false,
             });
         }
-        self.line(0, &format!("{} {name}({}) {{", ret.name(), decl.join(", ")));
-        let n = self.pick(3);
-        self.statements(n, 1, 1);
-        let e = self.expr(ret, 3);
-        self.line(1, &format!("return {e};"));
+        let ret_name = ret.map_or("void", Ty::name);
+        self.line(0, &format!("{ret_name} {name}({}) {{", decl.join(", ")));
+        self.returning = Some(ret);
+        let n = self.pick(4);
+        self.statements(n, 1, 2);
+        if self.pick(3) == 0 {
+            // A loop that may return early.
+            let i = self.fresh("i");
+            let k = 1 + self.pick(4);
+            let c = self.expr(Ty::Bool, 1);
+            let value = ret.map(|t| format!(" {}", self.expr(t, 1))).unwrap_or_default();
+            self.line(
+                1,
+                &format!("for (int {i} = 0; {i} < {k}; ++{i}) if ({c}) return{value};"),
+            );
+        }
+        match ret {
+            Some(ret) => {
+                let e = self.expr(ret, 3);
+                self.line(1, &format!("return {e};"));
+            }
+            None if self.pick(2) == 0 => self.line(1, "return;"),
+            None => {}
+        }
+        self.returning = None;
         self.line(0, "}");
         self.vars = saved;
+        self.loops = saved_loops;
         self.funcs.push(Func { name, ret, params });
     }
 
     fn program(mut self) -> String {
+        self.line(0, "typedef real RealFn(real);");
         let n = 1 + self.pick(12);
         for _ in 0..n {
             if self.pick(4) == 0 {
@@ -713,4 +920,41 @@ fn the_generator_makes_varied_programs_that_mostly_run() {
     ] {
         assert!(all.contains(construct), "no {construct:?} in:\n{all}");
     }
+}
+
+/// The generated programs compile into the compiler's closure kinds: each kind the compiler
+/// makes notes its name (`dq::eval::census`, on only here), and the names are read from the
+/// compiler's source (`made!("…")`), so that a new kind is asked for as soon as it exists.
+#[test]
+fn the_generated_programs_reach_the_compilers_closure_kinds() {
+    let mut seed = 0x9e37_79b9_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 32) as u32
+    };
+    dq::eval::census::start();
+    for _ in 0..800 {
+        let choices: Vec<u32> = (0..400).map(|_| next()).collect();
+        let source = Gen::new(&choices).program();
+        let _ = run(&source);
+    }
+    let made = dq::eval::census::take();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/eval/compile");
+    let mut kinds = std::collections::BTreeSet::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        for piece in text.split("made!(\"").skip(1) {
+            kinds.insert(piece.split('"').next().unwrap().to_string());
+        }
+    }
+    let missed: Vec<&String> = kinds.iter().filter(|k| !made.contains(k.as_str())).collect();
+    let fused: Vec<&&str> = made
+        .iter()
+        .filter(|k| k.contains("_op ") || k.contains("_compare ") || k.contains("_eq "))
+        .collect();
+    eprintln!("reached {} of {} kinds; missed {missed:?}", kinds.len() - missed.len(), kinds.len());
+    eprintln!("operand shapes reached: {fused:?}");
+    assert!(missed.is_empty(), "kinds no generated program reaches: {missed:?}");
 }

@@ -25,6 +25,7 @@ use std::rc::Rc;
 
 use crate::guard::Guard;
 pub use crate::guard::InterruptHandle;
+pub use compile::census;
 pub use error::{RtError, RtErrorData};
 use limits::CHECK_EVERY;
 pub use limits::{Limits, DEFAULT_MAX_MEMORY};

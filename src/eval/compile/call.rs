@@ -3,6 +3,7 @@
 //! value stack, frames entered and left, built-ins called with their argument values.
 
 use super::operand::Plain;
+use super::census::made;
 use super::{Compiled, Compiler, Repr, ValFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
@@ -98,6 +99,7 @@ pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
         .iter()
         .map(|(i, d)| (*i, c.value(d)))
         .collect();
+    made!("function");
     let body = match ret {
         Repr::Int => Body::Int(c.body(&func.body)),
         Repr::Real => Body::Real(c.body(&func.body)),
@@ -173,6 +175,7 @@ impl Compiler {
         // The common call of one argument, without the loop.
         if let [arg] = &args[..] {
             if let Arg::Int(_) = arg {
+                made!("call one int");
                 let Some(Arg::Int(a)) = args.into_iter().next() else {
                     unreachable!("matched above")
                 };
@@ -195,6 +198,7 @@ impl Compiler {
                 });
             }
         }
+        made!("call");
         let present: Vec<bool> = args.iter().map(|a| !matches!(a, Arg::Missing)).collect();
         Box::new(move |m| {
             let closure = callee(m)?;
@@ -208,6 +212,7 @@ impl Compiler {
 
     /// A built-in called directly, with its argument values.
     pub(super) fn call_builtin(&mut self, id: u32, args: &[Ex], span: Span) -> ValFn {
+        made!("call builtin");
         let args: Vec<ValFn> = args.iter().map(|a| self.value(a)).collect();
         super::guarded(Box::new(move |m| {
             let mut buf = m.arg_pool.pop().unwrap_or_default();

@@ -2,6 +2,7 @@
 //! the other drawing values, built-in calls, closures; a plain expression in a boxed place is
 //! compiled plain and boxed once at the top.
 
+use super::census::made;
 use super::{not_a, Compiler, Repr, ValFn};
 use crate::check::ir::{Ex, ExKind, Place};
 use crate::eval::ops::{self, convert, field};
@@ -14,22 +15,29 @@ impl Compiler {
     pub(super) fn value(&mut self, e: &Ex) -> ValFn {
         match Repr::of(e) {
             Repr::Int => {
+                made!("value Int");
                 let f = self.int(e);
                 Box::new(move |m| f(m).map(Value::Int))
             }
             Repr::Real => {
+                made!("value Real");
                 let f = self.real(e);
                 Box::new(move |m| f(m).map(Value::Real))
             }
             Repr::DualQuat => {
+                made!("value DualQuat");
                 let f = self.dualquat(e);
                 Box::new(move |m| f(m).map(Value::DualQuat))
             }
             Repr::Bool => {
+                made!("value Bool");
                 let f = self.bool(e);
                 Box::new(move |m| f(m).map(Value::Bool))
             }
-            Repr::Value => self.boxed(e),
+            Repr::Value => {
+                made!("value Value");
+                self.boxed(e)
+            }
         }
     }
 
@@ -51,18 +59,22 @@ impl Compiler {
     fn boxed_node(&mut self, e: &Ex) -> ValFn {
         let span = e.span;
         if let Some(element) = self.index_in_slot::<Value>(e) {
+            made!("index read");
             return element;
         }
         match &e.kind {
             ExKind::Const(v) => {
+                made!("boxed Const");
                 let v = v.clone();
                 Box::new(move |_| Ok(v.clone()))
             }
             ExKind::Load(p) => {
+                made!("boxed Load");
                 let p = *p;
                 Box::new(move |m| m.load(p))
             }
             ExKind::Store(p, value) => {
+                made!("boxed Store");
                 let (p, value) = (*p, self.value(value));
                 Box::new(move |m| {
                     let v = value(m)?;
@@ -76,6 +88,7 @@ impl Compiler {
                 value,
                 yield_old,
             } => {
+                made!("boxed Update");
                 let (place, op, yield_old, value) = (*place, *op, *yield_old, self.value(value));
                 Box::new(move |m| {
                     let old = m.load(place)?;
@@ -88,6 +101,7 @@ impl Compiler {
                 })
             }
             ExKind::Unary(op, x) => {
+                made!("boxed Unary");
                 let (op, x) = (*op, self.value(x));
                 Box::new(move |m| {
                     let v = x(m)?;
@@ -95,6 +109,7 @@ impl Compiler {
                 })
             }
             ExKind::Binary(op, a, b) | ExKind::Unboxed(_, op, a, b) => {
+                made!("boxed Binary");
                 let (op, a, b) = (*op, self.value(a), self.value(b));
                 Box::new(move |m| {
                     let x = a(m)?;
@@ -102,28 +117,29 @@ impl Compiler {
                     m.binary_charged(op, x, y).map_err(|err| err.at(span))
                 })
             }
-            ExKind::And(a, b) => {
-                let (a, b) = (self.bool(a), self.bool(b));
-                Box::new(move |m| Ok(Value::Bool(a(m)? && b(m)?)))
-            }
-            ExKind::Or(a, b) => {
-                let (a, b) = (self.bool(a), self.bool(b));
-                Box::new(move |m| Ok(Value::Bool(a(m)? || b(m)?)))
-            }
             ExKind::Ternary(c, a, b) => {
+                made!("boxed Ternary");
                 let (c, a, b) = (self.bool(c), self.value(a), self.value(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
             ExKind::Convert(conversion, x) => {
+                made!("boxed Convert");
                 let (conversion, x) = (*conversion, self.value(x));
                 Box::new(move |m| {
                     let v = x(m)?;
                     convert(conversion, v).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
-            ExKind::CallBuiltin { id, args } => self.call_builtin(*id, args, span),
-            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
+            ExKind::CallBuiltin { id, args } => {
+                made!("boxed CallBuiltin");
+                self.call_builtin(*id, args, span)
+            }
+            ExKind::CallValue { callee, args, .. } => {
+                made!("boxed CallValue");
+                self.call(callee, args, span)
+            }
             ExKind::Index { array, index } => {
+                made!("boxed Index");
                 let (a, i, index_span) = (self.array(array), self.int(index), index.span);
                 Box::new(move |m| {
                     let a = a(m)?;
@@ -136,13 +152,17 @@ impl Compiler {
                 })
             }
             ExKind::Field(x, f) => {
+                made!("boxed Field");
                 let (x, f) = (self.value(x), *f);
                 Box::new(move |m| {
                     let v = x(m)?;
                     field(v, f).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
-            _ => self.boxed_rare(e),
+            _ => {
+                made!("boxed other");
+                self.boxed_rare(e)
+            }
         }
     }
 
@@ -155,6 +175,7 @@ impl Compiler {
                 index,
                 value,
             } => {
+                made!("boxed_rare StoreIndex");
                 let index_span = index.span;
                 let (a, i, value) = (self.array(array), self.int(index), self.value(value));
                 Box::new(move |m| {
@@ -175,6 +196,7 @@ impl Compiler {
                 field,
                 value,
             } => {
+                made!("boxed_rare StoreField");
                 let (place, field, value) = (*place, *field, self.value(value));
                 Box::new(move |m| {
                     let v = value(m)?;
@@ -192,6 +214,7 @@ impl Compiler {
                 value,
                 yield_old,
             } => {
+                made!("boxed_rare UpdateIndex");
                 let index_span = index.span;
                 let (op, yield_old) = (*op, *yield_old);
                 let (a, i, value) = (self.array(array), self.int(index), self.value(value));
@@ -212,6 +235,7 @@ impl Compiler {
                 })
             }
             ExKind::BuiltinValue(id) => {
+                made!("boxed_rare BuiltinValue");
                 let id = *id;
                 Box::new(move |m| {
                     Ok(Value::Function(Rc::new(Closure::Builtin {
@@ -221,6 +245,7 @@ impl Compiler {
                 })
             }
             ExKind::MakeClosure { func, captures } => {
+                made!("boxed_rare MakeClosure");
                 let code = super::call::function(func);
                 let captures: Vec<Place> = captures.clone();
                 Box::new(move |m| {
@@ -235,6 +260,7 @@ impl Compiler {
                 })
             }
             ExKind::MakeArray(items) => {
+                made!("boxed_rare MakeArray");
                 let items: Vec<ValFn> = items.iter().map(|x| self.value(x)).collect();
                 Box::new(move |m| {
                     m.check_array_len(items.len()).map_err(|err| err.at(span))?;
@@ -246,6 +272,7 @@ impl Compiler {
                 })
             }
             ExKind::NewArray { sizes, fill } => {
+                made!("boxed_rare NewArray");
                 let sizes: Vec<_> = sizes.iter().map(|s| (self.int(s), s.span)).collect();
                 let fill = fill.clone();
                 Box::new(move |m| {
@@ -266,6 +293,7 @@ impl Compiler {
                 })
             }
             ExKind::MakePair(x, y) => {
+                made!("boxed_rare MakePair");
                 let (x, y) = (self.value(x), self.value(y));
                 Box::new(move |m| {
                     let (x, y) = (x(m)?, y(m)?);
@@ -273,17 +301,15 @@ impl Compiler {
                 })
             }
             ExKind::MakeTriple(x, y, z) => {
+                made!("boxed_rare MakeTriple");
                 let (x, y, z) = (self.value(x), self.value(y), self.value(z));
                 Box::new(move |m| {
                     let (x, y, z) = (x(m)?, y(m)?, z(m)?);
                     ops::make_triple(x, y, z).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
-            ExKind::ArrayLength(x) => {
-                let x = self.array(x);
-                Box::new(move |m| Ok(Value::Int(x(m)?.borrow().len() as i64)))
-            }
             ExKind::ArrayPush(x, v) => {
+                made!("boxed_rare ArrayPush");
                 let (x, v) = (self.array(x), self.value(v));
                 Box::new(move |m| {
                     let a = x(m)?;
@@ -298,6 +324,7 @@ impl Compiler {
                 })
             }
             ExKind::ArrayPop(x) => {
+                made!("boxed_rare ArrayPop");
                 let x = self.array(x);
                 Box::new(move |m| {
                     let a = x(m)?;
@@ -306,6 +333,7 @@ impl Compiler {
                 })
             }
             ExKind::ArrayAppend(x, y) => {
+                made!("boxed_rare ArrayAppend");
                 let (x, y) = (self.array(x), self.array(y));
                 Box::new(move |m| {
                     let a = x(m)?;
@@ -318,7 +346,8 @@ impl Compiler {
                     Ok(Value::Void)
                 })
             }
-            // Every form is handled above; a new one reaches this until it is.
+            // `&&`, `||` and `.length` are always compiled plain (see `Repr::of`); every other
+            // form is handled above, and a new one reaches this until it is.
             _ => Box::new(move |_: &mut Machine| {
                 Err(RtError::new("internal error: expression form not compiled").at(span))
             }),

@@ -4,6 +4,7 @@
 
 use super::operand::Plain;
 use super::typed::write_plain;
+use super::census::made;
 use super::{Compiler, Flow, StFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Ex, ExKind, Place, St, Unboxed};
@@ -68,6 +69,7 @@ impl Compiler {
         if let ExKind::Unboxed(Unboxed::DualQuat, inner, a, b) = &left.kind {
             let (inner, inner_span, a_at, b_at) = (*inner, left.span, a.span, b.span);
             let (a, b) = (Leaf::<DualQuat>::of(a)?, Leaf::<DualQuat>::of(b)?);
+            made!("fused dualquat store of three");
             return Some(Box::new(move |m| {
                 let x = a.read(m, a_at)?;
                 let y = b.read(m, b_at)?;
@@ -80,6 +82,7 @@ impl Compiler {
         }
         let left_at = left.span;
         let a = Leaf::<DualQuat>::of(left)?;
+        made!("fused dualquat store of two");
         Some(Box::new(move |m| {
             let x = a.read(m, left_at)?;
             let z = c.read(m, c_at)?;

@@ -11,6 +11,7 @@
 //! function bodies for their result (`tail`), functions and calls (`call`).
 
 mod call;
+pub mod census;
 mod expr;
 mod fused;
 mod index;

@@ -166,24 +166,73 @@ impl<T: Plain> Src<T> for N<T> {
 /// monomorphic closure per pair of operand kinds.
 macro_rules! fuse2 {
     ($a:expr, $b:expr, $make:ident ( $($extra:expr),* )) => {{
+        use $crate::eval::compile::census::made;
         use $crate::eval::compile::operand::{Operand as O, K, L, G, N};
         match ($a, $b) {
-            (O::Const(x), O::Const(y)) => $make(K(x), K(y), $($extra),*),
-            (O::Const(x), O::Local(s, at)) => $make(K(x), L(s, at), $($extra),*),
-            (O::Const(x), O::Global(s, at)) => $make(K(x), G(s, at), $($extra),*),
-            (O::Const(x), O::Node(f)) => $make(K(x), N(f), $($extra),*),
-            (O::Local(s, at), O::Const(y)) => $make(L(s, at), K(y), $($extra),*),
-            (O::Local(s, at), O::Local(t, bt)) => $make(L(s, at), L(t, bt), $($extra),*),
-            (O::Local(s, at), O::Global(t, bt)) => $make(L(s, at), G(t, bt), $($extra),*),
-            (O::Local(s, at), O::Node(f)) => $make(L(s, at), N(f), $($extra),*),
-            (O::Global(s, at), O::Const(y)) => $make(G(s, at), K(y), $($extra),*),
-            (O::Global(s, at), O::Local(t, bt)) => $make(G(s, at), L(t, bt), $($extra),*),
-            (O::Global(s, at), O::Global(t, bt)) => $make(G(s, at), G(t, bt), $($extra),*),
-            (O::Global(s, at), O::Node(f)) => $make(G(s, at), N(f), $($extra),*),
-            (O::Node(f), O::Const(y)) => $make(N(f), K(y), $($extra),*),
-            (O::Node(f), O::Local(t, bt)) => $make(N(f), L(t, bt), $($extra),*),
-            (O::Node(f), O::Global(t, bt)) => $make(N(f), G(t, bt), $($extra),*),
-            (O::Node(f), O::Node(g)) => $make(N(f), N(g), $($extra),*),
+            (O::Const(x), O::Const(y)) => {
+                made!(concat!(stringify!($make), " ", "Const", " ", "Const"));
+                $make(K(x), K(y), $($extra),*)
+            }
+            (O::Const(x), O::Local(s, at)) => {
+                made!(concat!(stringify!($make), " ", "Const", " ", "Local"));
+                $make(K(x), L(s, at), $($extra),*)
+            }
+            (O::Const(x), O::Global(s, at)) => {
+                made!(concat!(stringify!($make), " ", "Const", " ", "Global"));
+                $make(K(x), G(s, at), $($extra),*)
+            }
+            (O::Const(x), O::Node(f)) => {
+                made!(concat!(stringify!($make), " ", "Const", " ", "Node"));
+                $make(K(x), N(f), $($extra),*)
+            }
+            (O::Local(s, at), O::Const(y)) => {
+                made!(concat!(stringify!($make), " ", "Local", " ", "Const"));
+                $make(L(s, at), K(y), $($extra),*)
+            }
+            (O::Local(s, at), O::Local(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Local", " ", "Local"));
+                $make(L(s, at), L(t, bt), $($extra),*)
+            }
+            (O::Local(s, at), O::Global(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Local", " ", "Global"));
+                $make(L(s, at), G(t, bt), $($extra),*)
+            }
+            (O::Local(s, at), O::Node(f)) => {
+                made!(concat!(stringify!($make), " ", "Local", " ", "Node"));
+                $make(L(s, at), N(f), $($extra),*)
+            }
+            (O::Global(s, at), O::Const(y)) => {
+                made!(concat!(stringify!($make), " ", "Global", " ", "Const"));
+                $make(G(s, at), K(y), $($extra),*)
+            }
+            (O::Global(s, at), O::Local(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Global", " ", "Local"));
+                $make(G(s, at), L(t, bt), $($extra),*)
+            }
+            (O::Global(s, at), O::Global(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Global", " ", "Global"));
+                $make(G(s, at), G(t, bt), $($extra),*)
+            }
+            (O::Global(s, at), O::Node(f)) => {
+                made!(concat!(stringify!($make), " ", "Global", " ", "Node"));
+                $make(G(s, at), N(f), $($extra),*)
+            }
+            (O::Node(f), O::Const(y)) => {
+                made!(concat!(stringify!($make), " ", "Node", " ", "Const"));
+                $make(N(f), K(y), $($extra),*)
+            }
+            (O::Node(f), O::Local(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Node", " ", "Local"));
+                $make(N(f), L(t, bt), $($extra),*)
+            }
+            (O::Node(f), O::Global(t, bt)) => {
+                made!(concat!(stringify!($make), " ", "Node", " ", "Global"));
+                $make(N(f), G(t, bt), $($extra),*)
+            }
+            (O::Node(f), O::Node(g)) => {
+                made!(concat!(stringify!($make), " ", "Node", " ", "Node"));
+                $make(N(f), N(g), $($extra),*)
+            }
         }
     }};
 }

@@ -4,6 +4,7 @@
 
 use super::operand::Plain;
 use super::typed::write_plain;
+use super::census::made;
 use super::{Compiled, Compiler, Flow, Repr, StFn};
 use crate::check::ir::{Ex, ExKind, Place, St, StKind};
 use crate::eval::RtError;
@@ -35,10 +36,20 @@ impl Compiler {
     fn statement_node(&mut self, st: &St) -> StFn {
         let span = st.span;
         match &st.kind {
-            StKind::Expr(e) => self.discard(e),
-            StKind::Declare(place, init) => self.declare(*place, init),
-            StKind::Block(body) => self.block(body),
+            StKind::Expr(e) => {
+                made!("statement Expr");
+                self.discard(e)
+            }
+            StKind::Declare(place, init) => {
+                made!("statement Declare");
+                self.declare(*place, init)
+            }
+            StKind::Block(body) => {
+                made!("statement Block");
+                self.block(body)
+            }
             StKind::If(cond, then, otherwise) => {
+                made!("statement If");
                 let (cond, then) = (self.bool(cond), self.statement(then));
                 match otherwise {
                     Some(o) => {
@@ -55,6 +66,7 @@ impl Compiler {
                 }
             }
             StKind::While(cond, body) => {
+                made!("statement While");
                 let (cond, body) = (self.bool(cond), self.statement(body));
                 Box::new(move |m| {
                     while cond(m)? {
@@ -69,6 +81,7 @@ impl Compiler {
                 })
             }
             StKind::DoWhile(body, cond) => {
+                made!("statement DoWhile");
                 let (body, cond) = (self.statement(body), self.bool(cond));
                 Box::new(move |m| {
                     loop {
@@ -94,8 +107,10 @@ impl Compiler {
                 if let Some(fused) =
                     self.fused_counting_loop(init, cond.as_ref(), step, body, span)
                 {
+                    made!("fused counting loop");
                     return fused;
                 }
+                made!("statement For");
                 let init: Vec<StFn> = init.iter().map(|s| self.statement(s)).collect();
                 let cond = cond.as_ref().map(|c| self.bool(c));
                 let step = self.steps(step);
@@ -122,6 +137,7 @@ impl Compiler {
                 })
             }
             StKind::ForEach { var, array, body } => {
+                made!("statement ForEach");
                 let (var, array_span) = (*var, array.span);
                 let (array, body) = (self.value(array), self.statement(body));
                 Box::new(move |m| {
@@ -147,9 +163,18 @@ impl Compiler {
                     Ok(Flow::Normal)
                 })
             }
-            StKind::Break => Box::new(|_| Ok(Flow::Break)),
-            StKind::Continue => Box::new(|_| Ok(Flow::Continue)),
-            StKind::Return(e) => self.return_statement(e.as_ref()),
+            StKind::Break => {
+                made!("statement Break");
+                Box::new(|_| Ok(Flow::Break))
+            }
+            StKind::Continue => {
+                made!("statement Continue");
+                Box::new(|_| Ok(Flow::Continue))
+            }
+            StKind::Return(e) => {
+                made!("statement Return");
+                self.return_statement(e.as_ref())
+            }
         }
     }
 
@@ -171,6 +196,7 @@ impl Compiler {
     /// `return e;`: its value into the register of the function's result type.
     fn return_statement(&mut self, e: Option<&Ex>) -> StFn {
         let Some(e) = e else {
+            made!("return_statement Void");
             return Box::new(|m| {
                 m.returned.value = Value::Void;
                 Ok(Flow::Return)
@@ -178,6 +204,7 @@ impl Compiler {
         };
         match self.ret {
             Repr::Int => {
+                made!("return_statement Int");
                 let f = self.int(e);
                 Box::new(move |m| {
                     m.returned.int = f(m)?;
@@ -185,6 +212,7 @@ impl Compiler {
                 })
             }
             Repr::Real => {
+                made!("return_statement Real");
                 let f = self.real(e);
                 Box::new(move |m| {
                     m.returned.real = f(m)?;
@@ -192,6 +220,7 @@ impl Compiler {
                 })
             }
             Repr::DualQuat => {
+                made!("return_statement DualQuat");
                 let f = self.dualquat(e);
                 Box::new(move |m| {
                     m.returned.dualquat = f(m)?;
@@ -199,6 +228,7 @@ impl Compiler {
                 })
             }
             Repr::Bool => {
+                made!("return_statement Bool");
                 let f = self.bool(e);
                 Box::new(move |m| {
                     m.returned.bool = f(m)?;
@@ -206,6 +236,7 @@ impl Compiler {
                 })
             }
             Repr::Value => {
+                made!("return_statement Value");
                 let f = self.value(e);
                 Box::new(move |m| {
                     m.returned.value = f(m)?;
@@ -224,11 +255,15 @@ impl Compiler {
                 Repr::Int => self.store_plain(place, |c| c.int(value)),
                 Repr::Real => self.store_plain(place, |c| c.real(value)),
                 Repr::DualQuat => match self.fused_dualquat_store(place, value) {
-                    Some(fused) => fused,
+                    Some(fused) => {
+                        made!("fused dualquat store");
+                        fused
+                    }
                     None => self.store_plain(place, |c| c.dualquat(value)),
                 },
                 Repr::Bool => self.store_plain(place, |c| c.bool(value)),
                 Repr::Value => {
+                    made!("store value");
                     let f = self.value(value);
                     Box::new(move |m| {
                         let v = f(m)?;
@@ -242,6 +277,7 @@ impl Compiler {
             .store_index_in_slot(e)
             .or_else(|| self.push_in_slot(e))
         {
+            made!("index store or push");
             return fused;
         }
         match Repr::of(e) {
@@ -258,6 +294,7 @@ impl Compiler {
         place: Place,
         value: impl FnOnce(&mut Self) -> Compiled<T>,
     ) -> StFn {
+        made!("store plain");
         let f = value(self);
         Box::new(move |m| {
             let x = f(m)?;
@@ -277,6 +314,7 @@ impl Compiler {
                 Repr::Value => {}
             }
         }
+        made!("declare value");
         let f = self.value(init);
         Box::new(move |m| {
             let v = f(m)?;

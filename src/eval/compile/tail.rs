@@ -5,6 +5,7 @@
 //! its `return` leaving the result in the register of the function's type.
 
 use super::operand::Plain;
+use super::census::made;
 use super::{Compiled, Compiler, Flow, StFn};
 use crate::check::ir::{Ex, St, StKind};
 use crate::eval::{Machine, RtError};
@@ -70,8 +71,14 @@ impl Compiler {
             return Box::new(|_| T::nothing());
         };
         match &first.kind {
-            StKind::Return(Some(e)) => return T::expression(self, e),
-            StKind::Return(None) => return Box::new(|_| T::nothing()),
+            StKind::Return(Some(e)) => {
+                made!("tail return");
+                return T::expression(self, e);
+            }
+            StKind::Return(None) => {
+                made!("tail return void");
+                return Box::new(|_| T::nothing());
+            }
             StKind::Block(inner) => {
                 let flat: Vec<&St> = inner.iter().chain(rest.iter().copied()).collect();
                 return self.tail(&flat);
@@ -86,6 +93,7 @@ impl Compiler {
                 // The statements after the `if` follow one branch only, so nothing is
                 // compiled twice.
                 if then_returns && (else_returns || else_plain) || then_plain && else_returns {
+                    made!("tail conditional");
                     let cond = self.bool(cond);
                     let mut then_path: Vec<&St> = vec![then];
                     let mut else_path: Vec<&St> = otherwise.iter().map(|o| &**o).collect();
@@ -103,6 +111,7 @@ impl Compiler {
         // A run of statements with no `return` in them, then the rest.
         let plain = sts.iter().take_while(|st| !has_return(st)).count();
         if plain > 0 {
+            made!("tail sequence");
             let before = self.sequence(&sts[..plain]);
             let after = self.tail(&sts[plain..]);
             return Box::new(move |m| {
@@ -112,6 +121,7 @@ impl Compiler {
         }
         // A `return` inside a loop (or a branch these shapes do not cover): statements, the
         // result read from the register.
+        made!("tail statements");
         let block = self.sequence(sts);
         Box::new(move |m| match block(m)? {
             Flow::Return => Ok(T::register(m)),

@@ -5,6 +5,7 @@
 use super::operand::{
     dualquat_eq, dualquat_op, fuse2, int_compare, int_op, real_compare, real_op, Operand, Plain,
 };
+use super::census::made;
 use super::{not_a, BoolFn, Compiled, Compiler, DqFn, IntFn, RealFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Conversion, Ex, ExKind, Place, UnOp, Unboxed};
@@ -59,22 +60,27 @@ impl Compiler {
     fn int_node(&mut self, e: &Ex) -> IntFn {
         let span = e.span;
         if let Some(element) = self.index_in_slot::<i64>(e) {
+            made!("index read");
             return element;
         }
         match &e.kind {
             ExKind::Unboxed(Unboxed::Int, op, a, b) if !op.is_comparison() => {
+                made!("int Unboxed");
                 let (a, b) = (self.int_operand(a), self.int_operand(b));
                 fuse2!(a, b, int_op(*op, span))
             }
             ExKind::Const(_) | ExKind::Load(Place::Local(_) | Place::Global(_)) => {
+                made!("int Const");
                 let operand = self.int_operand(e);
                 read(operand)
             }
             ExKind::Ternary(c, a, b) => {
+                made!("int Ternary");
                 let (c, a, b) = (self.bool(c), self.int(a), self.int(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
             ExKind::Unary(UnOp::Neg, x) => {
+                made!("int Unary");
                 let x = self.int(x);
                 Box::new(move |m| {
                     let n = x(m)?;
@@ -83,8 +89,12 @@ impl Compiler {
                     })
                 })
             }
-            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => {
+                made!("int CallValue");
+                self.call(callee, args, span)
+            }
             ExKind::ArrayLength(x) => {
+                made!("int ArrayLength");
                 let x = self.value(x);
                 Box::new(move |m| match x(m)? {
                     Value::Array(a) => Ok(a.borrow().len() as i64),
@@ -92,6 +102,7 @@ impl Compiler {
                 })
             }
             ExKind::Store(place, v) => {
+                made!("int Store");
                 let v = self.int(v);
                 store(*place, v)
             }
@@ -101,6 +112,7 @@ impl Compiler {
                 value,
                 yield_old,
             } if op.unboxed_on(&crate::types::Type::Int).is_some() => {
+                made!("int Update");
                 let value = self.int(value);
                 let op = *op;
                 update(*place, value, *yield_old, move |x, y| match op_int(op, x, y) {
@@ -109,38 +121,51 @@ impl Compiler {
                         .map_err(|msg| RtError::new(msg).at(span)),
                 })
             }
-            _ => self.unwrapped(e),
+            _ => {
+                made!("int other");
+                self.unwrapped(e)
+            }
         }
     }
 
     fn real_node(&mut self, e: &Ex) -> RealFn {
         let span = e.span;
         if let Some(element) = self.index_in_slot::<f64>(e) {
+            made!("index read");
             return element;
         }
         match &e.kind {
             ExKind::Unboxed(Unboxed::Real, op, a, b) if !op.is_comparison() => {
+                made!("real Unboxed");
                 let (a, b) = (self.real_operand(a), self.real_operand(b));
                 fuse2!(a, b, real_op(*op, span))
             }
             ExKind::Const(_) | ExKind::Load(Place::Local(_) | Place::Global(_)) => {
+                made!("real Const");
                 let operand = self.real_operand(e);
                 read(operand)
             }
             ExKind::Convert(Conversion::IntToReal, x) => {
+                made!("real Convert");
                 let x = self.int(x);
                 Box::new(move |m| Ok(x(m)? as f64))
             }
             ExKind::Ternary(c, a, b) => {
+                made!("real Ternary");
                 let (c, a, b) = (self.bool(c), self.real(a), self.real(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
             ExKind::Unary(UnOp::Neg, x) => {
+                made!("real Unary");
                 let x = self.real(x);
                 Box::new(move |m| Ok(-x(m)?))
             }
-            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => {
+                made!("real CallValue");
+                self.call(callee, args, span)
+            }
             ExKind::Store(place, v) => {
+                made!("real Store");
                 let v = self.real(v);
                 store(*place, v)
             }
@@ -150,44 +175,60 @@ impl Compiler {
                 value,
                 yield_old,
             } if op.unboxed_on(&crate::types::Type::Real).is_some() => {
+                made!("real Update");
                 let value = self.real(value);
                 let op = *op;
                 update(*place, value, *yield_old, move |x, y| {
                     crate::eval::ops::real_arith(op, x, y).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
-            _ => self.unwrapped(e),
+            _ => {
+                made!("real other");
+                self.unwrapped(e)
+            }
         }
     }
 
     fn dualquat_node(&mut self, e: &Ex) -> DqFn {
         let span = e.span;
         if let Some(element) = self.index_in_slot::<DualQuat>(e) {
+            made!("index read");
             return element;
         }
         match &e.kind {
             ExKind::Unboxed(Unboxed::DualQuat, op, a, b) if !op.is_comparison() => {
+                made!("dualquat Unboxed");
                 let (a, b) = (self.dualquat_operand(a), self.dualquat_operand(b));
                 fuse2!(a, b, dualquat_op(*op, span))
             }
             ExKind::Const(_) | ExKind::Load(Place::Local(_) | Place::Global(_)) => {
+                made!("dualquat Const");
                 let operand = self.dualquat_operand(e);
                 read(operand)
             }
             ExKind::Ternary(c, a, b) => {
+                made!("dualquat Ternary");
                 let (c, a, b) = (self.bool(c), self.dualquat(a), self.dualquat(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
             ExKind::Unary(UnOp::Neg, x) => {
+                made!("dualquat Unary");
                 let x = self.dualquat(x);
                 Box::new(move |m| Ok(-x(m)?))
             }
-            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => {
+                made!("dualquat CallValue");
+                self.call(callee, args, span)
+            }
             ExKind::Store(place, v) => {
+                made!("dualquat Store");
                 let v = self.dualquat(v);
                 store(*place, v)
             }
-            _ => self.unwrapped(e),
+            _ => {
+                made!("dualquat other");
+                self.unwrapped(e)
+            }
         }
     }
 
@@ -196,44 +237,57 @@ impl Compiler {
         match &e.kind {
             ExKind::Unboxed(k, op, a, b) if op.is_comparison() => match k {
                 Unboxed::Int => {
+                    made!("bool Int");
                     let (a, b) = (self.int_operand(a), self.int_operand(b));
                     fuse2!(a, b, int_compare(*op))
                 }
                 Unboxed::Real => {
+                    made!("bool Real");
                     let (a, b) = (self.real_operand(a), self.real_operand(b));
                     fuse2!(a, b, real_compare(*op))
                 }
                 Unboxed::DualQuat => {
+                    made!("bool DualQuat");
                     let (a, b) = (self.dualquat_operand(a), self.dualquat_operand(b));
                     fuse2!(a, b, dualquat_eq(*op))
                 }
             },
             ExKind::Const(Value::Bool(b)) => {
+                made!("bool Const");
                 let b = *b;
                 Box::new(move |_| Ok(b))
             }
             ExKind::And(a, b) => {
+                made!("bool And");
                 let (a, b) = (self.bool(a), self.bool(b));
                 Box::new(move |m| Ok(a(m)? && b(m)?))
             }
             ExKind::Or(a, b) => {
+                made!("bool Or");
                 let (a, b) = (self.bool(a), self.bool(b));
                 Box::new(move |m| Ok(a(m)? || b(m)?))
             }
             ExKind::Unary(UnOp::Not, x) => {
+                made!("bool Unary");
                 let x = self.bool(x);
                 Box::new(move |m| Ok(!x(m)?))
             }
             ExKind::Ternary(c, a, b) => {
+                made!("bool Ternary");
                 let (c, a, b) = (self.bool(c), self.bool(a), self.bool(b));
                 Box::new(move |m| if c(m)? { a(m) } else { b(m) })
             }
-            ExKind::CallValue { callee, args, .. } => self.call(callee, args, span),
+            ExKind::CallValue { callee, args, .. } => {
+                made!("bool CallValue");
+                self.call(callee, args, span)
+            }
             ExKind::Store(place, v) => {
+                made!("bool Store");
                 let v = self.bool(v);
                 store(*place, v)
             }
             _ => {
+                made!("bool other");
                 let x = self.boxed(e);
                 Box::new(move |m| match x(m)? {
                     Value::Bool(b) => Ok(b),
