@@ -657,6 +657,14 @@ impl<'a> Gen<'a> {
         let ret_name = ret.map_or("void", Ty::name);
         self.line(0, &format!("{ret_name} {name}({}) {{", decl.join(", ")));
         self.returning = Some(ret);
+        if !self.vars.is_empty() && self.pick(3) == 0 {
+            // A nested function capturing a parameter.
+            let k = self.pick(self.vars.len());
+            let p = self.vars[k].clone();
+            let g = self.fresh("g");
+            self.line(1, &format!("{} {g}() {{ return {}; }}", p.ty.name(), p.name));
+            self.line(1, &format!("write({g}(), {});", p.name));
+        }
         let n = self.pick(4);
         self.statements(n, 1, 2);
         if self.pick(3) == 0 {

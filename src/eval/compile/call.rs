@@ -212,8 +212,29 @@ impl Compiler {
 
     /// A built-in called directly, with its argument values.
     pub(super) fn call_builtin(&mut self, id: u32, args: &[Ex], span: Span) -> ValFn {
+        let mut args: Vec<ValFn> = args.iter().map(|a| self.value(a)).collect();
+        // One argument or two, the common calls (`sin(x)`, `sqrt(x)`, `dot(u, v)`), are held
+        // in place, without the argument buffer.
+        if args.len() <= 2 {
+            made!("call builtin of one or two");
+            let second = if args.len() == 2 { args.pop() } else { None };
+            let first = args.pop();
+            return super::guarded(Box::new(move |m| {
+                let result = match (&first, &second) {
+                    (Some(a), Some(b)) => {
+                        let pair = [a(m)?, b(m)?];
+                        m.call_builtin(id, &pair)
+                    }
+                    (Some(a), None) => {
+                        let one = a(m)?;
+                        m.call_builtin(id, std::slice::from_ref(&one))
+                    }
+                    _ => m.call_builtin(id, &[]),
+                };
+                result.map_err(|err| err.at(span))
+            }));
+        }
         made!("call builtin");
-        let args: Vec<ValFn> = args.iter().map(|a| self.value(a)).collect();
         super::guarded(Box::new(move |m| {
             let mut buf = m.arg_pool.pop().unwrap_or_default();
             for a in &args {

@@ -68,6 +68,22 @@ impl Compiler {
                 let v = v.clone();
                 Box::new(move |_| Ok(v.clone()))
             }
+            ExKind::Load(Place::Local(s)) => {
+                made!("boxed Load local");
+                let s = *s as usize;
+                Box::new(move |m| match m.stack.get(m.base + s) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err(RtError::new("internal error: variable slot out of range")),
+                })
+            }
+            ExKind::Load(Place::Global(s)) => {
+                made!("boxed Load global");
+                let s = *s as usize;
+                Box::new(move |m| match m.globals.get(s) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err(RtError::new("internal error: variable slot out of range")),
+                })
+            }
             ExKind::Load(p) => {
                 made!("boxed Load");
                 let p = *p;

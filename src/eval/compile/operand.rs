@@ -306,6 +306,16 @@ pub(super) fn real_op<A: Src<f64>, B: Src<f64>>(a: A, b: B, op: BinOp, span: Spa
         BinOp::Add => plain!(x, y, x + y),
         BinOp::Sub => plain!(x, y, x - y),
         BinOp::Mul => plain!(x, y, x * y),
+        // By zero, the general path and its message.
+        BinOp::Div => Box::new(move |m| {
+            let x = a.get(m)?;
+            let y = b.get(m)?;
+            if y != 0.0 {
+                Ok(x / y)
+            } else {
+                real_arith(op, x, y).map_err(|m| RtError::new(m).at(span))
+            }
+        }),
         _ => Box::new(move |m| {
             let x = a.get(m)?;
             let y = b.get(m)?;
