@@ -17,6 +17,8 @@ pub struct Code {
     pub(in crate::eval) func: Rc<FunctionIr>,
     /// The defaulted parameters with their defaults, run in the callee's frame.
     defaults: Vec<(usize, ValFn)>,
+    /// Whether the frame needs preparing on entry (defaults to fill, parameters to box).
+    prepare: bool,
     body: Body,
 }
 
@@ -109,6 +111,7 @@ pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
     };
     Rc::new(Code {
         func: func.clone(),
+        prepare: !func.defaults.is_empty() || !func.boxed_params.is_empty(),
         defaults,
         body,
     })
@@ -358,7 +361,7 @@ fn run_body<R>(
     code: &Code,
     run: fn(&Body, &mut Machine) -> Result<R, RtError>,
 ) -> Result<R, RtError> {
-    if !code.defaults.is_empty() || !code.func.boxed_params.is_empty() {
+    if code.prepare {
         prepare_frame(m, code)?;
     }
     run(&code.body, m)

@@ -7,7 +7,7 @@
 //! the index and the value are pure (constants, variables, arithmetic and reads of them).
 
 use super::operand::Plain;
-use super::{not_a, Compiled, Compiler, Flow, StFn};
+use super::{not_a, Compiled, Compiler, Flow, Repr, StFn};
 use crate::check::ir::{Ex, ExKind, Place};
 use crate::eval::{index_error, Machine, RtError};
 use crate::syntax::ast::Span;
@@ -33,6 +33,47 @@ impl Element for Value {
     fn of(v: &Value) -> Option<Value> {
         Some(v.clone())
     }
+}
+
+/// A value that an array element takes: a plain one written over an element of its type in
+/// place (nothing to drop), a boxed one moved in.
+pub(super) trait Stored: Sized + 'static {
+    fn write(slot: &mut Value, x: Self);
+}
+
+impl<T: Plain> Stored for T {
+    #[inline(always)]
+    fn write(slot: &mut Value, x: T) {
+        T::write(slot, x)
+    }
+}
+
+impl Stored for Value {
+    #[inline(always)]
+    fn write(slot: &mut Value, x: Value) {
+        *slot = x;
+    }
+}
+
+/// `a[i] = v;` with the array in `place`'s slot.
+fn store_element<T: Stored>(
+    place: Place,
+    i: Compiled<i64>,
+    v: Compiled<T>,
+    array_span: Span,
+    index_span: Span,
+) -> StFn {
+    Box::new(move |m| {
+        let i = i(m)?;
+        let v = v(m)?;
+        let mut items = array_in(m, place, array_span)?.borrow_mut();
+        let len = items.len();
+        match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
+            Some(slot) => T::write(slot, v),
+            None => return Err(index_error(i, len).at(index_span)),
+        }
+        Ok(Flow::Normal)
+    })
 }
 
 /// Whether evaluating `e` changes no variable (it may still fail: an index out of range).
@@ -112,18 +153,15 @@ impl Compiler {
             return None;
         }
         let (array_span, index_span) = (array.span, index.span);
-        let (i, v) = (self.int(index), self.value(value));
-        Some(Box::new(move |m| {
-            let i = i(m)?;
-            let v = v(m)?;
-            let mut items = array_in(m, place, array_span)?.borrow_mut();
-            let len = items.len();
-            match usize::try_from(i).ok().and_then(|i| items.get_mut(i)) {
-                Some(slot) => *slot = v,
-                None => return Err(index_error(i, len).at(index_span)),
+        let i = self.int(index);
+        Some(match Repr::of(value) {
+            Repr::Int => store_element(place, i, self.int(value), array_span, index_span),
+            Repr::Real => store_element(place, i, self.real(value), array_span, index_span),
+            _ => {
+                let v = self.value(value);
+                store_element(place, i, v, array_span, index_span)
             }
-            Ok(Flow::Normal)
-        }))
+        })
     }
 
     /// The statement `a.push(v);` with `a` an array variable and `v` pure.

@@ -17,6 +17,13 @@ impl Compiler {
         match body.len() {
             0 => Box::new(|_| Ok(Flow::Normal)),
             1 => body.remove(0),
+            2 => {
+                let (second, first) = (body.remove(1), body.remove(0));
+                Box::new(move |m| match first(m)? {
+                    Flow::Normal => second(m),
+                    flow => Ok(flow),
+                })
+            }
             _ => Box::new(move |m| {
                 for st in &body {
                     match st(m)? {
