@@ -179,7 +179,15 @@ fn early_returns_in_every_position() {
         string g(int n) { if (n == 0) return \"zero\"; for (int i = 1; i < 4; ++i) if (i == n) return \"small\"; return \"big\"; }\n\
         int t = 0; void h(int n) { if (n < 0) return; t += n; }\n\
         for (int n = -1; n < 9; ++n) { h(n); write(a(n), b(n), c(n), d(n), e(n), f(n), g(n), t); }\n";
-    let a = |n: i64| if n > 5 { 1 } else if n > 2 { 2 } else { 3 };
+    let a = |n: i64| {
+        if n > 5 {
+            1
+        } else if n > 2 {
+            2
+        } else {
+            3
+        }
+    };
     let b = |n: i64| {
         if n > 5 {
             return n * 2;
@@ -317,10 +325,7 @@ fn array_elements_in_their_slots_and_through_values() {
     let total: i64 = a.iter().sum();
     let mut dq = interpreter();
     dq.run("t.dq", source).unwrap();
-    assert_eq!(
-        dq.take_output(),
-        format!("2 3 99 {} {total} 2\n", a[9])
-    );
+    assert_eq!(dq.take_output(), format!("2 3 99 {} {total} 2\n", a[9]));
     let held: Vec<i64> = match dq.global("a") {
         Some(Value::Array(items)) => items.borrow().iter().filter_map(Value::as_int).collect(),
         other => panic!("{other:?}"),
@@ -345,9 +350,8 @@ fn index_errors_in_fused_nodes_keep_their_spans() {
 
 #[test]
 fn a_counting_loop_overflowing_its_counter_says_where() {
-    let (msg, at) = failure(
-        "int big = 9223372036854775807;\nfor (int i = big - 2; i <= big; ++i) {}",
-    );
+    let (msg, at) =
+        failure("int big = 9223372036854775807;\nfor (int i = big - 2; i <= big; ++i) {}");
     assert!(msg.contains("int overflow"), "{msg}");
     assert_eq!(at, "++i");
 }
@@ -369,7 +373,7 @@ fn the_step_limit_stops_a_fused_loop_at_the_loop() {
 
 #[test]
 fn an_interrupt_and_the_time_limit_stop_fused_loops() {
-    let mut dq = interpreter();
+    let dq = interpreter();
     let handle = dq.interrupt_handle();
     let stopper = std::thread::spawn(move || {
         std::thread::sleep(Duration::from_millis(100));

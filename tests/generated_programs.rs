@@ -536,7 +536,10 @@ impl<'a> Gen<'a> {
                     None => {
                         let name = self.fresh("a");
                         let k = self.pick(4);
-                        self.line(indent, &format!("{}[] {name} = new {}[{k}];", ty.name(), ty.name()));
+                        self.line(
+                            indent,
+                            &format!("{}[] {name} = new {}[{k}];", ty.name(), ty.name()),
+                        );
                         self.vars.push(Var {
                             name,
                             ty,
@@ -613,8 +616,12 @@ impl<'a> Gen<'a> {
                 // The screw motion's shape: a product of dual quaternion variables, stored.
                 match self.var_of(Ty::DualQuat, false) {
                     Some(v) => {
-                        let a = self.var_of(Ty::DualQuat, false).unwrap_or_else(|| v.clone());
-                        let b = self.var_of(Ty::DualQuat, false).unwrap_or_else(|| v.clone());
+                        let a = self
+                            .var_of(Ty::DualQuat, false)
+                            .unwrap_or_else(|| v.clone());
+                        let b = self
+                            .var_of(Ty::DualQuat, false)
+                            .unwrap_or_else(|| v.clone());
                         if self.pick(2) == 0 {
                             self.line(indent, &format!("{v} = {a} * {v} * {b};"));
                         } else {
@@ -662,7 +669,10 @@ impl<'a> Gen<'a> {
             let k = self.pick(self.vars.len());
             let p = self.vars[k].clone();
             let g = self.fresh("g");
-            self.line(1, &format!("{} {g}() {{ return {}; }}", p.ty.name(), p.name));
+            self.line(
+                1,
+                &format!("{} {g}() {{ return {}; }}", p.ty.name(), p.name),
+            );
             self.line(1, &format!("write({g}(), {});", p.name));
         }
         let n = self.pick(4);
@@ -672,7 +682,9 @@ impl<'a> Gen<'a> {
             let i = self.fresh("i");
             let k = 1 + self.pick(4);
             let c = self.expr(Ty::Bool, 1);
-            let value = ret.map(|t| format!(" {}", self.expr(t, 1))).unwrap_or_default();
+            let value = ret
+                .map(|t| format!(" {}", self.expr(t, 1)))
+                .unwrap_or_default();
             self.line(
                 1,
                 &format!("for (int {i} = 0; {i} < {k}; ++{i}) if ({c}) return{value};"),
@@ -957,12 +969,22 @@ fn the_generated_programs_reach_the_compilers_closure_kinds() {
             kinds.insert(piece.split('"').next().unwrap().to_string());
         }
     }
-    let missed: Vec<&String> = kinds.iter().filter(|k| !made.contains(k.as_str())).collect();
+    let missed: Vec<&String> = kinds
+        .iter()
+        .filter(|k| !made.contains(k.as_str()))
+        .collect();
     let fused: Vec<&&str> = made
         .iter()
         .filter(|k| k.contains("_op ") || k.contains("_compare ") || k.contains("_eq "))
         .collect();
-    eprintln!("reached {} of {} kinds; missed {missed:?}", kinds.len() - missed.len(), kinds.len());
+    eprintln!(
+        "reached {} of {} kinds; missed {missed:?}",
+        kinds.len() - missed.len(),
+        kinds.len()
+    );
     eprintln!("operand shapes reached: {fused:?}");
-    assert!(missed.is_empty(), "kinds no generated program reaches: {missed:?}");
+    assert!(
+        missed.is_empty(),
+        "kinds no generated program reaches: {missed:?}"
+    );
 }

@@ -1,5 +1,6 @@
-//! The checked program: names resolved to slots, overloads chosen, widenings made explicit.
-//! This is what the evaluator walks.
+//! The checked program: names resolved to slots, overloads chosen, widenings made explicit,
+//! and the types that decide how a node runs kept (unboxed operations, call result types).
+//! The evaluator compiles this once into closures before it runs (`src/eval/compile`).
 
 use crate::syntax::ast::Span;
 use crate::types::Type;

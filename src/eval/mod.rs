@@ -77,7 +77,6 @@ pub enum Output {
 /// A host function registered through the embedding API.
 pub type NativeFn = Rc<dyn Fn(&[Value]) -> Result<Value, String>>;
 
-
 /// The running state of an interpreter.
 pub struct Machine {
     pub globals: Vec<Value>,
@@ -356,9 +355,7 @@ impl Machine {
             None => Err(RtError::new("internal error: variable slot out of range")),
         }
     }
-
 }
-
 
 /// An address in the current stack frame.
 #[inline(always)]

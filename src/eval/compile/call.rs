@@ -2,8 +2,8 @@
 //! plain when its type is `int`, `real`, `dualquat` or `bool`; arguments pushed onto the
 //! value stack, frames entered and left, built-ins called with their argument values.
 
-use super::operand::Plain;
 use super::census::made;
+use super::operand::Plain;
 use super::{Compiled, Compiler, Repr, ValFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
@@ -175,32 +175,26 @@ impl Compiler {
     ) -> Compiled<T> {
         let callee = self.callee(callee);
         let args: Vec<Arg> = args.iter().map(|a| self.argument(a)).collect();
-        // The common call of one argument, without the loop.
-        if let [arg] = &args[..] {
-            if let Arg::Int(_) = arg {
+        // The common call of one int argument, without the loop.
+        let args = match <[Arg; 1]>::try_from(args) {
+            Ok([Arg::Int(a)]) => {
                 made!("call one int");
-                let Some(Arg::Int(a)) = args.into_iter().next() else {
-                    unreachable!("matched above")
-                };
                 return Box::new(move |m| {
                     let closure = callee(m)?;
+                    let n = a(m)?;
+                    let base = m.stack.len();
+                    m.stack.push_int(n);
                     match &*closure {
                         Closure::User { code, captures } => {
-                            let n = a(m)?;
-                            let base = m.stack.len();
-                            m.stack.push_int(n);
                             invoke(m, code, captures, base, span, T::run)
                         }
-                        _ => {
-                            let n = a(m)?;
-                            let base = m.stack.len();
-                            m.stack.push_int(n);
-                            call_other::<T>(m, &closure, &[true], base, span)
-                        }
+                        _ => call_other::<T>(m, &closure, &[true], base, span),
                     }
                 });
             }
-        }
+            Ok([other]) => vec![other],
+            Err(args) => args,
+        };
         made!("call");
         let present: Vec<bool> = args.iter().map(|a| !matches!(a, Arg::Missing)).collect();
         Box::new(move |m| {
@@ -304,7 +298,9 @@ fn call_other<T: Returns>(
             m.call_builtin(*id, &vals).map_err(|e| e.at(span))?
         }
         Closure::User { .. } => {
-            return Err(RtError::new("internal error: a user function called as a built-in"))
+            return Err(RtError::new(
+                "internal error: a user function called as a built-in",
+            ))
         }
     };
     T::from_result(result).ok_or_else(|| {

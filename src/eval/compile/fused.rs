@@ -2,9 +2,9 @@
 //! quaternions read and written in place in one closure, and the counting loop
 //! `for (…; i < n; ++i)` testing and stepping its counter without a closure for either.
 
+use super::census::made;
 use super::operand::Plain;
 use super::typed::write_plain;
-use super::census::made;
 use super::{Compiler, Flow, StFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Ex, ExKind, Place, St, Unboxed};
@@ -38,7 +38,8 @@ impl<T: Plain> Leaf<T> {
             Leaf::Local(s) => m.stack.get(m.base + s as usize),
             Leaf::Global(s) => m.globals.get(s as usize),
         };
-        v.and_then(T::from_value).ok_or_else(|| not_a(T::NAME, span))
+        v.and_then(T::from_value)
+            .ok_or_else(|| not_a(T::NAME, span))
     }
 }
 

@@ -87,9 +87,7 @@ fn pure(e: &Ex, depth: u32) -> bool {
             pure(a, depth + 1) && pure(b, depth + 1)
         }
         ExKind::Index { array, index } => pure(array, depth + 1) && pure(index, depth + 1),
-        ExKind::Convert(_, x) | ExKind::Unary(_, x) | ExKind::ArrayLength(x) => {
-            pure(x, depth + 1)
-        }
+        ExKind::Convert(_, x) | ExKind::Unary(_, x) | ExKind::ArrayLength(x) => pure(x, depth + 1),
         _ => false,
     }
 }

@@ -139,7 +139,7 @@ impl Compiler {
     /// [`GUARD_EVERY`] levels the node gets a run-time stack guard.
     fn nest<T: 'static>(&mut self, f: impl FnOnce(&mut Self) -> Compiled<T>) -> Compiled<T> {
         self.depth += 1;
-        let guard = self.depth % GUARD_EVERY == 0;
+        let guard = self.depth.is_multiple_of(GUARD_EVERY);
         let compiled = stacker::maybe_grow(super::STACK_RED_ZONE, super::STACK_GROWTH, || f(self));
         self.depth -= 1;
         if guard {
@@ -173,7 +173,9 @@ struct DeepDrop<T>(Option<T>);
 impl<T> Drop for DeepDrop<T> {
     fn drop(&mut self) {
         let child = self.0.take();
-        stacker::maybe_grow(super::STACK_RED_ZONE, super::STACK_GROWTH, move || drop(child));
+        stacker::maybe_grow(super::STACK_RED_ZONE, super::STACK_GROWTH, move || {
+            drop(child)
+        });
     }
 }
 

@@ -138,7 +138,11 @@ impl<T: Plain> Src<T> for K<T> {
 impl<T: Plain> Src<T> for L {
     #[inline(always)]
     fn get(&self, m: &mut Machine) -> Result<T, RtError> {
-        match m.stack.get(m.base + self.0 as usize).and_then(T::from_value) {
+        match m
+            .stack
+            .get(m.base + self.0 as usize)
+            .and_then(T::from_value)
+        {
             Some(x) => Ok(x),
             None => Err(not_a(T::NAME, self.1)),
         }

@@ -2,9 +2,9 @@
 //! conditionals, the loops (each iteration charged one step), `return` into the register of
 //! its function's type.
 
+use super::census::made;
 use super::operand::Plain;
 use super::typed::write_plain;
-use super::census::made;
 use super::{Compiled, Compiler, Flow, Repr, StFn};
 use crate::check::ir::{Ex, ExKind, Place, St, StKind};
 use crate::eval::RtError;
@@ -63,13 +63,7 @@ impl Compiler {
                         let o = self.statement(o);
                         Box::new(move |m| if cond(m)? { then(m) } else { o(m) })
                     }
-                    None => Box::new(move |m| {
-                        if cond(m)? {
-                            then(m)
-                        } else {
-                            Ok(Flow::Normal)
-                        }
-                    }),
+                    None => Box::new(move |m| if cond(m)? { then(m) } else { Ok(Flow::Normal) }),
                 }
             }
             StKind::While(cond, body) => {
@@ -111,8 +105,7 @@ impl Compiler {
                 step,
                 body,
             } => {
-                if let Some(fused) =
-                    self.fused_counting_loop(init, cond.as_ref(), step, body, span)
+                if let Some(fused) = self.fused_counting_loop(init, cond.as_ref(), step, body, span)
                 {
                     made!("fused counting loop");
                     return fused;
@@ -280,10 +273,7 @@ impl Compiler {
                 }
             };
         }
-        if let Some(fused) = self
-            .store_index_in_slot(e)
-            .or_else(|| self.push_in_slot(e))
-        {
+        if let Some(fused) = self.store_index_in_slot(e).or_else(|| self.push_in_slot(e)) {
             made!("index store or push");
             return fused;
         }

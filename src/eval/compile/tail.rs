@@ -4,8 +4,8 @@
 //! a `return` run in sequence before it. A loop with a `return` inside it runs as statements,
 //! its `return` leaving the result in the register of the function's type.
 
-use super::operand::Plain;
 use super::census::made;
+use super::operand::Plain;
 use super::{Compiled, Compiler, Flow, StFn};
 use crate::check::ir::{Ex, St, StKind};
 use crate::eval::{Machine, RtError};
@@ -173,10 +173,7 @@ fn has_return(st: &St) -> bool {
                 pending.push(body);
             }
             StKind::ForEach { body, .. } => pending.push(body),
-            StKind::Expr(_)
-            | StKind::Declare(..)
-            | StKind::Break
-            | StKind::Continue => {}
+            StKind::Expr(_) | StKind::Declare(..) | StKind::Break | StKind::Continue => {}
         }
     }
     false

@@ -2,10 +2,10 @@
 //! [`DualQuat`], conditions to `bool`. A form with no plain compilation is compiled boxed and
 //! its value unwrapped once (an array element, a built-in's result).
 
+use super::census::made;
 use super::operand::{
     dualquat_eq, dualquat_op, fuse2, int_compare, int_op, real_compare, real_op, Operand, Plain,
 };
-use super::census::made;
 use super::{not_a, BoolFn, Compiled, Compiler, DqFn, IntFn, RealFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Conversion, Ex, ExKind, Place, UnOp, Unboxed};
@@ -84,9 +84,8 @@ impl Compiler {
                 let x = self.int(x);
                 Box::new(move |m| {
                     let n = x(m)?;
-                    n.checked_neg().ok_or_else(|| {
-                        RtError::new(format!("int overflow in -({n})")).at(span)
-                    })
+                    n.checked_neg()
+                        .ok_or_else(|| RtError::new(format!("int overflow in -({n})")).at(span))
                 })
             }
             ExKind::CallValue { callee, args, .. } => {
@@ -115,10 +114,12 @@ impl Compiler {
                 made!("int Update");
                 let value = self.int(value);
                 let op = *op;
-                update(*place, value, *yield_old, move |x, y| match op_int(op, x, y) {
-                    Some(n) => Ok(n),
-                    None => crate::eval::ops::int_arith(op, x, y)
-                        .map_err(|msg| RtError::new(msg).at(span)),
+                update(*place, value, *yield_old, move |x, y| {
+                    match op_int(op, x, y) {
+                        Some(n) => Ok(n),
+                        None => crate::eval::ops::int_arith(op, x, y)
+                            .map_err(|msg| RtError::new(msg).at(span)),
+                    }
                 })
             }
             _ => {
