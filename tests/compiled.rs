@@ -396,3 +396,40 @@ fn an_interrupt_and_the_time_limit_stop_fused_loops() {
     );
     assert!(msg.contains("time limit"), "{msg}");
 }
+
+#[test]
+fn prefix_and_postfix_updates_yield_the_new_and_the_old_value() {
+    let source = "int i = 5; int j = i++; write(i, j, ++i, i--, i);\n\
+        real x = 1.5; real y = x++; write(x, y, --x);\n\
+        int f(int n) { int k = n; int old = k--; return old * 10 + k; }\n\
+        write(f(7));\n";
+    assert_eq!(output(source), "6 5 7 7 6\n2.5 1.5 1.5\n76\n");
+}
+
+/// A function of thousands of early returns compiles to a chain of conditionals as deep:
+/// compiling, running and freeing it grow the stack instead of overflowing it.
+#[test]
+fn a_long_chain_of_early_returns_runs_on_a_small_thread() {
+    let body: String = (0..5000)
+        .map(|i| format!("  if (n == {i}) return {i} * 2;\n"))
+        .collect();
+    let program =
+        format!("int f(int n) {{\n{body}  return -1;\n}}\nwrite(f(0), f(4999), f(5000));\n");
+    let out = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || {
+            let mut dq = Interpreter::new();
+            dq.capture_output();
+            dq.set_limits(Limits {
+                max_memory: None,
+                ..Limits::default()
+            });
+            dq.run("chain.dq", &program)
+                .map_err(|d| dq.render(&d, false))?;
+            Ok::<_, String>(dq.take_output())
+        })
+        .unwrap()
+        .join()
+        .expect("the compiled chain overflowed a 256 KiB stack");
+    assert_eq!(out.unwrap(), "0 9998 -1\n");
+}
