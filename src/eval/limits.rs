@@ -53,10 +53,37 @@ impl Machine {
 
     /// Counts `cost` steps of work (a loop iteration or a call is one; a built-in charges in
     /// proportion to what it does) against the step limit, and asks the guard (interrupt,
-    /// deadline, memory) whenever another 1024 steps have passed.
+    /// deadline, memory) whenever another 1024 steps have passed. One comparison on the way:
+    /// the step limit is nearer than the next check only near its end (see
+    /// [`Machine::restart_clock`]).
     #[inline]
     pub fn charge(&mut self, cost: u64) -> Result<(), RtError> {
         self.steps = self.steps.saturating_add(cost);
+        if self.steps >= self.next_check {
+            self.checkpoint()?;
+        }
+        Ok(())
+    }
+
+    /// Starts counting a run's steps from nothing.
+    pub(super) fn restart_clock(&mut self) {
+        self.steps = 0;
+        self.next_check = self.check_after(0);
+    }
+
+    /// Where [`Machine::charge`] next leaves its fast path: the next guard check, or the first
+    /// step past the step limit if that comes first.
+    fn check_after(&self, steps: u64) -> u64 {
+        let next = steps.saturating_add(CHECK_EVERY);
+        match self.limits.max_steps {
+            Some(max) => next.min(max.saturating_add(1)),
+            None => next,
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    pub(super) fn checkpoint(&mut self) -> Result<(), RtError> {
         if let Some(max) = self.limits.max_steps {
             if self.steps > max {
                 return Err(RtError::new(format!(
@@ -64,16 +91,7 @@ impl Machine {
                 )));
             }
         }
-        if self.steps >= self.next_check {
-            self.checkpoint()?;
-        }
-        Ok(())
-    }
-
-    #[cold]
-    #[inline(never)]
-    pub(super) fn checkpoint(&mut self) -> Result<(), RtError> {
-        self.next_check = self.steps.saturating_add(CHECK_EVERY);
+        self.next_check = self.check_after(self.steps);
         self.progress.set_steps(self.steps);
         self.guard
             .check()

@@ -165,8 +165,7 @@ impl Machine {
     pub fn run(&mut self, program: &[St]) -> Result<(), RtError> {
         let program = compile::program(program);
         // The limits apply to each run (and each `eval_top`) afresh.
-        self.steps = 0;
-        self.next_check = CHECK_EVERY;
+        self.restart_clock();
         self.written = 0;
         self.stack.clear();
         self.base = 0;
@@ -183,8 +182,7 @@ impl Machine {
     /// Evaluates one expression at top level (for the REPL and the embedding API).
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
         let e = compile::top_expression(e);
-        self.steps = 0;
-        self.next_check = CHECK_EVERY;
+        self.restart_clock();
         self.written = 0;
         self.stack.clear();
         self.base = 0;

@@ -3,7 +3,7 @@
 //! `for (…; i < n; ++i)` testing and stepping its counter without a closure for either.
 
 use super::census::made;
-use super::operand::Plain;
+use super::operand::{Plain, Src, G, K, L};
 use super::typed::write_plain;
 use super::{Compiler, Flow, StFn};
 use crate::algebra::DualQuat;
@@ -129,19 +129,78 @@ impl Compiler {
         if stepped != place {
             return None;
         }
-        let (place, test, counter_at, bound_at, step_at) =
-            (*place, *test, counter.span, bound.span, step.span);
-        let counter = Leaf::<i64>::of(counter)?;
+        let (test, counter_at, bound_at, step_at) = (*test, counter.span, bound.span, step.span);
         let bound = Leaf::<i64>::of(bound)?;
         let init: Vec<StFn> = init.iter().map(|s| self.statement(s)).collect();
         let body = self.statement(body);
-        Some(Box::new(move |m| {
+        let shape = CountingLoop {
+            init,
+            test,
+            by,
+            body,
+            span,
+            counter_at,
+            step_at,
+        };
+        // One loop for each kind of counter slot and bound, so that the reads inline.
+        Some(match (*place, bound) {
+            (Place::Local(s), Leaf::Const(n)) => shape.run(Counter::<true>(s), K(n)),
+            (Place::Local(s), Leaf::Local(t)) => shape.run(Counter::<true>(s), L(t, bound_at)),
+            (Place::Local(s), Leaf::Global(t)) => shape.run(Counter::<true>(s), G(t, bound_at)),
+            (Place::Global(s), Leaf::Const(n)) => shape.run(Counter::<false>(s), K(n)),
+            (Place::Global(s), Leaf::Local(t)) => shape.run(Counter::<false>(s), L(t, bound_at)),
+            (Place::Global(s), Leaf::Global(t)) => shape.run(Counter::<false>(s), G(t, bound_at)),
+            _ => return None,
+        })
+    }
+}
+
+/// A counting loop's counter: an int in a frame slot (`LOCAL`) or a global one.
+struct Counter<const LOCAL: bool>(u32);
+
+impl<const LOCAL: bool> Counter<LOCAL> {
+    #[inline(always)]
+    fn slot<'m>(&self, m: &'m mut Machine) -> Option<&'m mut Value> {
+        if LOCAL {
+            m.stack.get_mut(m.base + self.0 as usize)
+        } else {
+            m.globals.get_mut(self.0 as usize)
+        }
+    }
+}
+
+/// The parts of `for (init; i ∘ n; i += by) body` other than the counter and the bound.
+struct CountingLoop {
+    init: Vec<StFn>,
+    test: BinOp,
+    by: i64,
+    body: StFn,
+    span: Span,
+    counter_at: Span,
+    step_at: Span,
+}
+
+impl CountingLoop {
+    fn run<const LOCAL: bool, B: Src<i64>>(self, counter: Counter<LOCAL>, bound: B) -> StFn {
+        let CountingLoop {
+            init,
+            test,
+            by,
+            body,
+            span,
+            counter_at,
+            step_at,
+        } = self;
+        Box::new(move |m| {
             for s in &init {
                 s(m)?;
             }
             loop {
-                let i = counter.read(m, counter_at)?;
-                let n = bound.read(m, bound_at)?;
+                let i = match counter.slot(m) {
+                    Some(Value::Int(i)) => *i,
+                    _ => return Err(not_a("an int", counter_at)),
+                };
+                let n = bound.get(m)?;
                 if !compare(test, &i, &n) {
                     break;
                 }
@@ -151,20 +210,20 @@ impl Compiler {
                     Flow::Return => return Ok(Flow::Return),
                     Flow::Normal | Flow::Continue => {}
                 }
-                // The body may have changed the counter: it is read again.
-                let i = counter.read(m, counter_at)?;
-                let next = match i.checked_add(by) {
-                    Some(next) => next,
-                    None => {
-                        return Err(RtError::new(
-                            int_arith(BinOp::Add, i, by).err().unwrap_or_default(),
-                        )
-                        .at(step_at))
-                    }
-                };
-                write_plain(m, place, next)?;
+                // The body may have changed the counter: it is read again, and stepped in
+                // its slot.
+                match counter.slot(m) {
+                    Some(Value::Int(i)) => match i.checked_add(by) {
+                        Some(next) => *i = next,
+                        None => {
+                            let message = int_arith(BinOp::Add, *i, by).err().unwrap_or_default();
+                            return Err(RtError::new(message).at(step_at));
+                        }
+                    },
+                    _ => return Err(not_a("an int", counter_at)),
+                }
             }
             Ok(Flow::Normal)
-        }))
+        })
     }
 }
