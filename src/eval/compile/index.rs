@@ -6,7 +6,7 @@
 //! is the same only if those cannot change the variable, so these shapes are used only where
 //! the index and the value are pure (constants, variables, arithmetic and reads of them).
 
-use super::operand::Plain;
+use super::operand::{Operand, Plain, Src, G, K, L, N};
 use super::{not_a, Compiled, Compiler, Flow, Repr, StFn};
 use crate::check::ir::{Ex, ExKind, Place};
 use crate::eval::{index_error, Machine, RtError};
@@ -53,6 +53,20 @@ impl Stored for Value {
     fn write(slot: &mut Value, x: Value) {
         *slot = x;
     }
+}
+
+/// `a[i]` with the array in `place`'s slot; `spans` are the element's, the array's and the
+/// index's.
+fn element<T: Element, I: Src<i64>>(place: Place, i: I, spans: (Span, Span, Span)) -> Compiled<T> {
+    let (span, array_span, index_span) = spans;
+    Box::new(move |m| {
+        let i = i.get(m)?;
+        let items = array_in(m, place, array_span)?.borrow();
+        match usize::try_from(i).ok().and_then(|i| items.get(i)) {
+            Some(v) => T::of(v).ok_or_else(|| not_a(T::NAME, span)),
+            None => Err(index_error(i, items.len()).at(index_span)),
+        }
+    })
 }
 
 /// `a[i] = v;` with the array in `place`'s slot.
@@ -125,15 +139,14 @@ impl Compiler {
             return None;
         }
         let (span, array_span, index_span) = (e.span, array.span, index.span);
-        let i = self.int(index);
-        Some(Box::new(move |m| {
-            let i = i(m)?;
-            let items = array_in(m, place, array_span)?.borrow();
-            match usize::try_from(i).ok().and_then(|i| items.get(i)) {
-                Some(v) => T::of(v).ok_or_else(|| not_a(T::NAME, span)),
-                None => Err(index_error(i, items.len()).at(index_span)),
-            }
-        }))
+        let spans = (span, array_span, index_span);
+        // The index read in place when it is a constant or a variable.
+        Some(match self.int_operand(index) {
+            Operand::Const(k) => element(place, K(k), spans),
+            Operand::Local(s, at) => element(place, L(s, at), spans),
+            Operand::Global(s, at) => element(place, G(s, at), spans),
+            Operand::Node(f) => element(place, N(f), spans),
+        })
     }
 
     /// The statement `a[i] = v;` with `a` an array variable, `i` and `v` pure.

@@ -30,7 +30,7 @@ impl Compiler {
         self.nest(|c| c.bool_node(e))
     }
 
-    fn int_operand(&mut self, e: &Ex) -> Operand<i64> {
+    pub(super) fn int_operand(&mut self, e: &Ex) -> Operand<i64> {
         match &e.kind {
             ExKind::Const(Value::Int(n)) => Operand::Const(*n),
             ExKind::Load(Place::Local(s)) => Operand::Local(*s, e.span),
