@@ -433,3 +433,13 @@ fn a_long_chain_of_early_returns_runs_on_a_small_thread() {
         .expect("the compiled chain overflowed a 256 KiB stack");
     assert_eq!(out.unwrap(), "0 9998 -1\n");
 }
+
+#[test]
+fn sum_adds_ints_and_reals_in_place_and_reports_an_overflow() {
+    assert_eq!(
+        output("int[] a = {1, -2, 40}; real[] r = {0.25, 0.5}; write(sum(a), sum(r));"),
+        "39 0.75\n"
+    );
+    let (msg, _) = failure("int[] a = {9223372036854775807, 1};\nwrite(sum(a));");
+    assert!(msg.contains("int overflow"), "{msg}");
+}
