@@ -112,10 +112,13 @@ impl Compiler {
         let plain = sts.iter().take_while(|st| !has_return(st)).count();
         if plain > 0 {
             made!("tail sequence");
-            let before = self.sequence(&sts[..plain]);
+            // They end normally (no `return`, and no `break` or `continue` outside a loop).
+            let before: Vec<StFn> = sts[..plain].iter().map(|st| self.statement(st)).collect();
             let after = self.tail(&sts[plain..]);
             return Box::new(move |m| {
-                before(m)?;
+                for st in &before {
+                    st(m)?;
+                }
                 after(m)
             });
         }
