@@ -443,3 +443,18 @@ fn sum_adds_ints_and_reals_in_place_and_reports_an_overflow() {
     let (msg, _) = failure("int[] a = {9223372036854775807, 1};\nwrite(sum(a));");
     assert!(msg.contains("int overflow"), "{msg}");
 }
+
+#[test]
+fn a_push_in_its_slot_keeps_to_the_array_length_limit() {
+    let mut dq = interpreter();
+    dq.set_limits(Limits {
+        max_array_len: 5,
+        ..Limits::default()
+    });
+    let (msg, at) = failure_with(
+        dq,
+        "int[] a; for (int i = 0; i < 10; ++i) a.push(i);\nwrite(a.length);",
+    );
+    assert_eq!(msg, "array of 6 elements exceeds the limit of 5");
+    assert_eq!(at, "a.push(i)");
+}

@@ -188,8 +188,15 @@ impl Compiler {
         let v = self.value(value);
         Some(Box::new(move |m| {
             let v = v(m)?;
+            let max = m.limits.max_array_len;
             let (len, capacity) = {
-                let items = array_in(m, place, array_span)?.borrow();
+                let mut items = array_in(m, place, array_span)?.borrow_mut();
+                // With room in the buffer and under the length limit, `check_push` has
+                // nothing to reserve or charge: the element goes straight in.
+                if items.len() < items.capacity() && items.len() < max {
+                    items.push(v);
+                    return Ok(Flow::Normal);
+                }
                 (items.len(), items.capacity())
             };
             m.check_push(len, capacity).map_err(|err| err.at(span))?;
