@@ -1,5 +1,6 @@
-//! The checked program: names resolved to slots, overloads chosen, widenings made explicit.
-//! This is what the evaluator walks.
+//! The checked program: names resolved to slots, overloads chosen, widenings made explicit,
+//! and the types that decide how a node runs kept (unboxed operations, call result types).
+//! The evaluator compiles this once into closures before it runs (`src/eval/compile`).
 
 use crate::syntax::ast::Span;
 use crate::types::Type;
@@ -231,10 +232,12 @@ pub enum ExKind {
         args: Vec<Ex>,
     },
     /// A user function or closure value called with every parameter's value or, for a
-    /// parameter left to its default, `None`.
+    /// parameter left to its default, `None`; `ret` is its result type, so that a call of an
+    /// `int` function runs plain wherever its result goes.
     CallValue {
         callee: Box<Ex>,
         args: Vec<Option<Ex>>,
+        ret: Type,
     },
     /// A built-in as a function value.
     BuiltinValue(u32),
