@@ -22,12 +22,10 @@ use super::bsp::{self, Fragment};
 use super::occlusion;
 use super::scene::{Piece, Prim};
 pub(crate) use super::screen::DepthMap;
-use super::screen::{
-    barycentric, behind, bounds, fan, gap_range, plane_depth, tri_depth, Grid, Shape,
-};
+use super::screen::{barycentric, behind, bounds, clip_to_triangle, fan, tri_depth, Grid, Shape};
 use super::RenderError;
 use crate::algebra::{Vec2, Vec3};
-use crate::guard::Guard;
+use crate::guard::{Guard, Stop};
 use std::collections::HashMap;
 
 /// Which output the order is for.
@@ -167,7 +165,7 @@ pub(crate) fn order(
                     });
                 let (a, b) = (screen[k], screen[k + 1]);
                 if output == Output::Vector {
-                    for (u0, u1) in occluders.visible(at(a, b, t0), at(a, b, t1)) {
+                    for (u0, u1) in occluders.visible(at(a, b, t0), at(a, b, t1), guard)? {
                         let (s0, s1) = (t0 + (t1 - t0) * u0, t0 + (t1 - t0) * u1);
                         // The ends of the fragment itself, exactly: its neighbours share them.
                         let s0 = if u0 == 0.0 { t0 } else { s0 };
@@ -553,79 +551,45 @@ impl Occluders {
     }
 
     /// The parts of the segment from `a` to `b` that no opaque face hides, as parameter
-    /// intervals: cut where the segment crosses a triangle's projected edge or passes
-    /// through its plane, each part then tested at its middle. A segment that goes clearly
-    /// behind a triangle (beyond the tolerance) passes through it, and is hidden from where
-    /// it crosses its plane; one that stays within the tolerance lies on it and shows.
-    fn visible(&mut self, a: Vec3, b: Vec3) -> Vec<(f64, f64)> {
+    /// intervals. Each triangle in front hides one interval of it at most: the part on its
+    /// projection where the segment is behind it, found exactly (the depth difference is
+    /// linear along the segment). A segment that goes clearly behind a triangle (beyond the
+    /// tolerance) passes through it, and is hidden from where it crosses its plane; one that
+    /// stays within the tolerance lies on it and shows.
+    fn visible(&mut self, a: Vec3, b: Vec3, guard: &Guard) -> Result<Vec<(f64, f64)>, Stop> {
         let far = a.z.max(b.z);
-        let found = self.candidates(
-            [a.x.min(b.x), a.y.min(b.y), a.x.max(b.x), a.y.max(b.y)],
-            far,
-        );
-        if found.is_empty() {
-            return vec![(0.0, 1.0)];
-        }
-        let mut cuts = vec![0.0, 1.0];
-        // Per candidate: whether the segment passes through it.
-        let mut through = Vec::with_capacity(found.len());
-        let (a2, d2) = (Vec2::new(a.x, a.y), Vec2::new(b.x - a.x, b.y - a.y));
-        for &k in &found {
-            let t = &self.tris[k].0;
-            for e in 0..3 {
-                let (p, q) = (t[e], t[(e + 1) % 3]);
-                if let Some(u) =
-                    crossing(a2, d2, Vec2::new(p.x, p.y), Vec2::new(q.x - p.x, q.y - p.y))
-                {
-                    cuts.push(u);
-                }
+        let found = self.candidates([a.x.min(b.x), a.y.min(b.y), a.x.max(b.x), a.y.max(b.y)], far);
+        let mut hidden: Vec<(f64, f64)> = Vec::new();
+        for (n, &k) in found.iter().enumerate() {
+            if n % 1024 == 1023 {
+                guard.check()?;
             }
-            let passes = gap_range(t, a, b).is_some_and(|(_, hi)| hi > self.tol);
-            through.push(passes);
-            // Where the segment's depth passes the triangle's plane (or the tolerance
-            // behind it).
-            if let (Some(pa), Some(pb)) = (plane_depth(t, a.x, a.y), plane_depth(t, b.x, b.y)) {
-                for level in [0.0, self.tol] {
-                    let (g0, g1) = (a.z - pa - level, b.z - pb - level);
-                    if (g0 > 0.0) != (g1 > 0.0) {
-                        let u = g0 / (g0 - g1);
-                        if u > 0.0 && u < 1.0 {
-                            cuts.push(u);
-                        }
-                    }
-                }
-            }
-        }
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
-        let mut parts: Vec<(f64, f64)> = Vec::new();
-        for w in cuts.windows(2) {
-            let m = (w[0] + w[1]) / 2.0;
-            let p = a + (b - a) * m;
-            let hidden = found.iter().zip(&through).any(|(&k, &passes)| {
-                let level = if passes { 0.0 } else { self.tol };
-                tri_depth(&self.tris[k].0, p.x, p.y).is_some_and(|w| w < p.z - level)
-            });
-            if hidden {
+            let Some(c) = clip_to_triangle(&self.tris[k].0, a, b) else {
                 continue;
-            }
-            match parts.last_mut() {
-                Some(last) if last.1 == w[0] => last.1 = w[1],
-                _ => parts.push((w[0], w[1])),
+            };
+            let level = if c.range().1 > self.tol { 0.0 } else { self.tol };
+            if let Some((u0, u1)) = c.above(level) {
+                if u1 > u0 {
+                    hidden.push((u0, u1));
+                }
             }
         }
-        parts
+        hidden.sort_by(|x, y| x.0.total_cmp(&y.0));
+        // The visible parts: what the union of the hidden ones leaves of [0, 1].
+        let mut parts = Vec::new();
+        let mut from = 0.0;
+        for (u0, u1) in hidden {
+            if u0 > from {
+                parts.push((from, u0));
+            }
+            from = f64::max(from, u1);
+        }
+        if from < 1.0 {
+            parts.push((from, 1.0));
+        }
+        // Slivers of rounding between two hiding triangles are not parts.
+        parts.retain(|&(u0, u1)| u1 - u0 > 1e-9);
+        Ok(parts)
     }
 }
 
-/// Where segment a + u·d crosses segment p + v·e, for u strictly between 0 and 1.
-fn crossing(a: Vec2, d: Vec2, p: Vec2, e: Vec2) -> Option<f64> {
-    let den = d.cross(e);
-    if den.abs() < 1e-300 {
-        return None;
-    }
-    let ap = p - a;
-    let u = ap.cross(e) / den;
-    let v = ap.cross(d) / den;
-    (u > 0.0 && u < 1.0 && (-1e-9..=1.0 + 1e-9).contains(&v)).then_some(u)
-}

@@ -49,6 +49,7 @@ pub(crate) fn barycentric(t: &[Vec3; 3], x: f64, y: f64) -> Option<[f64; 3]> {
 }
 
 /// The depth at (x, y) of the plane through a triangle.
+#[cfg(test)]
 pub(crate) fn plane_depth(t: &[Vec3; 3], x: f64, y: f64) -> Option<f64> {
     let w = barycentric(t, x, y)?;
     Some(w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z)
@@ -63,11 +64,11 @@ pub(crate) fn tri_depth(t: &[Vec3; 3], x: f64, y: f64) -> Option<f64> {
         .then(|| w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z)
 }
 
-/// Over the part of the segment from `a` to `b` that lies on the triangle's projection, the
-/// least and greatest of (the segment's depth − the triangle's): `None` if no part does.
-/// The difference is linear along the segment, so its extremes are at the part's ends,
-/// which clipping by the three barycentric weights (affine along it) finds.
-pub(crate) fn gap_range(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<(f64, f64)> {
+/// The part of the segment from `a` to `b` that lies on the triangle's projection, as the
+/// parameters (lo, hi) of its ends, and the segment's depth less the triangle's at both: `None`
+/// if no part does. The barycentric weights are affine along the segment, so clipping by the
+/// three (weight ≥ 0) finds the part; the depth difference is linear along it.
+pub(crate) fn clip_to_triangle(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<Clipped> {
     let (wa, wb) = (barycentric(t, a.x, a.y)?, barycentric(t, b.x, b.y)?);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for k in 0..3 {
@@ -81,15 +82,53 @@ pub(crate) fn gap_range(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<(f64, f64)> {
             hi = hi.min(u / (u - v));
         }
     }
-    if lo > hi {
+    if !(lo <= hi) {
         return None;
     }
-    let gap = |s: f64| {
-        let p = a + (b - a) * s;
-        plane_depth(t, p.x, p.y).map(|w| p.z - w)
-    };
-    let (g0, g1) = (gap(lo)?, gap(hi)?);
-    Some((g0.min(g1), g0.max(g1)))
+    let depth = |w: [f64; 3]| w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z;
+    let (g0, g1) = (a.z - depth(wa), b.z - depth(wb));
+    (g0.is_finite() && g1.is_finite()).then_some(Clipped { lo, hi, g0, g1 })
+}
+
+/// A segment clipped to a triangle (see [`clip_to_triangle`]): the parameters of the part on
+/// it, and the depth differences at the segment's ends (linear between).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Clipped {
+    pub lo: f64,
+    pub hi: f64,
+    pub g0: f64,
+    pub g1: f64,
+}
+
+impl Clipped {
+    /// The depth difference at parameter `u`.
+    pub(crate) fn gap(&self, u: f64) -> f64 {
+        self.g0 + (self.g1 - self.g0) * u
+    }
+    /// Its least and greatest over the part.
+    pub(crate) fn range(&self) -> (f64, f64) {
+        let (x, y) = (self.gap(self.lo), self.gap(self.hi));
+        (x.min(y), x.max(y))
+    }
+    /// Where on the part the difference exceeds `level` (an interval, the difference being
+    /// linear), if anywhere.
+    pub(crate) fn above(&self, level: f64) -> Option<(f64, f64)> {
+        let (lo, hi) = (self.lo, self.hi);
+        let (x, y) = (self.gap(lo) - level, self.gap(hi) - level);
+        match (x > 0.0, y > 0.0) {
+            (true, true) => Some((lo, hi)),
+            (false, false) => None,
+            // The crossing, between lo and hi.
+            (true, false) => Some((lo, lo + (hi - lo) * x / (x - y))),
+            (false, true) => Some((lo + (hi - lo) * x / (x - y), hi)),
+        }
+    }
+}
+
+/// Over the part of the segment from `a` to `b` that lies on the triangle's projection, the
+/// least and greatest of (the segment's depth − the triangle's): `None` if no part does.
+pub(crate) fn gap_range(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<(f64, f64)> {
+    clip_to_triangle(t, a, b).map(|c| c.range())
 }
 
 /// The triangles of a face's fan from its first point.
