@@ -401,16 +401,10 @@ fn agreement(
 }
 
 /// How far behind a face a curve may be and still show: a thousandth of the scene's
-/// largest extent across or along the view (the corner dots bound the scene).
-fn tolerance(camera: Vec3) -> f64 {
-    let (right, up, forward) = camera_axes(camera);
+/// diagonal (the corner dots bound the scene).
+fn tolerance() -> f64 {
     let c = corners();
-    let extent = |axis: Vec3| {
-        let v: Vec<f64> = c.iter().map(|p| p.dot(axis)).collect();
-        v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
-            - v.iter().cloned().fold(f64::INFINITY, f64::min)
-    };
-    1e-3 * extent(right).max(extent(up)).max(extent(forward))
+    1e-3 * (c[7] - c[0]).norm()
 }
 
 /// The triangles of a surface's grid quads, split as the renderer splits them (a fan from
@@ -481,7 +475,7 @@ fn a_helix_round_a_torus_keeps_exactly_what_a_ray_to_the_camera_sees() {
     let alone = scene(camera, None, std::slice::from_ref(&helix), false);
     let tris = triangles(&torus);
     let towards_camera = -camera_axes(camera).2;
-    let tol = tolerance(camera);
+    let tol = tolerance();
     let seen = |p: Vec3| !tris.iter().any(|&t| ray_hits(p, towards_camera, t, tol));
     let hidden = helix.iter().filter(|&&p| !seen(p)).count() as f64 / helix.len() as f64;
     assert!(hidden > 0.3 && hidden < 0.7, "{hidden} of it is hidden");
@@ -558,7 +552,7 @@ fn circles_on_a_sphere_keep_exactly_their_front_halves() {
     // The faceted sphere's outline lies inside the true one by a hair, which a circle
     // running almost along the outline follows for a few degrees: a ray cast through its
     // faces is the oracle; the facing hemisphere (p · forward < 0) agrees but for that.
-    let (tris, tol) = (triangles(&sphere), tolerance(camera));
+    let (tris, tol) = (triangles(&sphere), tolerance());
     let forward = camera_axes(camera).2;
     let by_ray = |p: Vec3| !tris.iter().any(|&t| ray_hits(p, -forward, t, tol));
     let mut all = Vec::new();

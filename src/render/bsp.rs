@@ -1,6 +1,6 @@
 //! An exact back-to-front order of faces, curve segments and points (a binary space
 //! partition). Everything is in *screen space*: x and y as projected and a depth `w` made
-//! affine (see `hidden`), so that the view is along +w, planes stay planes and the order
+//! affine (see `screen`), so that the view is along +w, planes stay planes and the order
 //! is the painter's order of Fuchs, Kedem and Naylor (1980): at each face's plane, what
 //! lies on its far side is painted first, then what lies on the plane, then its near side.
 //! Faces and segments that straddle a plane are split there, so faces that cut through
@@ -11,11 +11,11 @@
 //! the order given (the painter's order of centroids), so a pathological scene costs at
 //! most a bounded number of times its input.
 
-use super::screen::{behind, bounds, meets, Grid, Shape};
+use super::screen::{behind, bounds, fan, meets, Grid, Shape};
 use crate::algebra::Vec3;
 use crate::guard::{Guard, Stop};
 
-/// What is ordered: faces (planar to `face_tol`, as a surface's grid quads are), straight
+/// What is ordered: faces (a warped one is split into its fan's triangles first), straight
 /// segments and points, each with an `id` that is its place in the fallback order (ids are
 /// small: indices into the caller's table). `opaque` lists the ids of opaque faces, whose
 /// order against segments and points does not matter (the caller hides what they hide).
@@ -202,6 +202,47 @@ pub(crate) fn order(
     budget: usize,
     guard: &Guard,
 ) -> Result<Vec<Fragment>, Stop> {
+    // A face warped beyond the tolerance (a quad of a doubly curved surface) is not in one
+    // plane: its two triangles are, and go in its place. Then every item is numbered again
+    // 0.., in the order of the ids given, so that each piece has an id of its own (the split
+    // avoidance tracks items by id) and the tables are as long as the scene; the ids given
+    // come back on the way out.
+    let opaque: std::collections::HashSet<usize> = scene.opaque.iter().copied().collect();
+    let mut faces: Vec<(usize, Vec<Vec3>)> = Vec::with_capacity(scene.faces.len());
+    for (id, pts) in scene.faces {
+        let flat = Plane::of(&pts).is_none_or(|p| pts.iter().all(|&q| p.distance(q).abs() <= tol.face));
+        if flat || pts.len() <= 3 {
+            faces.push((id, pts));
+        } else {
+            faces.extend(fan(&pts).map(|t| (id, t.to_vec())));
+        }
+    }
+    let mut keys: Vec<(usize, u8, usize)> = Vec::new();
+    keys.extend(faces.iter().enumerate().map(|(k, f)| (f.0, 0, k)));
+    keys.extend(scene.segments.iter().enumerate().map(|(k, s)| (s.0, 1, k)));
+    keys.extend(scene.points.iter().enumerate().map(|(k, p)| (p.0, 2, k)));
+    keys.sort_unstable();
+    let given: Vec<usize> = keys.iter().map(|k| k.0).collect();
+    let mut renumbered = Scene::default();
+    let mut faces: Vec<Option<(usize, Vec<Vec3>)>> = faces.into_iter().map(Some).collect();
+    for (new, &(id, kind, k)) in keys.iter().enumerate() {
+        match kind {
+            0 => {
+                if let Some((_, pts)) = faces[k].take() {
+                    renumbered.faces.push((new, pts));
+                    if opaque.contains(&id) {
+                        renumbered.opaque.push(new);
+                    }
+                }
+            }
+            1 => {
+                let (_, a, b) = scene.segments[k];
+                renumbered.segments.push((new, a, b));
+            }
+            _ => renumbered.points.push((new, scene.points[k].1)),
+        }
+    }
+    let scene = renumbered;
     let mut overlaps = Overlaps::of(&scene, guard)?;
     let segments = scene
         .segments
@@ -254,7 +295,19 @@ pub(crate) fn order(
             stack.push(Work::Order(far));
         }
     }
-    Ok(out)
+    Ok(out
+        .into_iter()
+        .map(|f| match f {
+            Fragment::Face { id, pts } => Fragment::Face { id: given[id], pts },
+            Fragment::WholeFace { id } => Fragment::WholeFace { id: given[id] },
+            Fragment::Segment { id, t0, t1 } => Fragment::Segment {
+                id: given[id],
+                t0,
+                t1,
+            },
+            Fragment::Point { id } => Fragment::Point { id: given[id] },
+        })
+        .collect())
 }
 
 impl Task {
@@ -482,7 +535,7 @@ impl Overlaps {
     fn of(scene: &Scene, guard: &Guard) -> Result<Overlaps, Stop> {
         let mut n = 0;
         let mut boxes: Vec<(usize, [f64; 4])> = Vec::new();
-        let mut opaque = vec![false; 0];
+        let mut opaque = Vec::new();
         let mut faces = Vec::with_capacity(scene.faces.len());
         for (id, pts) in &scene.faces {
             faces.push(boxes.len());

@@ -51,6 +51,7 @@ enum Source {
 pub(crate) fn order(
     prims: Vec<Prim>,
     map: DepthMap,
+    diag: f64,
     output: Output,
     guard: &Guard,
 ) -> Result<Vec<Prim>, RenderError> {
@@ -106,10 +107,11 @@ pub(crate) fn order(
             _ => first.push(i),
         }
     }
-    let span = span(&scene);
+    // In world units (the scene's diagonal), which w keeps near the target: a span of w
+    // itself would grow without bound with anything near the eye of a perspective view.
     let tol = bsp::Tolerance {
-        face: 1e-7 * span,
-        line: 1e-3 * span,
+        face: 1e-7 * diag,
+        line: 1e-3 * diag,
     };
     occluders.index(tol.line, guard)?;
     let budget = 4 * (scene.faces.len() + scene.segments.len()) + 10_000;
@@ -205,31 +207,6 @@ fn at(a: Vec3, b: Vec3, t: f64) -> Vec3 {
         b
     } else {
         a + (b - a) * t
-    }
-}
-
-/// The largest extent of the scene along x, y or w.
-fn span(scene: &bsp::Scene) -> f64 {
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    let mut add = |p: Vec3| {
-        for (k, v) in [p.x, p.y, p.z].into_iter().enumerate() {
-            if v.is_finite() {
-                lo[k] = lo[k].min(v);
-                hi[k] = hi[k].max(v);
-            }
-        }
-    };
-    scene.faces.iter().flat_map(|f| &f.1).for_each(|&p| add(p));
-    scene.segments.iter().for_each(|s| {
-        add(s.1);
-        add(s.2)
-    });
-    scene.points.iter().for_each(|p| add(p.1));
-    let s = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
-    if s.is_finite() {
-        s
-    } else {
-        0.0
     }
 }
 

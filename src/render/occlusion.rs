@@ -59,6 +59,9 @@ impl Item<'_> {
 
 /// Work between questions to the guard.
 const ITEMS_PER_CHECK: usize = 1024;
+/// Pairs of overlapping items tested, on average, for each item (a surface's face overlaps
+/// its neighbours and the faces of its far side; a stack of layers, every layer).
+const TESTS_PER_ITEM: usize = 256;
 
 /// The painting order of a scene, far to near (see the module's comment). `budget` bounds
 /// the pieces the partitions of cycles may make.
@@ -158,6 +161,11 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
     let mut pairs: Vec<(u32, u32)> = Vec::new();
     let mut seen = vec![u32::MAX; items.len()];
     let mut added = 0usize;
+    // Pairs looked at between questions to the guard, and pairs tested in all: past the
+    // budget (many layers over one another), the rest keep the order given.
+    let mut visits = 0usize;
+    let mut stopped: Option<Stop> = None;
+    let mut tests_left = items.len().saturating_mul(TESTS_PER_ITEM).saturating_add(1 << 20);
     for (a, item) in items.iter().enumerate() {
         if a % ITEMS_PER_CHECK == 0 {
             guard.check()?;
@@ -165,8 +173,12 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
             added = 0;
         }
         grid.visit(boxes[a], |b| {
+            visits += 1;
+            if visits % 4096 == 0 && stopped.is_none() {
+                stopped = guard.check().err();
+            }
             // Each pair once, from its first item.
-            if b <= a || seen[b] == a as u32 {
+            if stopped.is_some() || tests_left == 0 || b <= a || seen[b] == a as u32 {
                 return;
             }
             seen[b] = a as u32;
@@ -180,6 +192,7 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
             if !relevant || !super::screen::meets(boxes[a], boxes[b]) {
                 return;
             }
+            tests_left -= 1;
             let both_faces = item.is_face() && other.is_face();
             let t = if both_faces { tol.face } else { tol.line };
             let (ia, ib) = (depths[a], depths[b]);
@@ -208,20 +221,23 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
                 added += 1;
             }
         });
+        if let Some(stop) = stopped {
+            return Err(stop);
+        }
     }
     Ok(Lists::of(items.len(), &pairs))
 }
 
 /// Lists of node numbers for nodes 0..n, one after another in one vector.
 struct Lists {
-    start: Vec<u32>,
+    start: Vec<usize>,
     items: Vec<u32>,
 }
 
 impl Lists {
     /// The lists of successors of a graph's edges (from, to).
     fn of(n: usize, pairs: &[(u32, u32)]) -> Lists {
-        let mut start = vec![0u32; n + 1];
+        let mut start = vec![0usize; n + 1];
         for &(a, _) in pairs {
             start[a as usize + 1] += 1;
         }
@@ -231,7 +247,7 @@ impl Lists {
         let mut fill = start.clone();
         let mut items = vec![0u32; pairs.len()];
         for &(a, b) in pairs {
-            items[fill[a as usize] as usize] = b;
+            items[fill[a as usize]] = b;
             fill[a as usize] += 1;
         }
         Lists { start, items }
@@ -242,7 +258,7 @@ impl Lists {
     }
 
     fn get(&self, k: usize) -> &[u32] {
-        &self.items[self.start[k] as usize..self.start[k + 1] as usize]
+        &self.items[self.start[k]..self.start[k + 1]]
     }
 }
 
@@ -381,7 +397,7 @@ fn strongly_connected(edges: &Lists, guard: &Guard) -> Result<Components, Stop> 
                         break;
                     }
                 }
-                members.start.push(members.items.len() as u32);
+                members.start.push(members.items.len());
             }
         }
     }
@@ -592,6 +608,31 @@ mod tests {
             wrong_by_id += misordered(&bsp::order(scene, tol(), 0, &guard()).unwrap(), &faces);
         }
         assert!(wrong_by_id > 0);
+    }
+
+    #[test]
+    fn a_warped_quad_crossing_a_flat_one_is_painted_in_a_true_order() {
+        // A saddle quad (corners up and down by 0.3) over a flat square at depth 0.
+        let flat = vec![
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        ];
+        let saddle = vec![
+            Vec3::new(0.0, 0.0, 0.3),
+            Vec3::new(1.0, 0.0, -0.3),
+            Vec3::new(1.0, 1.0, 0.3),
+            Vec3::new(0.0, 1.0, -0.3),
+        ];
+        for faces in [vec![(0, flat.clone()), (1, saddle.clone())], vec![(0, saddle), (1, flat)]] {
+            let scene = Scene {
+                faces: faces.clone(),
+                ..Scene::default()
+            };
+            let out = order(scene, tol(), 100, &guard()).unwrap();
+            assert_eq!(misordered(&out, &faces), 0, "{out:?}");
+        }
     }
 
     #[test]

@@ -112,7 +112,7 @@ impl Picture {
             perspective: frame.perspective,
             dist: frame.dist,
         };
-        let mut prims3 = hidden::order(far_to_near(p3, guard)?, depth, output, guard)?;
+        let mut prims3 = hidden::order(far_to_near(p3, guard)?, depth, diag, output, guard)?;
         prims3.extend(far_to_near(labels3, guard)?);
         let mut prims2: Vec<Prim> = built2.into_iter().flatten().collect();
         if let Some(k) = stretch {

@@ -8,7 +8,8 @@ use crate::guard::{Guard, Stop};
 /// The depth made affine: `w = z` for an orthographic view; `w = d - d²/z` for a
 /// perspective one (eye at distance `d` from the target). The second is a projective
 /// function of the camera coordinates, so planes stay planes and depth is linear across a
-/// projected face; it equals z - d near the target, so tolerances keep their units.
+/// projected face. Near the target it changes as z does (dw/dz = d²/z²), so tolerances in world
+/// units hold there; towards the eye w runs to -∞.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct DepthMap {
     pub perspective: bool,
@@ -196,7 +197,7 @@ pub(crate) fn bounds(pts: impl IntoIterator<Item = Vec3>) -> [f64; 4] {
     )
 }
 
-/// Boxes filed under the cells of a uniform grid, about one a cell.
+/// Boxes filed under the cells of a uniform grid, each under the few cells it meets.
 pub(crate) struct Grid {
     origin: (f64, f64),
     cell: f64,
@@ -207,10 +208,15 @@ pub(crate) struct Grid {
     everywhere: Vec<u32>,
 }
 
-/// The most cells one box is filed under.
-const MAX_CELLS: usize = 1024;
+/// The most cells one box is filed under (a larger one is met by every query), and the most
+/// cells along a side.
+const MAX_CELLS: usize = 64;
+const MAX_SIDE: usize = 2048;
 
 impl Grid {
+    /// A grid for `boxes`: cells as large as a typical box (the median of their sizes) and at
+    /// least the scene's area over their number, and at most four cells a box, so that a box
+    /// is filed under a few cells and a degenerate scene (all of it in one point) gets one.
     pub(crate) fn new(boxes: &[[f64; 4]], guard: &Guard) -> Result<Grid, Stop> {
         let finite = |b: &[f64; 4]| b.iter().all(|v| v.is_finite());
         let mut all = [
@@ -219,6 +225,7 @@ impl Grid {
             f64::NEG_INFINITY,
             f64::NEG_INFINITY,
         ];
+        let mut sizes: Vec<f64> = Vec::with_capacity(boxes.len());
         for b in boxes.iter().filter(|b| finite(b)) {
             all = [
                 all[0].min(b[0]),
@@ -226,30 +233,64 @@ impl Grid {
                 all[2].max(b[2]),
                 all[3].max(b[3]),
             ];
+            sizes.push((b[2] - b[0]).max(b[3] - b[1]));
         }
-        let (w, h) = ((all[2] - all[0]).max(1e-300), (all[3] - all[1]).max(1e-300));
-        let cell = (w * h / boxes.len().max(1) as f64)
-            .sqrt()
-            .max(w.max(h) / 2048.0);
+        let typical = if sizes.is_empty() {
+            0.0
+        } else {
+            let mid = sizes.len() / 2;
+            *sizes.select_nth_unstable_by(mid, f64::total_cmp).1
+        };
+        let n = boxes.len().max(1);
+        let (w, h) = ((all[2] - all[0]).max(0.0), (all[3] - all[1]).max(0.0));
         let mut grid = Grid {
             origin: (all[0], all[1]),
-            cell,
-            nx: ((w / cell).ceil() as usize).clamp(1, 2048),
-            ny: ((h / cell).ceil() as usize).clamp(1, 2048),
+            cell: 1.0,
+            nx: 1,
+            ny: 1,
             cells: Vec::new(),
             everywhere: Vec::new(),
         };
-        if !w.is_finite() || !h.is_finite() {
-            grid.nx = 1;
-            grid.ny = 1;
+        if w.is_finite() && h.is_finite() && w.max(h) > 0.0 {
+            let mut cell = (w * h / n as f64)
+                .sqrt()
+                .max(typical)
+                .max(w.max(h) / MAX_SIDE as f64);
+            let count = |c: f64| {
+                let side = |v: f64| ((v / c).ceil() as usize).clamp(1, MAX_SIDE);
+                (side(w), side(h))
+            };
+            while {
+                let (x, y) = count(cell);
+                x * y > 4 * n + 16
+            } {
+                cell *= 1.5;
+            }
+            (grid.nx, grid.ny) = count(cell);
+            grid.cell = cell;
         }
-        guard.reserve((grid.nx * grid.ny).saturating_mul(std::mem::size_of::<Vec<u32>>()))?;
+        // What the filing takes, asked of the budget before it is taken.
+        let spans: Vec<Option<(usize, usize, usize, usize)>> = boxes
+            .iter()
+            .map(|b| {
+                grid.range(b)
+                    .filter(|r| (r.2 - r.0 + 1) * (r.3 - r.1 + 1) <= MAX_CELLS)
+            })
+            .collect();
+        let filed: usize = spans
+            .iter()
+            .map(|r| r.map_or(1, |r| (r.2 - r.0 + 1) * (r.3 - r.1 + 1)))
+            .sum();
+        guard.reserve(
+            (grid.nx * grid.ny).saturating_mul(std::mem::size_of::<Vec<u32>>())
+                + filed.saturating_mul(4),
+        )?;
         grid.cells = vec![Vec::new(); grid.nx * grid.ny];
-        for (k, b) in boxes.iter().enumerate() {
-            match grid
-                .range(b)
-                .filter(|r| (r.2 - r.0 + 1) * (r.3 - r.1 + 1) <= MAX_CELLS)
-            {
+        for (k, span) in spans.into_iter().enumerate() {
+            if k % 4096 == 4095 {
+                guard.check()?;
+            }
+            match span {
                 Some((x0, y0, x1, y1)) => {
                     for y in y0..=y1 {
                         for x in x0..=x1 {
@@ -260,7 +301,6 @@ impl Grid {
                 None => grid.everywhere.push(k as u32),
             }
         }
-        guard.reserve(boxes.len().saturating_mul(8))?;
         Ok(grid)
     }
 
