@@ -343,6 +343,6 @@ fn a_curve_on_a_translucent_surface_is_not_dimmed_by_it() {
         }
         let seen = red_fraction(&pic.render().unwrap(), &mask);
         eprintln!("curve on a translucent plane, first {first}: {seen:.3} undimmed");
-        assert!(seen >= 0.98, "first = {first}: {seen:.3} undimmed");
+        assert!(seen >= 0.995, "first = {first}: {seen:.3} undimmed");
     }
 }

@@ -586,3 +586,35 @@ fn circles_on_a_sphere_keep_exactly_their_front_halves() {
     let together = length(&strokes(&svg, RED));
     assert!((together / each - 1.0).abs() < 1e-3, "{together} vs {each}");
 }
+
+#[test]
+fn something_near_the_eye_does_not_let_a_hidden_line_through() {
+    // The tolerance is a thousandth of the scene's size in space; the depth of a perspective
+    // view runs without bound near the eye, and a dot there once made it a whole unit.
+    let view = Projection::perspective(Vec3::new(0.01, 0.02, 10.0));
+    let square = Surface::from_fn::<()>(
+        |uv| Ok(Vec3::new(uv.x, uv.y, 0.0)),
+        Vec2::new(-1.0, -1.0),
+        Vec2::new(1.0, 1.0),
+        2,
+        2,
+    )
+    .unwrap();
+    let behind = vec![Vec3::new(-0.5, 0.3, -1.0), Vec3::new(0.5, 0.3, -1.0)];
+    for near_the_eye in [false, true] {
+        let mut pic = Picture::new();
+        pic.set_size(200.0, 200.0);
+        pic.projection = view;
+        pic.draw_surface(&square, &grey(), None, false);
+        pic.draw_path3(&polyline(&behind), &red_pen(), ArrowSpec::NONE);
+        if near_the_eye {
+            let blue = Pen::color(named_color("blue").unwrap());
+            pic.dot3(Vec3::new(0.0095, 0.0205, 9.9), &blue);
+        }
+        let svg = pic.to_svg().unwrap();
+        assert!(
+            strokes(&svg, RED).is_empty(),
+            "near the eye: {near_the_eye}"
+        );
+    }
+}

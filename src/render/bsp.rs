@@ -210,7 +210,8 @@ pub(crate) fn order(
     let opaque: std::collections::HashSet<usize> = scene.opaque.iter().copied().collect();
     let mut faces: Vec<(usize, Vec<Vec3>)> = Vec::with_capacity(scene.faces.len());
     for (id, pts) in scene.faces {
-        let flat = Plane::of(&pts).is_none_or(|p| pts.iter().all(|&q| p.distance(q).abs() <= tol.face));
+        let flat =
+            Plane::of(&pts).is_none_or(|p| pts.iter().all(|&q| p.distance(q).abs() <= tol.face));
         if flat || pts.len() <= 3 {
             faces.push((id, pts));
         } else {

@@ -1,6 +1,7 @@
 //! Visibility beyond the painter's order of centroids: the 3-D primitives put in an exact
-//! back-to-front order by a binary space partition (`bsp`), and for the vector formats
-//! the parts of curves and the dots that opaque faces hide removed outright.
+//! back-to-front order (`occlusion`: the order of what occludes what, with a binary space
+//! partition, `bsp`, only for cycles), and for the vector formats the parts of curves and the
+//! dots that opaque faces hide removed outright.
 //!
 //! - PNG: the depth buffer already hides what is behind opaque faces, whatever the order;
 //!   what needs the order is translucency. When there are translucent faces, they, the
@@ -254,7 +255,7 @@ impl Waiting {
     /// Whether a translucent face through `face` (screen space) covers any of it from in
     /// front: it must then be painted before the face.
     fn behind(&self, face: &[Vec3], face_box: Box2, tol: f64) -> bool {
-        if !meets(face_box, self.bbox) {
+        if !meets_with_margin(face_box, self.bbox) {
             return false;
         }
         match self.screen.as_slice() {
@@ -441,7 +442,7 @@ fn ends_line(prims: &[Prim], s: Span) -> bool {
 type Box2 = [f64; 4];
 
 /// Whether two boxes meet, each grown by a small margin for the ink around lines and dots.
-fn meets(a: Box2, b: Box2) -> bool {
+fn meets_with_margin(a: Box2, b: Box2) -> bool {
     let m = 0.02
         * ((a[2] - a[0])
             .max(a[3] - a[1])
@@ -535,7 +536,10 @@ impl Occluders {
     /// stays within the tolerance lies on it and shows.
     fn visible(&mut self, a: Vec3, b: Vec3, guard: &Guard) -> Result<Vec<(f64, f64)>, Stop> {
         let far = a.z.max(b.z);
-        let found = self.candidates([a.x.min(b.x), a.y.min(b.y), a.x.max(b.x), a.y.max(b.y)], far);
+        let found = self.candidates(
+            [a.x.min(b.x), a.y.min(b.y), a.x.max(b.x), a.y.max(b.y)],
+            far,
+        );
         let mut hidden: Vec<(f64, f64)> = Vec::new();
         for (n, &k) in found.iter().enumerate() {
             if n % 1024 == 1023 {
@@ -544,7 +548,11 @@ impl Occluders {
             let Some(c) = clip_to_triangle(&self.tris[k].0, a, b) else {
                 continue;
             };
-            let level = if c.range().1 > self.tol { 0.0 } else { self.tol };
+            let level = if c.range().1 > self.tol {
+                0.0
+            } else {
+                self.tol
+            };
             if let Some((u0, u1)) = c.above(level) {
                 if u1 > u0 {
                     hidden.push((u0, u1));
@@ -569,4 +577,3 @@ impl Occluders {
         Ok(parts)
     }
 }
-

@@ -4,9 +4,10 @@
 //! the graph has cycles (faces that cut through each other, a curve through a face, three
 //! faces overlapping in a ring) is a binary space partition (`bsp`) needed, and it is made of
 //! those items alone. A surface's faces mostly occlude nothing or only the faces of its far
-//! side, so building the graph costs a few tests a face and the order costs no more than a
+//! side, so building the graph costs a few tests a face, and the order no more than a
 //! sort, where one partition of all the faces of a convex surface would take a number of
-//! levels proportional to their number.
+//! levels proportional to their number. Layers over one another cost a test for each
+//! overlapping pair, within a budget (`TESTS_PER_ITEM`) past which the order given stands.
 
 use super::bsp::{self, Fragment, Scene, Tolerance};
 use super::screen::{behind, bounds, fan, Grid, Shape};
@@ -165,7 +166,10 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
     // budget (many layers over one another), the rest keep the order given.
     let mut visits = 0usize;
     let mut stopped: Option<Stop> = None;
-    let mut tests_left = items.len().saturating_mul(TESTS_PER_ITEM).saturating_add(1 << 20);
+    let mut tests_left = items
+        .len()
+        .saturating_mul(TESTS_PER_ITEM)
+        .saturating_add(1 << 20);
     for (a, item) in items.iter().enumerate() {
         if a % ITEMS_PER_CHECK == 0 {
             guard.check()?;
@@ -625,7 +629,10 @@ mod tests {
             Vec3::new(1.0, 1.0, 0.3),
             Vec3::new(0.0, 1.0, -0.3),
         ];
-        for faces in [vec![(0, flat.clone()), (1, saddle.clone())], vec![(0, saddle), (1, flat)]] {
+        for faces in [
+            vec![(0, flat.clone()), (1, saddle.clone())],
+            vec![(0, saddle), (1, flat)],
+        ] {
             let scene = Scene {
                 faces: faces.clone(),
                 ..Scene::default()
