@@ -178,7 +178,7 @@ fn occlusions(items: &[Item], tol: Tolerance, guard: &Guard) -> Result<Lists, St
         }
         grid.visit(boxes[a], |b| {
             visits += 1;
-            if visits % 4096 == 0 && stopped.is_none() {
+            if visits.is_multiple_of(4096) && stopped.is_none() {
                 stopped = guard.check().err();
             }
             // Each pair once, from its first item.

@@ -83,7 +83,7 @@ pub(crate) fn clip_to_triangle(t: &[Vec3; 3], a: Vec3, b: Vec3) -> Option<Clippe
             hi = hi.min(u / (u - v));
         }
     }
-    if !(lo <= hi) {
+    if lo.is_nan() || hi.is_nan() || lo > hi {
         return None;
     }
     let depth = |w: [f64; 3]| w[0] * t[0].z + w[1] * t[1].z + w[2] * t[2].z;
