@@ -52,6 +52,7 @@ mod resolution;
 mod scene;
 mod screen;
 mod seams;
+pub mod shapes;
 mod strokes;
 mod svg;
 pub mod tex;
@@ -248,6 +249,8 @@ enum Item3 {
 #[derive(Clone, Debug)]
 enum Item2 {
     Path(Path2, Pen, ArrowSpec),
+    /// A cyclic path filled by the nonzero winding rule (`fill`, `unfill`).
+    Fill(Path2, Pen),
     Dot(Vec2, Pen),
     Label(String, Vec2, Vec2, Pen),
 }
@@ -375,6 +378,13 @@ impl Picture {
         if pen.visible() && !path.nodes.is_empty() {
             let pen = self.resolved(pen);
             self.items2.push(Item2::Path(path.clone(), pen, arrow));
+        }
+    }
+    /// `fill(g, p)` of a cyclic path (the caller has checked that it is one).
+    pub fn fill_path2(&mut self, path: &Path2, pen: &Pen) {
+        if pen.visible() && !path.nodes.is_empty() {
+            let pen = self.resolved(pen);
+            self.items2.push(Item2::Fill(path.clone(), pen));
         }
     }
     pub fn draw_path3(&mut self, path: &Path3, pen: &Pen, arrow: ArrowSpec) {
@@ -590,6 +600,10 @@ impl Picture {
         for (k, item) in self.items2.iter().enumerate() {
             let (what, checked) = match item {
                 Item2::Path(path, pen, _) => ("a path", bounds::path2(path).and(bounds::pen(pen))),
+                Item2::Fill(path, pen) => (
+                    "a filled path",
+                    bounds::path2(path).and(bounds::pen(pen)),
+                ),
                 Item2::Dot(at, pen) => ("a dot", bounds::point2(*at).and(bounds::pen(pen))),
                 Item2::Label(_, at, _, pen) => {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))

@@ -4,7 +4,7 @@
 
 use super::{
     arrowhead, bounds, dot_prim, far_to_near, flatten2, flatten3, hidden, label_prim, line_prims,
-    next_curve, projected_dir, raster, scene, scene_diagonal, surface_prims, view, Arrow, Item2,
+    next_curve, projected_dir, raster, rgba, scene, scene_diagonal, surface_prims, view, Arrow, Item2,
     Item3, Picture, Prim, RenderError, SurfaceStyle, ITEMS_PER_CHECK,
 };
 use crate::algebra::{Vec2, Vec3};
@@ -210,6 +210,16 @@ impl Picture {
                     prims2.extend(v.into_iter().map(|(_, p)| p.flat()));
                 }
             },
+            Item2::Fill(path, pen) => {
+                let pts = flatten2(path, guard)?;
+                if pts.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
+                    prims2.push(Prim::Face {
+                        pts,
+                        fill: rgba(pen),
+                        z: Vec::new(),
+                    });
+                }
+            }
             Item2::Dot(at, pen) => {
                 if at.x.is_finite() && at.y.is_finite() {
                     prims2.push(dot_prim(*at, pen, None));

@@ -8,6 +8,7 @@ pub mod asy_settings;
 mod convert;
 mod core;
 mod draw;
+mod geometry;
 mod talk;
 mod three;
 
@@ -150,6 +151,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
     out.extend(algebra::sections());
     out.extend(draw::sections());
+    out.extend(geometry::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
     out.extend(asy_settings::sections());
@@ -237,6 +239,7 @@ fn build_constants() -> Vec<(Constant, Type)> {
     {
         let mut all = core::constants();
         all.extend(draw::constants());
+        all.extend(geometry::constants());
         all.extend(arrows::constants());
         all.extend(three::constants());
         // LIBRARY-CONSTANTS
