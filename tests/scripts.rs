@@ -76,4 +76,5 @@ scripts!(
     degree_trig,
     casts,
     redeclaration,
+    paths2d,
 );

@@ -138,6 +138,7 @@ fn table() -> Vec<Builtin> {
             Ok::<_, RtError>(path(shapes::box_path(a, b)))
         }),
         builtin!("path polygon(int n)", "The regular n-gon inscribed in the unit circle, its bottom side flat (node i at angle 360(i + 1/2)/n - 90 degrees).", |n: i64| polygon(n)),
+        builtin!("bool cyclic(path g)", "Whether g is closed (ends with `--cycle` or `..cycle`), as fill needs.", |g: Path2| g.cyclic),
         builtin!("void fill(path g, pen p = currentpen)", "Fill the inside of the cyclic path g (nonzero winding).", m; |g: Path2, p: Pen| fill(m, "fill", &g, &p)),
         builtin!("void filldraw(path g, pen fillpen = currentpen, pen drawpen = currentpen)", "Fill the cyclic path g with fillpen, then draw it with drawpen.", m; |g: Path2, fp: Pen, dp: Pen| {
             fill(m, "filldraw", &g, &fp)?;

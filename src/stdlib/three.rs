@@ -536,11 +536,18 @@ fn table() -> Vec<Builtin> {
             m.dir(finite_time("dir", t)?)
                 .ok_or_else(|| RtError::new("dir: the path does not move there"))
         }),
+        builtin!("pair dir(path g, real t)", "The unit direction of the path at node time t (at a node, the mean of the directions in and out).", |g: Path2, t: f64| {
+            let m = measured2("dir", &g)?;
+            m.dir(finite_time("dir", t)?)
+                .map(|d| Vec2::new(d.x, d.y))
+                .ok_or_else(|| RtError::new("dir: the path does not move there"))
+        }),
         builtin!("real reltime(path3 g, real f)", "The node time at the fraction f of the arc length.", |g: Path3, f: f64| {
             let m = measured3("reltime", &g)?;
             Ok::<_, RtError>(m.reltime(finite_time("reltime", f)?))
         }),
         builtin!("real arclength(path3 g)", "The length of the path.", |g: Path3| Ok::<_, RtError>(measured3("arclength", &g)?.arclength())),
+        builtin!("real arclength(path g)", "The length of the path.", |g: Path2| Ok::<_, RtError>(measured2("arclength", &g)?.arclength())),
         builtin!("int length(path3 g)", "The number of segments (a node time runs from 0 to it).", |g: Path3| g.segment_count() as i64),
         builtin!("int length(path g)", "The number of segments.", |g: Path2| g.segment_count() as i64),
         // ----- circles and arcs -----
