@@ -17,6 +17,7 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("arrows", 460, 230),
     ("arrows3", 300, 300),
     ("hidden_lines", 400, 300),
+    ("shapes", 460, 230),
 ];
 
 fn examples_dir() -> PathBuf {
