@@ -34,6 +34,9 @@ pub enum Type {
     Picture,
     /// Asymptote's `transform3`: an affine map of space.
     Transform3,
+    /// Asymptote's `transform`: an affine map of the plane (held as the `transform3` that
+    /// does the same at z = 0, see `render::planar`).
+    Transform,
     /// Asymptote's axis placement (`YZZero`, `YZEquals(y, z)`, …).
     AxisPlacement,
     /// Asymptote's `ticks3` (`NoTicks3`, …).
@@ -99,6 +102,7 @@ impl Type {
             "position" => Type::Position,
             "picture" => Type::Picture,
             "transform3" => Type::Transform3,
+            "transform" => Type::Transform,
             "axis" => Type::AxisPlacement,
             "ticks3" => Type::Ticks3,
             "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
@@ -130,6 +134,7 @@ impl Type {
         "position",
         "picture",
         "transform3",
+        "transform",
         "axis",
         "ticks3",
         "ScrewMotion",
@@ -213,6 +218,7 @@ impl fmt::Display for Type {
             Type::Position => f.write_str("position"),
             Type::Picture => f.write_str("picture"),
             Type::Transform3 => f.write_str("transform3"),
+            Type::Transform => f.write_str("transform"),
             Type::AxisPlacement => f.write_str("axis"),
             Type::Ticks3 => f.write_str("ticks3"),
             Type::Array(e) => write!(f, "{e}[]"),

@@ -77,4 +77,5 @@ scripts!(
     casts,
     redeclaration,
     paths2d,
+    transforms2d,
 );

@@ -129,6 +129,7 @@ impl<'s> Checker<'s> {
         if let Some((_, true)) = suffix {
             checked.push(super::asy::no_newline_arg(span));
         }
+        self.written_transforms(callee, &mut checked);
         if let ExprKind::Name(id) = &callee.kind {
             let groups = self.lookup(&id.name);
             if groups.is_empty() {

@@ -24,6 +24,7 @@ mod import;
 pub mod ir;
 mod operators;
 mod overloads;
+mod planar;
 mod scan;
 mod scope;
 mod session;

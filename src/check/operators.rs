@@ -177,6 +177,10 @@ impl<'s> Checker<'s> {
             let args = vec![x, y];
             return (ex(ExKind::CallBuiltin { id, args }, span), ret);
         }
+        if let Some((id, ret)) = Self::planar_operator(op, &lt, &rt) {
+            let args = vec![x, y];
+            return (ex(ExKind::CallBuiltin { id, args }, span), ret);
+        }
         let arith = matches!(lt, Int | Real | Dual | Quat | DualQuat | Triple)
             && matches!(rt, Int | Real | Dual | Quat | DualQuat | Triple);
         match op {

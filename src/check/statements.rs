@@ -287,7 +287,9 @@ impl<'s> Checker<'s> {
                 current: false,
                 ..Default::default()
             }),
-            Type::Transform3 => Value::Transform3(Rc::new(crate::render::Transform3::IDENTITY)),
+            Type::Transform3 | Type::Transform => {
+                Value::Transform3(Rc::new(crate::render::Transform3::IDENTITY))
+            }
             Type::AxisPlacement => Value::Axis(crate::render::AxisPlacement {
                 name: "YZZero",
                 values: (0.0, 0.0),

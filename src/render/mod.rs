@@ -45,6 +45,7 @@ mod output;
 pub mod path;
 pub mod pathtime;
 mod pdf;
+pub mod planar;
 pub mod pen;
 mod prims;
 mod raster;

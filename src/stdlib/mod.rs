@@ -9,6 +9,7 @@ mod convert;
 mod core;
 mod draw;
 mod geometry;
+mod planar;
 mod talk;
 mod three;
 
@@ -152,6 +153,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(algebra::sections());
     out.extend(draw::sections());
     out.extend(geometry::sections());
+    out.extend(planar::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
     out.extend(asy_settings::sections());
