@@ -39,6 +39,7 @@ mod bsp;
 mod depth;
 mod encode;
 mod hidden;
+pub mod intersect;
 pub mod label;
 mod occlusion;
 mod output;

@@ -8,7 +8,7 @@ use super::draw::{checked, draw_path2, reserve};
 use super::{Builtin, Constant};
 use crate::algebra::Vec2;
 use crate::eval::{Machine, RtError};
-use crate::render::{bounds, shapes, ArrowSpec, Join, Path2, Pen, Rgb};
+use crate::render::{bounds, intersect, shapes, ArrowSpec, Join, Path2, Pen, Rgb};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -117,6 +117,25 @@ fn unfill(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
     fill(m, "unfill", g, &white)
 }
 
+/// `intersectionpoints(p, q)`: a step charged for each pair of segments compared.
+fn intersection_points(m: &mut Machine, p: &Path2, q: &Path2) -> Result<Value, RtError> {
+    checked("intersectionpoints", bounds::path2(p).and(bounds::path2(q)))?;
+    let single = |g: &Path2| g.to_cubics().is_empty() && g.nodes.len() == 1;
+    let cubics = |g: &Path2| {
+        let c = g.to_cubics();
+        // A one-point path is the degenerate segment at its point.
+        if single(g) {
+            vec![[g.nodes[0]; 4]]
+        } else {
+            c
+        }
+    };
+    let (a, b) = (cubics(p), cubics(q));
+    let found = intersect::intersection_points(&a, &b, || m.charge(1))?;
+    m.check_array_len(found.len())?;
+    Ok(Value::array(found.into_iter().map(Value::Pair).collect()))
+}
+
 pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     vec![("2-D shapes and fills", table())]
 }
@@ -138,6 +157,7 @@ fn table() -> Vec<Builtin> {
             Ok::<_, RtError>(path(shapes::box_path(a, b)))
         }),
         builtin!("path polygon(int n)", "The regular n-gon inscribed in the unit circle, its bottom side flat (node i at angle 360(i + 1/2)/n - 90 degrees).", |n: i64| polygon(n)),
+        builtin!("pair[] intersectionpoints(path p, path q)", "The points where p and q meet, in the order of p's time, each once (where they share a piece, its ends).", m; |p: Path2, q: Path2| intersection_points(m, &p, &q)),
         builtin!("bool cyclic(path g)", "Whether g is closed (ends with `--cycle` or `..cycle`), as fill needs.", |g: Path2| g.cyclic),
         builtin!("void fill(path g, pen p = currentpen)", "Fill the inside of the cyclic path g (nonzero winding).", m; |g: Path2, p: Pen| fill(m, "fill", &g, &p)),
         builtin!("void filldraw(path g, pen fillpen = currentpen, pen drawpen = currentpen)", "Fill the cyclic path g with fillpen, then draw it with drawpen.", m; |g: Path2, fp: Pen, dp: Pen| {

@@ -27,3 +27,21 @@ write(r(point(box((1,2), (3,5)), 3)));
 write(r(arclength(unitsquare)));
 write(cyclic(unitsquare));
 write(cyclic(arc((0,0), 1, 0, 90)));
+
+// Crossings, rounded to 9 digits: asy finds them to about 1e-11.
+real r9(real x) { return round(x * 1e9) / 1e9; }
+void crossings(pair[] zs) {
+  write(zs.length);
+  for (pair z : zs) write((r9(z.x), r9(z.y)));
+}
+crossings(intersectionpoints(unitcircle, (-2,0)--(2,0)));
+crossings(intersectionpoints((-2,0)--(2,0), unitcircle));
+crossings(intersectionpoints(circle((0,0),1), circle((1,0),1)));
+crossings(intersectionpoints((0,0)--(1,1), (0,1)--(1,0)));
+crossings(intersectionpoints((0,0)--(1,1), (0,2)--(1,3)));
+crossings(intersectionpoints(unitsquare, (0.5,-1)--(0.5,2)));
+crossings(intersectionpoints((0,0)..(1,1)..(2,0), (0,0.5)--(2,0.5)));
+crossings(intersectionpoints(unitcircle, (0,0)--(1,0)));
+crossings(intersectionpoints(ellipse((0,0),2,1), (0,-2)--(0,2)));
+crossings(intersectionpoints((0,0)--(1,1), (1,1)--(2,0)));
+crossings(intersectionpoints(polygon(5), rotate(36)*polygon(5)));
