@@ -64,7 +64,10 @@ fn a_filled_unit_circle_covers_a_quarter_pi_of_its_box_in_the_png() {
     let want = std::f64::consts::FRAC_PI_4;
     assert!((r / want - 1.0).abs() < 0.01, "{r} vs {want}");
     // The square of the same size covers all of its box (the measure is not always π/4).
-    let square = run("size(200); fill(unitsquare, black);").picture().render().unwrap();
+    let square = run("size(200); fill(unitsquare, black);")
+        .picture()
+        .render()
+        .unwrap();
     assert!((area_over_box(&square) - 1.0).abs() < 0.01);
 }
 
@@ -75,7 +78,9 @@ fn a_filled_unit_circle_covers_a_quarter_pi_of_its_box_in_the_pdf() {
         .output()
         .is_ok_and(|o| o.status.success() || !o.stderr.is_empty());
     if !installed {
-        println!("a_filled_unit_circle_covers_a_quarter_pi_of_its_box_in_the_pdf: NOT RUN: no pdftoppm");
+        println!(
+            "a_filled_unit_circle_covers_a_quarter_pi_of_its_box_in_the_pdf: NOT RUN: no pdftoppm"
+        );
         return;
     }
     let d: PathBuf = std::env::temp_dir().join(format!("dq-fills-{}", std::process::id()));
@@ -141,7 +146,8 @@ fn fills_follow_the_nonzero_winding_rule() {
 
 #[test]
 fn filldraw_fills_then_draws_and_unfill_clears() {
-    let code = "size(100); filldraw(unitcircle, red, blue+linewidth(4)); unfill(circle((0,0), 0.5));";
+    let code =
+        "size(100); filldraw(unitcircle, red, blue+linewidth(4)); unfill(circle((0,0), 0.5));";
     let pm = run(code).picture().render().unwrap();
     let at = |x: u32, y: u32| {
         let p = pm.pixel(x, y).unwrap().demultiply();
@@ -153,16 +159,25 @@ fn filldraw_fills_then_draws_and_unfill_clears() {
     assert!(ring.0 > 200 && ring.2 < 60, "red between: {ring:?}");
     let top = (0..h).find(|&y| at(w / 2, y) != (255, 255, 255)).unwrap();
     let edge = at(w / 2, top + 3);
-    assert!(edge.2 > 200 && edge.0 < 60, "the blue outline on top: {edge:?}");
+    assert!(
+        edge.2 > 200 && edge.0 < 60,
+        "the blue outline on top: {edge:?}"
+    );
 }
 
 #[test]
 fn bad_arguments_are_spanned_errors() {
     let open = error_of("fill((0,0)--(1,0)--(1,1));");
-    assert!(open.contains("not cyclic") && open.contains("--cycle"), "{open}");
+    assert!(
+        open.contains("not cyclic") && open.contains("--cycle"),
+        "{open}"
+    );
     assert!(open.contains("fills.asy:1"), "spanned: {open}");
     let unfill = error_of("unfill((0,0)--(1,1));");
-    assert!(unfill.contains("unfill") && unfill.contains("--cycle"), "{unfill}");
+    assert!(
+        unfill.contains("unfill") && unfill.contains("--cycle"),
+        "{unfill}"
+    );
     for (code, words) in [
         ("circle((0,0), inf - inf);", "radius"),
         ("circle((0,0), inf);", "radius"),

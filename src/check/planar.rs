@@ -13,11 +13,14 @@ use crate::types::Type;
 
 /// The hidden built-in `name` whose parameters are exactly `params`.
 fn hidden(name: &str, params: &[&Type]) -> Option<u32> {
-    stdlib::builtins().iter().position(|e| {
-        &*e.sig.name == name
-            && e.sig.params.len() == params.len()
-            && e.sig.params.iter().zip(params).all(|(p, t)| &p.ty == *t)
-    }).map(|i| i as u32)
+    stdlib::builtins()
+        .iter()
+        .position(|e| {
+            &*e.sig.name == name
+                && e.sig.params.len() == params.len()
+                && e.sig.params.iter().zip(params).all(|(p, t)| &p.ty == *t)
+        })
+        .map(|i| i as u32)
 }
 
 impl<'s> Checker<'s> {
@@ -34,7 +37,11 @@ impl<'s> Checker<'s> {
     }
 
     /// The arguments of the library's `write` with each `transform` in asy's text.
-    pub(super) fn written_transforms(&self, callee: &Expr, args: &mut [(Option<ast::Ident>, ArgVal, ast::Span)]) {
+    pub(super) fn written_transforms(
+        &self,
+        callee: &Expr,
+        args: &mut [(Option<ast::Ident>, ArgVal, ast::Span)],
+    ) {
         let ExprKind::Name(id) = &callee.kind else {
             return;
         };

@@ -86,7 +86,10 @@ fn flat(c: &Cubic2, tol: f64) -> bool {
     let off = |v: Vec2| (v - c[0]).cross(d).abs() / n;
     // Controls beyond the ends would make the chord's parameter a poor guess.
     let along = |v: Vec2| (v - c[0]).dot(d) / (n * n);
-    off(c[1]) <= tol && off(c[2]) <= tol && (-0.01..=1.01).contains(&along(c[1])) && (-0.01..=1.01).contains(&along(c[2]))
+    off(c[1]) <= tol
+        && off(c[2]) <= tol
+        && (-0.01..=1.01).contains(&along(c[1]))
+        && (-0.01..=1.01).contains(&along(c[2]))
 }
 
 fn halves(c: &Cubic2) -> (Cubic2, Cubic2) {
@@ -150,7 +153,10 @@ fn pieces(
 fn chord_crossings(a0: Vec2, a1: Vec2, b0: Vec2, b1: Vec2, fuzz: f64) -> Vec<(f64, f64)> {
     let (da, db) = (a1 - a0, b1 - b0);
     let den = da.cross(db);
-    let (la, lb) = (da.norm().max(f64::MIN_POSITIVE), db.norm().max(f64::MIN_POSITIVE));
+    let (la, lb) = (
+        da.norm().max(f64::MIN_POSITIVE),
+        db.norm().max(f64::MIN_POSITIVE),
+    );
     let w = b0 - a0;
     if den.abs() > 1e-12 * la * lb {
         let u = w.cross(db) / den;
@@ -183,7 +189,9 @@ fn chord_crossings(a0: Vec2, a1: Vec2, b0: Vec2, b1: Vec2, fuzz: f64) -> Vec<(f6
 fn refine(a: &Cubic2, b: &Cubic2, t0: f64, s0: f64) -> (f64, f64) {
     let d = |c: &Cubic2, t: f64| {
         let s = 1.0 - t;
-        (c[1] - c[0]) * (3.0 * s * s) + (c[2] - c[1]) * (6.0 * s * t) + (c[3] - c[2]) * (3.0 * t * t)
+        (c[1] - c[0]) * (3.0 * s * s)
+            + (c[2] - c[1]) * (6.0 * s * t)
+            + (c[3] - c[2]) * (3.0 * t * t)
     };
     let (mut t, mut s) = (t0, s0);
     for _ in 0..8 {

@@ -46,8 +46,8 @@ mod output;
 pub mod path;
 pub mod pathtime;
 mod pdf;
-pub mod planar;
 pub mod pen;
+pub mod planar;
 mod prims;
 mod raster;
 mod resolution;
@@ -602,10 +602,9 @@ impl Picture {
         for (k, item) in self.items2.iter().enumerate() {
             let (what, checked) = match item {
                 Item2::Path(path, pen, _) => ("a path", bounds::path2(path).and(bounds::pen(pen))),
-                Item2::Fill(path, pen) => (
-                    "a filled path",
-                    bounds::path2(path).and(bounds::pen(pen)),
-                ),
+                Item2::Fill(path, pen) => {
+                    ("a filled path", bounds::path2(path).and(bounds::pen(pen)))
+                }
                 Item2::Dot(at, pen) => ("a dot", bounds::point2(*at).and(bounds::pen(pen))),
                 Item2::Label(_, at, _, pen) => {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))

@@ -92,12 +92,7 @@ impl Transform2 {
         if det == 0.0 || !det.is_finite() {
             return None;
         }
-        let l = Transform2::linear(
-            self.yy / det,
-            -self.xy / det,
-            -self.yx / det,
-            self.xx / det,
-        );
+        let l = Transform2::linear(self.yy / det, -self.xy / det, -self.yx / det, self.xx / det);
         let s = l.apply(Vec2::new(self.x, self.y));
         Some(Transform2 {
             x: -s.x,

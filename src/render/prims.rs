@@ -4,8 +4,8 @@
 
 use super::{
     arrowhead, bounds, dot_prim, far_to_near, flatten2, flatten3, hidden, label_prim, line_prims,
-    next_curve, projected_dir, raster, rgba, scene, scene_diagonal, surface_prims, view, Arrow, Item2,
-    Item3, Picture, Prim, RenderError, SurfaceStyle, ITEMS_PER_CHECK,
+    next_curve, projected_dir, raster, rgba, scene, scene_diagonal, surface_prims, view, Arrow,
+    Item2, Item3, Picture, Prim, RenderError, SurfaceStyle, ITEMS_PER_CHECK,
 };
 use crate::algebra::{Vec2, Vec3};
 use std::cell::Cell;

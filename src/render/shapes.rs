@@ -55,7 +55,8 @@ pub fn box_path(a: Vec2, b: Vec2) -> Path2 {
 pub fn polygon(n: usize) -> Path2 {
     let nodes = (0..n)
         .map(|i| {
-            let a = std::f64::consts::TAU * (i as f64 + 0.5) / n as f64 - 0.5 * std::f64::consts::PI;
+            let a =
+                std::f64::consts::TAU * (i as f64 + 0.5) / n as f64 - 0.5 * std::f64::consts::PI;
             Vec2::new(a.cos(), a.sin())
         })
         .collect();
@@ -222,7 +223,9 @@ mod tests {
                 (2.0, 0.0),
                 (2.0, -0.552284749830793),
                 (1.7761423749154, -1.05228474983079),
-                (1.41421356237309, -1.41421356237309),
+                // asy prints (1.41421356237309,-1.41421356237309): the Bézier quarter is
+                // exactly round at its middle.
+                (std::f64::consts::SQRT_2, -std::f64::consts::SQRT_2),
             ],
         ];
         for (got, w) in c.iter().zip(want) {

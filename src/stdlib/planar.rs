@@ -67,51 +67,127 @@ pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     vec![("2-D transforms", table())]
 }
 
+// rustfmt would write the empty closure `| |` as `||`, which the macro does not take.
+#[rustfmt::skip]
 fn table() -> Vec<Builtin> {
     vec![
-        builtin!("transform shift(pair z)", "The translation by z.", |z: Vec2| Ok::<_, RtError>(transform(Transform2::shift(point("shift", z)?)))),
-        builtin!("transform shift(real x, real y)", "The translation by (x, y).", |x: f64, y: f64| {
-            Ok::<_, RtError>(transform(Transform2::shift(point("shift", Vec2::new(x, y))?)))
+        builtin!(
+            "transform shift(pair z)",
+            "The translation by z.",
+            |z: Vec2| Ok::<_, RtError>(transform(Transform2::shift(point("shift", z)?)))
+        ),
+        builtin!(
+            "transform shift(real x, real y)",
+            "The translation by (x, y).",
+            |x: f64, y: f64| {
+                Ok::<_, RtError>(transform(Transform2::shift(point(
+                    "shift",
+                    Vec2::new(x, y),
+                )?)))
+            }
+        ),
+        builtin!(
+            "transform rotate(real angle)",
+            "The rotation by angle degrees counterclockwise about the origin.",
+            |a: f64| {
+                let a = finite("rotate", "the angle", a)?;
+                Ok::<_, RtError>(transform(Transform2::rotate(a, Vec2::ZERO)))
+            }
+        ),
+        builtin!(
+            "transform rotate(real angle, pair z)",
+            "The rotation by angle degrees counterclockwise about z.",
+            |a: f64, z: Vec2| {
+                let a = finite("rotate", "the angle", a)?;
+                Ok::<_, RtError>(transform(Transform2::rotate(a, point("rotate", z)?)))
+            }
+        ),
+        builtin!(
+            "transform scale(real s)",
+            "Scaling by s about the origin.",
+            |s: f64| {
+                let s = finite("scale", "the factor", s)?;
+                Ok::<_, RtError>(transform(Transform2::scale(s, s)))
+            }
+        ),
+        builtin!(
+            "transform scale(real x, real y)",
+            "Scaling by x along x and y along y.",
+            |x: f64, y: f64| {
+                Ok::<_, RtError>(transform(Transform2::scale(
+                    finite("scale", "the factor", x)?,
+                    finite("scale", "the factor", y)?,
+                )))
+            }
+        ),
+        builtin!(
+            "transform xscale(real s)",
+            "Scaling by s along x.",
+            |s: f64| {
+                Ok::<_, RtError>(transform(Transform2::scale(
+                    finite("xscale", "the factor", s)?,
+                    1.0,
+                )))
+            }
+        ),
+        builtin!(
+            "transform yscale(real s)",
+            "Scaling by s along y.",
+            |s: f64| {
+                Ok::<_, RtError>(transform(Transform2::scale(
+                    1.0,
+                    finite("yscale", "the factor", s)?,
+                )))
+            }
+        ),
+        builtin!(
+            "transform slant(real s)",
+            "The shear (x, y) ↦ (x + s·y, y).",
+            |s: f64| {
+                Ok::<_, RtError>(transform(Transform2::slant(finite(
+                    "slant",
+                    "the slant",
+                    s,
+                )?)))
+            }
+        ),
+        builtin!(
+            "transform reflect(pair a, pair b)",
+            "The reflection in the line through a and b.",
+            |a: Vec2, b: Vec2| {
+                let (a, b) = (point("reflect", a)?, point("reflect", b)?);
+                Transform2::reflect(a, b).map(transform).ok_or_else(|| {
+                    RtError::new("reflect: a and b are the same point, so they give no line")
+                })
+            }
+        ),
+        builtin!("transform identity()", "The identity transform.", | | {
+            transform(Transform2::IDENTITY)
         }),
-        builtin!("transform rotate(real angle)", "The rotation by angle degrees counterclockwise about the origin.", |a: f64| {
-            let a = finite("rotate", "the angle", a)?;
-            Ok::<_, RtError>(transform(Transform2::rotate(a, Vec2::ZERO)))
-        }),
-        builtin!("transform rotate(real angle, pair z)", "The rotation by angle degrees counterclockwise about z.", |a: f64, z: Vec2| {
-            let a = finite("rotate", "the angle", a)?;
-            Ok::<_, RtError>(transform(Transform2::rotate(a, point("rotate", z)?)))
-        }),
-        builtin!("transform scale(real s)", "Scaling by s about the origin.", |s: f64| {
-            let s = finite("scale", "the factor", s)?;
-            Ok::<_, RtError>(transform(Transform2::scale(s, s)))
-        }),
-        builtin!("transform scale(real x, real y)", "Scaling by x along x and y along y.", |x: f64, y: f64| {
-            Ok::<_, RtError>(transform(Transform2::scale(finite("scale", "the factor", x)?, finite("scale", "the factor", y)?)))
-        }),
-        builtin!("transform xscale(real s)", "Scaling by s along x.", |s: f64| {
-            Ok::<_, RtError>(transform(Transform2::scale(finite("xscale", "the factor", s)?, 1.0)))
-        }),
-        builtin!("transform yscale(real s)", "Scaling by s along y.", |s: f64| {
-            Ok::<_, RtError>(transform(Transform2::scale(1.0, finite("yscale", "the factor", s)?)))
-        }),
-        builtin!("transform slant(real s)", "The shear (x, y) ↦ (x + s·y, y).", |s: f64| {
-            Ok::<_, RtError>(transform(Transform2::slant(finite("slant", "the slant", s)?)))
-        }),
-        builtin!("transform reflect(pair a, pair b)", "The reflection in the line through a and b.", |a: Vec2, b: Vec2| {
-            let (a, b) = (point("reflect", a)?, point("reflect", b)?);
-            Transform2::reflect(a, b)
-                .map(transform)
-                .ok_or_else(|| RtError::new("reflect: a and b are the same point, so they give no line"))
-        }),
-        builtin!("transform identity()", "The identity transform.", | | transform(Transform2::IDENTITY)),
-        builtin!("transform inverse(transform t)", "The inverse map (an error for a singular one).", |t: Transform2| {
-            t.inverse()
+        builtin!(
+            "transform inverse(transform t)",
+            "The inverse map (an error for a singular one).",
+            |t: Transform2| {
+                t.inverse()
                 .map(transform)
                 .ok_or_else(|| RtError::new("inverse: the transform is singular (it squashes the plane onto a line or a point)"))
-        }),
-        builtin!("transform __transform_mul(transform t, transform u)", "", |t: Transform2, u: Transform2| transform(t.compose(&u))),
-        builtin!("pair __transform_mul(transform t, pair z)", "", |t: Transform2, z: Vec2| t.apply(z)),
-        builtin!("path __transform_mul(transform t, path g)", "", |t: Transform2, g: Path2| Value::Path(Rc::new(t.apply_path(&g)))),
+            }
+        ),
+        builtin!(
+            "transform __transform_mul(transform t, transform u)",
+            "",
+            |t: Transform2, u: Transform2| transform(t.compose(&u))
+        ),
+        builtin!(
+            "pair __transform_mul(transform t, pair z)",
+            "",
+            |t: Transform2, z: Vec2| t.apply(z)
+        ),
+        builtin!(
+            "path __transform_mul(transform t, path g)",
+            "",
+            |t: Transform2, g: Path2| Value::Path(Rc::new(t.apply_path(&g)))
+        ),
         builtin!("string __transform_text(transform t)", "", m; |t: Transform2| text(m, t)),
     ]
 }
