@@ -187,6 +187,11 @@ fn bad_arguments_are_spanned_errors() {
         ("polygon(0);", "between 1 and"),
         ("polygon(-3);", "between 1 and"),
         ("box((0,0), (inf,1));", "box"),
+        ("path e; intersectionpoints(e, unitcircle);", "empty"),
+        (
+            "intersectionpoints((0,0)--(inf,1), unitcircle);",
+            "intersectionpoints",
+        ),
         ("fill(box((0,0),(1,1)), rgb(2,0,0));", "rgb"),
     ] {
         let e = error_of(code);

@@ -152,11 +152,28 @@ fn pieces(
 /// within `fuzz`; for collinear overlapping segments, the ends of the overlap.
 fn chord_crossings(a0: Vec2, a1: Vec2, b0: Vec2, b1: Vec2, fuzz: f64) -> Vec<(f64, f64)> {
     let (da, db) = (a1 - a0, b1 - b0);
+    // A piece that is a point (a one-point path) meets the other where it lies on it.
+    let nearest = |p: Vec2, c0: Vec2, d: Vec2| {
+        let n = d.norm_squared();
+        let v = if n > 0.0 {
+            ((p - c0).dot(d) / n).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        ((c0 + d * v - p).norm() <= fuzz).then_some(v)
+    };
+    if da == Vec2::ZERO && db == Vec2::ZERO {
+        // Two points do not meet, even at one place: asy 2.85 finds nothing there.
+        return Vec::new();
+    }
+    if da == Vec2::ZERO {
+        return nearest(a0, b0, db).map(|v| (0.0, v)).into_iter().collect();
+    }
+    if db == Vec2::ZERO {
+        return nearest(b0, a0, da).map(|u| (u, 0.0)).into_iter().collect();
+    }
     let den = da.cross(db);
-    let (la, lb) = (
-        da.norm().max(f64::MIN_POSITIVE),
-        db.norm().max(f64::MIN_POSITIVE),
-    );
+    let (la, lb) = (da.norm(), db.norm());
     let w = b0 - a0;
     if den.abs() > 1e-12 * la * lb {
         let u = w.cross(db) / den;

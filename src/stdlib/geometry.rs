@@ -120,6 +120,11 @@ fn unfill(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
 /// `intersectionpoints(p, q)`: a step charged for each pair of segments compared.
 fn intersection_points(m: &mut Machine, p: &Path2, q: &Path2) -> Result<Value, RtError> {
     checked("intersectionpoints", bounds::path2(p).and(bounds::path2(q)))?;
+    if p.nodes.is_empty() || q.nodes.is_empty() {
+        return Err(RtError::new(
+            "intersectionpoints: a path is empty (it has no points to meet the other's)",
+        ));
+    }
     let single = |g: &Path2| g.to_cubics().is_empty() && g.nodes.len() == 1;
     let cubics = |g: &Path2| {
         let c = g.to_cubics();

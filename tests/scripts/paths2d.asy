@@ -45,3 +45,8 @@ crossings(intersectionpoints(unitcircle, (0,0)--(1,0)));
 crossings(intersectionpoints(ellipse((0,0),2,1), (0,-2)--(0,2)));
 crossings(intersectionpoints((0,0)--(1,1), (1,1)--(2,0)));
 crossings(intersectionpoints(polygon(5), rotate(36)*polygon(5)));
+// A one-point path meets a path where it lies on it.
+crossings(intersectionpoints((1,0), unitcircle));
+crossings(intersectionpoints(unitcircle, (0,1)));
+crossings(intersectionpoints((0.5,0), unitcircle));
+crossings(intersectionpoints((1,1), (1,1)));
