@@ -322,7 +322,7 @@ fn with_natives() -> Interpreter {
         }
     })
     .unwrap();
-    dq.register("real scale(real x, real by = 10)", |a| {
+    dq.register("real magnify(real x, real by = 10)", |a| {
         Ok(Value::Real(
             a[0].as_real().unwrap() * a[1].as_real().unwrap(),
         ))
@@ -343,7 +343,7 @@ fn natives_are_called_with_converted_arguments() {
     let mut dq = with_natives();
     dq.run(
         "n.dq",
-        "write(twice(2), twice(\"ab\"), twice(dual(1, 2)), scale(2), scale(2, 3), range(3));",
+        "write(twice(2), twice(\"ab\"), twice(dual(1, 2)), magnify(2), magnify(2, 3), range(3));",
     )
     .unwrap();
     assert_eq!(dq.take_output(), "4 abab 2+4ε 20 6 {0,1,2}\n");
