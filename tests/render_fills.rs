@@ -1,6 +1,7 @@
 //! `fill`, `filldraw` and `unfill` of 2-D paths: the area a fill covers in the PNG and in the
 //! PDF (drawn by pdftoppm when it is installed), the fitting of filled areas, the nonzero
-//! winding rule, and the errors of bad arguments.
+//! winding rule, and the errors of bad arguments to them and to the shapes and
+//! `intersectionpoints`.
 
 use dq::Interpreter;
 use std::path::PathBuf;
@@ -193,6 +194,12 @@ fn bad_arguments_are_spanned_errors() {
             "intersectionpoints",
         ),
         ("fill(box((0,0),(1,1)), rgb(2,0,0));", "rgb"),
+        // A circle traced 31 times meets itself all along: stopped, not a hang.
+        (
+            "path g = unitcircle; for (int i = 0; i < 30; ++i) g = g--unitcircle; \
+             intersectionpoints(g, unitcircle);",
+            "share a curved piece",
+        ),
     ] {
         let e = error_of(code);
         assert!(e.contains(words), "{code}: {e}");

@@ -11,6 +11,17 @@ use crate::algebra::Vec2;
 /// Splits of a segment pair before its pieces are taken as they are (2^-24 of its length).
 const MAX_DEPTH: u32 = 24;
 
+/// Crossings found (before those at one place are merged) beyond which the search stops:
+/// paths that share a curved piece meet all along it.
+pub const MAX_CROSSINGS: usize = 100_000;
+
+/// Why a search stopped: the caller's budget, or more than [`MAX_CROSSINGS`] crossings.
+#[derive(Debug)]
+pub enum Halt<E> {
+    Budget(E),
+    TooMany,
+}
+
 /// A crossing: the time along p (its segment index plus the parameter) and the point.
 #[derive(Clone, Copy, Debug)]
 struct Crossing {
@@ -20,13 +31,13 @@ struct Crossing {
 
 /// The crossing points of the paths of `p` and `q` (cubic segments; `p_cyclic` for the time
 /// wrap-around of p), in the order of p's time, points closer than a fuzz of the pictures'
-/// size counted once. `step` is called once a segment pair (for the caller's budget); its
-/// error stops the search.
+/// size counted once. `step(n)` is told the work done on each segment pair (pieces compared;
+/// for the caller's budget), and its error stops the search.
 pub fn intersection_points<E>(
     p: &[Cubic2],
     q: &[Cubic2],
-    mut step: impl FnMut() -> Result<(), E>,
-) -> Result<Vec<Vec2>, E> {
+    mut step: impl FnMut(u64) -> Result<(), E>,
+) -> Result<Vec<Vec2>, Halt<E>> {
     let scale = p
         .iter()
         .chain(q)
@@ -38,21 +49,48 @@ pub fn intersection_points<E>(
     let mut found: Vec<Crossing> = Vec::new();
     for (i, a) in p.iter().enumerate() {
         for b in q {
-            step()?;
+            let mut work = 1;
             if boxes_meet(a, b, fuzz) {
-                pieces(a, (0.0, 1.0), b, (0.0, 1.0), 0, fuzz, &mut |u, at| {
+                let mut report = |u, at| {
                     found.push(Crossing {
                         t: i as f64 + u,
                         at,
                     })
-                });
+                };
+                pieces(
+                    a,
+                    (0.0, 1.0),
+                    b,
+                    (0.0, 1.0),
+                    0,
+                    fuzz,
+                    &mut work,
+                    &mut report,
+                );
+            }
+            step(work).map_err(Halt::Budget)?;
+            if found.len() > MAX_CROSSINGS {
+                return Err(Halt::TooMany);
             }
         }
     }
     found.sort_by(|x, y| x.t.total_cmp(&y.t));
+    // Each point once: those kept are filed in a grid of cells as wide as the merging
+    // distance, so that a point is compared only with those in the cells around it.
+    let near = 16.0 * fuzz;
+    let cell = |v: Vec2| ((v.x / near).floor() as i64, (v.y / near).floor() as i64);
+    let mut grid: std::collections::HashMap<(i64, i64), Vec<Vec2>> = Default::default();
     let mut out: Vec<Vec2> = Vec::new();
     for c in found {
-        if !out.iter().any(|&o| (o - c.at).norm() <= 16.0 * fuzz) {
+        let (cx, cy) = cell(c.at);
+        let seen = (-1..=1).any(|dx| {
+            (-1..=1).any(|dy| {
+                grid.get(&(cx + dx, cy + dy))
+                    .is_some_and(|v| v.iter().any(|&o| (o - c.at).norm() <= near))
+            })
+        });
+        if !seen {
+            grid.entry((cx, cy)).or_default().push(c.at);
             out.push(c.at);
         }
     }
@@ -109,8 +147,10 @@ fn pieces(
     rb: (f64, f64),
     depth: u32,
     fuzz: f64,
+    work: &mut u64,
     report: &mut impl FnMut(f64, Vec2),
 ) {
+    *work += 1;
     if !boxes_meet(a, b, fuzz) {
         return;
     }
@@ -129,19 +169,19 @@ fn pieces(
     match (fa, fb) {
         (true, false) => {
             let (b1, b2) = halves(b);
-            pieces(a, ra, &b1, (rb.0, mid(rb)), depth + 1, fuzz, report);
-            pieces(a, ra, &b2, (mid(rb), rb.1), depth + 1, fuzz, report);
+            pieces(a, ra, &b1, (rb.0, mid(rb)), depth + 1, fuzz, work, report);
+            pieces(a, ra, &b2, (mid(rb), rb.1), depth + 1, fuzz, work, report);
         }
         (false, true) => {
             let (a1, a2) = halves(a);
-            pieces(&a1, (ra.0, mid(ra)), b, rb, depth + 1, fuzz, report);
-            pieces(&a2, (mid(ra), ra.1), b, rb, depth + 1, fuzz, report);
+            pieces(&a1, (ra.0, mid(ra)), b, rb, depth + 1, fuzz, work, report);
+            pieces(&a2, (mid(ra), ra.1), b, rb, depth + 1, fuzz, work, report);
         }
         _ => {
             let ((a1, a2), (b1, b2)) = (halves(a), halves(b));
             for (ap, rap) in [(a1, (ra.0, mid(ra))), (a2, (mid(ra), ra.1))] {
                 for (bp, rbp) in [(b1, (rb.0, mid(rb))), (b2, (mid(rb), rb.1))] {
-                    pieces(&ap, rap, &bp, rbp, depth + 1, fuzz, report);
+                    pieces(&ap, rap, &bp, rbp, depth + 1, fuzz, work, report);
                 }
             }
         }
@@ -244,7 +284,7 @@ mod tests {
     use crate::render::shapes;
 
     fn points(p: &super::super::Path2, q: &super::super::Path2) -> Vec<Vec2> {
-        intersection_points::<()>(&p.to_cubics(), &q.to_cubics(), || Ok(())).unwrap()
+        intersection_points::<()>(&p.to_cubics(), &q.to_cubics(), |_| Ok(())).unwrap()
     }
 
     /// Two unit circles a unit apart cross at (½, ±√3/2) on the true circles; on the Bézier

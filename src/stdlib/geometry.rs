@@ -136,7 +136,14 @@ fn intersection_points(m: &mut Machine, p: &Path2, q: &Path2) -> Result<Value, R
         }
     };
     let (a, b) = (cubics(p), cubics(q));
-    let found = intersect::intersection_points(&a, &b, || m.charge(1))?;
+    let found =
+        intersect::intersection_points(&a, &b, |work| m.charge(work)).map_err(|h| match h {
+            intersect::Halt::Budget(e) => e,
+            intersect::Halt::TooMany => RtError::new(format!(
+                "intersectionpoints: more than {} crossings: the paths share a curved piece",
+                intersect::MAX_CROSSINGS
+            )),
+        })?;
     m.check_array_len(found.len())?;
     Ok(Value::array(found.into_iter().map(Value::Pair).collect()))
 }
