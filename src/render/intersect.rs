@@ -57,16 +57,8 @@ pub fn intersection_points<E>(
                         at,
                     })
                 };
-                pieces(
-                    a,
-                    (0.0, 1.0),
-                    b,
-                    (0.0, 1.0),
-                    0,
-                    fuzz,
-                    &mut work,
-                    &mut report,
-                );
+                let (pa, pb) = (Piece::whole(a), Piece::whole(b));
+                pieces(&pa, &pb, 0, fuzz, &mut work, &mut report);
             }
             step(work).map_err(Halt::Budget)?;
             if found.len() > MAX_CROSSINGS {
@@ -138,50 +130,78 @@ fn halves(c: &Cubic2) -> (Cubic2, Cubic2) {
     ([c[0], ab, abc, mid], [mid, bcd, cd, c[3]])
 }
 
-/// The crossings of the pieces `a` (parameters `ra` of p's segment) and `b` (`rb` of q's),
-/// reported as (parameter on p's segment, point).
+/// A piece of a segment: its Bézier points and the parameters of the segment it spans.
+struct Piece {
+    c: Cubic2,
+    range: (f64, f64),
+}
+
+impl Piece {
+    fn whole(c: &Cubic2) -> Piece {
+        Piece {
+            c: *c,
+            range: (0.0, 1.0),
+        }
+    }
+    fn halves(&self) -> [Piece; 2] {
+        let (l, r) = halves(&self.c);
+        let (a, b) = self.range;
+        let mid = 0.5 * (a + b);
+        [
+            Piece {
+                c: l,
+                range: (a, mid),
+            },
+            Piece {
+                c: r,
+                range: (mid, b),
+            },
+        ]
+    }
+}
+
+/// The crossings of the pieces `a` (of p's segment) and `b` (of q's), reported as (parameter
+/// on p's segment, point); `work` counts the pairs of pieces compared.
 fn pieces(
-    a: &Cubic2,
-    ra: (f64, f64),
-    b: &Cubic2,
-    rb: (f64, f64),
+    a: &Piece,
+    b: &Piece,
     depth: u32,
     fuzz: f64,
     work: &mut u64,
     report: &mut impl FnMut(f64, Vec2),
 ) {
     *work += 1;
-    if !boxes_meet(a, b, fuzz) {
+    if !boxes_meet(&a.c, &b.c, fuzz) {
         return;
     }
     // Flat to a thousandth of the fuzz's multiple: Newton's method finishes the job.
     let tol = 1e3 * fuzz;
-    let (fa, fb) = (flat(a, tol), flat(b, tol));
+    let (fa, fb) = (flat(&a.c, tol), flat(&b.c, tol));
     if (fa && fb) || depth >= MAX_DEPTH {
-        for (u, v) in chord_crossings(a[0], a[3], b[0], b[3], fuzz) {
-            let (t, _) = refine(a, b, u, v);
-            report(ra.0 + (ra.1 - ra.0) * t, bezier(a, t));
+        for (u, v) in chord_crossings(a.c[0], a.c[3], b.c[0], b.c[3], fuzz) {
+            let (t, _) = refine(&a.c, &b.c, u, v);
+            let (r0, r1) = a.range;
+            report(r0 + (r1 - r0) * t, bezier(&a.c, t));
         }
         return;
     }
-    let mid = |r: (f64, f64)| 0.5 * (r.0 + r.1);
     // Split the one that is not flat (or both).
     match (fa, fb) {
         (true, false) => {
-            let (b1, b2) = halves(b);
-            pieces(a, ra, &b1, (rb.0, mid(rb)), depth + 1, fuzz, work, report);
-            pieces(a, ra, &b2, (mid(rb), rb.1), depth + 1, fuzz, work, report);
+            for h in b.halves() {
+                pieces(a, &h, depth + 1, fuzz, work, report);
+            }
         }
         (false, true) => {
-            let (a1, a2) = halves(a);
-            pieces(&a1, (ra.0, mid(ra)), b, rb, depth + 1, fuzz, work, report);
-            pieces(&a2, (mid(ra), ra.1), b, rb, depth + 1, fuzz, work, report);
+            for h in a.halves() {
+                pieces(&h, b, depth + 1, fuzz, work, report);
+            }
         }
         _ => {
-            let ((a1, a2), (b1, b2)) = (halves(a), halves(b));
-            for (ap, rap) in [(a1, (ra.0, mid(ra))), (a2, (mid(ra), ra.1))] {
-                for (bp, rbp) in [(b1, (rb.0, mid(rb))), (b2, (mid(rb), rb.1))] {
-                    pieces(&ap, rap, &bp, rbp, depth + 1, fuzz, work, report);
+            let bh = b.halves();
+            for ha in a.halves() {
+                for hb in &bh {
+                    pieces(&ha, hb, depth + 1, fuzz, work, report);
                 }
             }
         }
