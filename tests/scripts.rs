@@ -76,4 +76,6 @@ scripts!(
     degree_trig,
     casts,
     redeclaration,
+    paths2d,
+    transforms2d,
 );
