@@ -15,7 +15,6 @@ mod tests;
 
 use crate::diagnostic::{Diagnostic, Phase};
 use ast::{FileId, Span};
-use chumsky::Parser as _;
 use lexer::Token;
 
 /// Everything the front end found in one source.
@@ -105,11 +104,7 @@ pub fn parse_program(src: &str, file: FileId) -> (ast::Program, Vec<Diagnostic>)
         return (ast::Program { stmts: Vec::new() }, diags);
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let (out, errs) = parser::with_parsers(file, |p| {
-        p.program
-            .parse(parser::input(&toks, src.len()))
-            .into_output_errors()
-    });
+    let (out, errs) = parser::parse_program_tokens(file, &toks, src.len());
     let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
         .map(|e| {
@@ -141,11 +136,7 @@ pub fn parse_expression(src: &str, file: FileId) -> Result<ast::Expr, Vec<Diagno
         return Err(diags);
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let (out, errs) = parser::with_parsers(file, |p| {
-        p.expression
-            .parse(parser::input(&toks, src.len()))
-            .into_output_errors()
-    });
+    let (out, errs) = parser::parse_expression_tokens(file, &toks, src.len());
     let syntax: Vec<(u32, Diagnostic)> = errs
         .iter()
         .map(|e| {
@@ -199,11 +190,7 @@ pub fn is_incomplete(src: &str) -> bool {
         return false;
     }
     let toks = parser::to_chumsky(&f.tokens);
-    let (_, errs) = parser::with_parsers(0, |p| {
-        p.program
-            .parse(parser::input(&toks, src.len()))
-            .into_output_errors()
-    });
+    let (_, errs) = parser::parse_program_tokens(0, &toks, src.len());
     if errs.is_empty() {
         return false;
     }
@@ -214,11 +201,7 @@ pub fn is_incomplete(src: &str) -> bool {
         return false;
     }
     // `1+2` without `;` is a complete expression.
-    let (expr, errs) = parser::with_parsers(0, |p| {
-        p.expression
-            .parse(parser::input(&toks, src.len()))
-            .into_output_errors()
-    });
+    let (expr, errs) = parser::parse_expression_tokens(0, &toks, src.len());
     !(expr.is_some() && errs.is_empty())
 }
 

@@ -6,7 +6,9 @@
 
 use super::ast::*;
 use super::lexer::{Num, Token};
+use chumsky::error::EmptyErr;
 use chumsky::input::IterInput;
+use chumsky::label::LabelError;
 use chumsky::pratt::{infix, left, postfix, prefix, right};
 use chumsky::prelude::*;
 use std::cell::Cell;
@@ -18,7 +20,29 @@ pub const MAX_NESTING: usize = 200;
 /// The parser's input: tokens shared by reference count rather than borrowed, so that the
 /// parser's type names no input's lifetime and one parser serves every input.
 pub(crate) type In = IterInput<Tokens, SimpleSpan>;
-type Ex = extra::Err<Rich<'static, Token, SimpleSpan>>;
+/// The errors the diagnostics are made from.
+pub(crate) type RichErr = Rich<'static, Token, SimpleSpan>;
+
+/// The error type a set of parsers is built with: chumsky's rich errors for diagnostics, or
+/// `EmptyErr`, which records nothing, for the first, fast attempt (see [`parse_program_tokens`]).
+pub(crate) trait SyntaxError:
+    chumsky::error::Error<'static, In> + LabelError<'static, In, &'static str> + 'static
+{
+    /// An error of the parser's own, `msg` at `span` (a bad tuple, a bad `new`, …).
+    fn custom(span: SimpleSpan, msg: String) -> Self;
+}
+
+impl SyntaxError for RichErr {
+    fn custom(span: SimpleSpan, msg: String) -> Self {
+        Rich::custom(span, msg)
+    }
+}
+
+impl SyntaxError for EmptyErr {
+    fn custom(_: SimpleSpan, _: String) -> Self {
+        EmptyErr::default()
+    }
+}
 
 /// The tokens of one source, from a position on (cloning one costs a reference count).
 #[derive(Clone)]
@@ -40,17 +64,46 @@ impl Iterator for Tokens {
 thread_local! {
     /// The file being parsed: every span the parser makes is in it.
     static FILE: Cell<FileId> = const { Cell::new(0) };
-    /// The parsers, built once for each thread: building them is most of the cost of parsing
-    /// a short input, and chumsky's `Recursive::declare` (which mutual recursion of
-    /// expressions and statements needs) ties each build into a reference cycle that is
-    /// never freed (chumsky issue #486).
-    static PARSERS: Parsers = parsers();
+    /// The parsers, built once for each thread (on first use, so the rich set only once an
+    /// input has an error): building them is most of the cost of parsing a short input, and
+    /// chumsky's `Recursive::declare` (which mutual recursion of expressions and statements
+    /// needs) ties each build into a reference cycle that is never freed (chumsky issue #486).
+    static FAST_PARSERS: Parsers<EmptyErr> = parsers();
+    static RICH_PARSERS: Parsers<RichErr> = parsers();
 }
 
-/// Runs `f` with the parsers, making spans in `file`.
-pub(crate) fn with_parsers<R>(file: FileId, f: impl FnOnce(&Parsers) -> R) -> R {
+/// Parses a whole program: first with parsers that build no errors, which is most of the
+/// cost of chumsky on valid input (its bookkeeping of what was expected at each failed
+/// alternative); only when that attempt finds an error, again with rich errors for the
+/// diagnostics. One grammar builds both sets, so they accept the same input and give the same
+/// tree.
+pub(crate) fn parse_program_tokens(
+    file: FileId,
+    tokens: &Rc<[(Token, SimpleSpan)]>,
+    len: usize,
+) -> (Option<Vec<Stmt>>, Vec<RichErr>) {
     FILE.with(|c| c.set(file));
-    PARSERS.with(f)
+    let (out, errs) =
+        FAST_PARSERS.with(|p| p.program.parse(input(tokens, len)).into_output_errors());
+    if let (Some(out), true) = (out, errs.is_empty()) {
+        return (Some(out), Vec::new());
+    }
+    RICH_PARSERS.with(|p| p.program.parse(input(tokens, len)).into_output_errors())
+}
+
+/// Parses a single expression, as [`parse_program_tokens`] a program.
+pub(crate) fn parse_expression_tokens(
+    file: FileId,
+    tokens: &Rc<[(Token, SimpleSpan)]>,
+    len: usize,
+) -> (Option<Expr>, Vec<RichErr>) {
+    FILE.with(|c| c.set(file));
+    let (out, errs) =
+        FAST_PARSERS.with(|p| p.expression.parse(input(tokens, len)).into_output_errors());
+    if let (Some(out), true) = (out, errs.is_empty()) {
+        return (Some(out), Vec::new());
+    }
+    RICH_PARSERS.with(|p| p.expression.parse(input(tokens, len)).into_output_errors())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -88,18 +141,18 @@ enum NewTail {
 }
 
 /// The parsers for a whole program and for a single expression.
-pub(crate) struct Parsers {
-    pub program: Boxed<'static, 'static, In, Vec<Stmt>, Ex>,
-    pub expression: Boxed<'static, 'static, In, Expr, Ex>,
+pub(crate) struct Parsers<E: SyntaxError> {
+    pub program: Boxed<'static, 'static, In, Vec<Stmt>, extra::Err<E>>,
+    pub expression: Boxed<'static, 'static, In, Expr, extra::Err<E>>,
 }
 
-fn parsers() -> Parsers {
+fn parsers<E: SyntaxError>() -> Parsers<E> {
     let sp = |s: SimpleSpan| Span::new(FILE.with(Cell::get), s.start, s.end);
 
     let mut expr =
-        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Expr, Ex>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Expr, extra::Err<E>>>::declare();
     let mut stmt =
-        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Stmt, Ex>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Stmt, extra::Err<E>>>::declare();
 
     let ident = select! { Token::Ident(name) = e => Ident { name, span: sp(e.span()) } }
         .labelled("identifier")
@@ -261,7 +314,7 @@ fn parsers() -> Parsers {
                 }
                 2 | 3 => mk(ExprKind::Tuple(items), span),
                 n => {
-                    emitter.emit(Rich::custom(
+                    emitter.emit(E::custom(
                         e.span(),
                         format!("a tuple has 2 or 3 components, not {n}"),
                     ));
@@ -327,7 +380,7 @@ fn parsers() -> Parsers {
             };
             let n_sizes = dims.iter().take_while(|d| d.size.is_some()).count();
             let mut bad = |msg: &str| {
-                emitter.emit(Rich::custom(e.span(), msg.to_string()));
+                emitter.emit(E::custom(e.span(), msg.to_string()));
                 mk(ExprKind::Error, span)
             };
             if dims.iter().skip(n_sizes).any(|d| d.size.is_some()) {
@@ -494,14 +547,14 @@ fn parsers() -> Parsers {
         .then_ignore(just(Token::Colon));
 
     let binary = |op: BinaryOp| {
-        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
+        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'static, '_, In, extra::Err<E>>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         }
     };
     let bin_fold = move |l: Expr,
                          op: BinaryOp,
                          r: Expr,
-                         e: &mut chumsky::input::MapExtra<'static, '_, In, Ex>| {
+                         e: &mut chumsky::input::MapExtra<'static, '_, In, extra::Err<E>>| {
         mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
     };
 
@@ -699,7 +752,7 @@ fn parsers() -> Parsers {
             for v in &vars {
                 if v.init.is_none() {
                     let s = v.name.span;
-                    emitter.emit(Rich::custom(
+                    emitter.emit(E::custom(
                         SimpleSpan::from(s.start as usize..s.end as usize),
                         format!(
                             "`var {}` needs an initialiser to infer its type",
