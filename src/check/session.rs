@@ -123,7 +123,7 @@ impl Session {
             if entry.sig.name.starts_with("__") || entry.module.is_some() {
                 continue;
             }
-            let sig = Rc::new(entry.sig.clone());
+            let sig = entry.sig.clone();
             prelude
                 .names
                 .entry(sig.name.clone())

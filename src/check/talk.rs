@@ -49,7 +49,7 @@ impl<'s> Checker<'s> {
                 if entry.module != Some(m) || entry.sig.name.starts_with("__") {
                     continue;
                 }
-                let sig = Rc::new(entry.sig.clone());
+                let sig = entry.sig.clone();
                 let binding = Binding {
                     ty: sig.function_type(),
                     meaning: Meaning::Builtin {

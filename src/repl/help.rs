@@ -82,7 +82,7 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
     }
     for e in stdlib::builtins() {
         if let Some(m) = e.module {
-            if &*e.sig.name == name && !name.starts_with("__") && !sigs.iter().any(|s| **s == e.sig)
+            if &*e.sig.name == name && !name.starts_with("__") && !sigs.iter().any(|s| **s == *e.sig)
             {
                 let _ = writeln!(out, "{}", e.sig);
                 let _ = writeln!(
@@ -176,7 +176,7 @@ pub fn vars(interp: &Interpreter) -> String {
     let mut functions = Vec::new();
     for name in session.visible_names() {
         for sig in session.signatures(&name) {
-            if !stdlib::builtins().iter().any(|e| e.sig == *sig) {
+            if !stdlib::builtins().iter().any(|e| *e.sig == *sig) {
                 functions.push(sig.to_string());
             }
         }

@@ -127,7 +127,8 @@ impl std::fmt::Display for DisplayLiteral<'_> {
 pub struct Entry {
     /// The part of the library it belongs to (a heading of the reference).
     pub section: &'static str,
-    pub sig: Signature,
+    /// Shared with every scope that binds it (the session's prelude, an import).
+    pub sig: Rc<Signature>,
     pub doc: &'static str,
     pub imp: BuiltinFn,
     /// The file of the talk's library that binds it (`import ".../dual.asy"`); `None` for the
@@ -168,7 +169,7 @@ fn build_builtins() -> Vec<Entry> {
                 .unwrap_or_else(|e| panic!("bad built-in signature {:?}: {e}", b.sig));
             out.push(Entry {
                 section,
-                sig,
+                sig: Rc::new(sig),
                 doc: b.doc,
                 imp: b.imp,
                 module: TalkModule::of_section(section),
@@ -250,56 +251,96 @@ fn build_constants() -> Vec<(Constant, Type)> {
     }
 }
 
-/// A minimal tokenizer for signature text (a controlled, internal format).
+/// A minimal tokenizer for signature text (a controlled, internal format). It runs over every
+/// signature of the table at start-up, so it scans bytes and keeps the token `peek` found.
 struct Tokens<'a> {
     rest: &'a str,
+    peeked: Option<Option<&'a str>>,
+}
+
+/// Whether `c` continues a name (or starts one).
+fn is_name_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+/// The length of the name at the start of `s`: ASCII by bytes, anything else by chars.
+fn name_len(s: &str) -> usize {
+    let bytes = s.as_bytes();
+    let mut i = 0;
+    while let Some(&b) = bytes.get(i) {
+        if b.is_ascii_alphanumeric() || b == b'_' {
+            i += 1;
+        } else if b.is_ascii() {
+            break;
+        } else {
+            match s[i..].chars().next() {
+                Some(c) if is_name_char(c) => i += c.len_utf8(),
+                _ => break,
+            }
+        }
+    }
+    i
+}
+
+/// The length of the number at the start of `s`: digits, a point, an exponent with its sign.
+fn number_len(s: &str) -> usize {
+    let bytes = s.as_bytes();
+    let mut prev = b' ';
+    bytes
+        .iter()
+        .enumerate()
+        .find(|&(i, &c)| {
+            let ok = c.is_ascii_digit()
+                || c == b'.'
+                || c == b'e'
+                || c == b'E'
+                || (i == 0 && c == b'-')
+                || ((c == b'-' || c == b'+') && (prev == b'e' || prev == b'E'));
+            prev = c;
+            !ok
+        })
+        .map_or(s.len(), |(i, _)| i)
 }
 
 impl<'a> Tokens<'a> {
     fn new(s: &'a str) -> Self {
-        Tokens { rest: s }
+        Tokens {
+            rest: s,
+            peeked: None,
+        }
     }
     fn next(&mut self) -> Option<&'a str> {
+        match self.peeked.take() {
+            Some(tok) => tok,
+            None => self.scan(),
+        }
+    }
+    fn peek(&mut self) -> Option<&'a str> {
+        if self.peeked.is_none() {
+            self.peeked = Some(self.scan());
+        }
+        self.peeked.flatten()
+    }
+    fn scan(&mut self) -> Option<&'a str> {
         self.rest = self.rest.trim_start();
         let s = self.rest;
         let first = s.chars().next()?;
         let len = if first == '"' {
             s[1..].find('"').map_or(s.len(), |i| i + 2)
         } else if first.is_ascii_digit() || first == '-' || first == '.' {
-            // A number: digits, a point, an exponent with its sign.
-            let mut prev = ' ';
-            s.char_indices()
-                .find(|&(i, c)| {
-                    let ok = c.is_ascii_digit()
-                        || c == '.'
-                        || c == 'e'
-                        || c == 'E'
-                        || (i == 0 && c == '-')
-                        || ((c == '-' || c == '+') && (prev == 'e' || prev == 'E'));
-                    prev = c;
-                    !ok
-                })
-                .map_or(s.len(), |(i, _)| i)
-        } else if first.is_alphanumeric() || first == '_' {
-            s.char_indices()
-                .find(|&(_, c)| !(c.is_alphanumeric() || c == '_'))
-                .map_or(s.len(), |(i, _)| i)
-        } else if s.starts_with("[]") || s.starts_with("...") {
-            if s.starts_with("[]") {
-                2
-            } else {
-                3
-            }
+            number_len(s)
+        } else if is_name_char(first) {
+            name_len(s)
+        } else if s.starts_with("[]") {
+            2
+        } else if s.starts_with("...") {
+            3
         } else {
             first.len_utf8()
         };
         let (tok, rest) = s.split_at(len);
         self.rest = rest;
         Some(tok)
-    }
-    fn peek(&self) -> Option<&'a str> {
-        let mut copy = Tokens { rest: self.rest };
-        copy.next()
     }
     fn expect(&mut self, t: &str) -> Result<(), String> {
         match self.next() {
