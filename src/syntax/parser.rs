@@ -939,9 +939,31 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
         .then_ignore(semi())
         .map(StmtKind::Return);
 
+    // The statements that start with their own token, tried only before one of those tokens:
+    // otherwise each of them would fail in turn on every declaration and expression.
+    let own_token_start = any()
+        .filter(|t: &Token| {
+            matches!(
+                t,
+                Token::Semi
+                    | Token::LBrace
+                    | Token::If
+                    | Token::While
+                    | Token::Do
+                    | Token::For
+                    | Token::Break
+                    | Token::Continue
+                    | Token::Return
+                    | Token::Typedef
+                    | Token::Using
+                    | Token::Import
+                    | Token::Include
+            )
+        })
+        .rewind();
     // Each alternative boxed: unboxed, a debug build inlines them all into one stack frame of
     // over 100 KiB, more than chumsky's stack red zone, so that deep input could overflow it.
-    let stmt_kind = choice((
+    let own_token_stmt = own_token_start.ignore_then(choice((
         semi().to(StmtKind::Empty),
         block_body.clone().map(StmtKind::Block),
         if_stmt.boxed(),
@@ -958,6 +980,9 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
         using.boxed(),
         import.boxed(),
         include.boxed(),
+    )));
+    let stmt_kind = choice((
+        own_token_stmt.boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
         expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),
