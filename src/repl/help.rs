@@ -82,7 +82,9 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
     }
     for e in stdlib::builtins() {
         if let Some(m) = e.module {
-            if &*e.sig.name == name && !name.starts_with("__") && !sigs.iter().any(|s| **s == *e.sig)
+            if &*e.sig.name == name
+                && !name.starts_with("__")
+                && !sigs.iter().any(|s| **s == *e.sig)
             {
                 let _ = writeln!(out, "{}", e.sig);
                 let _ = writeln!(

@@ -20,6 +20,8 @@ pub const MAX_NESTING: usize = 200;
 /// The parser's input: tokens shared by reference count rather than borrowed, so that the
 /// parser's type names no input's lifetime and one parser serves every input.
 pub(crate) type In = IterInput<Tokens, SimpleSpan>;
+/// The parser's extra state: errors of type `E` (see [`SyntaxError`]).
+type Ex<E> = extra::Err<E>;
 /// The errors the diagnostics are made from.
 pub(crate) type RichErr = Rich<'static, Token, SimpleSpan>;
 
@@ -142,17 +144,17 @@ enum NewTail {
 
 /// The parsers for a whole program and for a single expression.
 pub(crate) struct Parsers<E: SyntaxError> {
-    pub program: Boxed<'static, 'static, In, Vec<Stmt>, extra::Err<E>>,
-    pub expression: Boxed<'static, 'static, In, Expr, extra::Err<E>>,
+    pub program: Boxed<'static, 'static, In, Vec<Stmt>, Ex<E>>,
+    pub expression: Boxed<'static, 'static, In, Expr, Ex<E>>,
 }
 
 fn parsers<E: SyntaxError>() -> Parsers<E> {
     let sp = |s: SimpleSpan| Span::new(FILE.with(Cell::get), s.start, s.end);
 
     let mut expr =
-        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Expr, extra::Err<E>>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Expr, Ex<E>>>::declare();
     let mut stmt =
-        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Stmt, extra::Err<E>>>::declare();
+        Recursive::<chumsky::recursive::Indirect<'static, 'static, In, Stmt, Ex<E>>>::declare();
 
     let ident = select! { Token::Ident(name) = e => Ident { name, span: sp(e.span()) } }
         .labelled("identifier")
@@ -547,16 +549,20 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
         .then_ignore(just(Token::Colon));
 
     let binary = |op: BinaryOp| {
-        move |l: Expr, _: Token, r: Expr, e: &mut chumsky::input::MapExtra<'static, '_, In, extra::Err<E>>| {
+        move |l: Expr,
+              _: Token,
+              r: Expr,
+              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex<E>>| {
             mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
         }
     };
-    let bin_fold = move |l: Expr,
-                         op: BinaryOp,
-                         r: Expr,
-                         e: &mut chumsky::input::MapExtra<'static, '_, In, extra::Err<E>>| {
-        mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
-    };
+    let bin_fold =
+        move |l: Expr,
+              op: BinaryOp,
+              r: Expr,
+              e: &mut chumsky::input::MapExtra<'static, '_, In, Ex<E>>| {
+            mk(ExprKind::Binary(op, bx(l), bx(r)), sp(e.span()))
+        };
 
     // `(T) e`: the prefix cast, only before what can start an operand but not continue an
     // expression (so `(x) - 1` stays a subtraction, as in Asymptote); `(T)(e)` is `cast_call`.
