@@ -93,6 +93,17 @@ pub(crate) fn parse_program_tokens(
     RICH_PARSERS.with(|p| p.program.parse(input(tokens, len)).into_output_errors())
 }
 
+/// Parses a whole program with the rich parsers alone (for the test that both sets agree).
+#[cfg(test)]
+pub(crate) fn parse_program_rich(
+    file: FileId,
+    tokens: &Rc<[(Token, SimpleSpan)]>,
+    len: usize,
+) -> (Option<Vec<Stmt>>, Vec<RichErr>) {
+    FILE.with(|c| c.set(file));
+    RICH_PARSERS.with(|p| p.program.parse(input(tokens, len)).into_output_errors())
+}
+
 /// Parses a single expression, as [`parse_program_tokens`] a program.
 pub(crate) fn parse_expression_tokens(
     file: FileId,

@@ -854,3 +854,45 @@ fn asymptote_structs_and_operator_definitions_are_named_in_one_error() {
     // Variables of those names are still variables.
     assert!(errs("real operator = 2; real struct = 3; real z = operator + (struct);").is_empty());
 }
+
+#[test]
+fn the_fast_parse_and_the_rich_parse_give_the_same_tree() {
+    // The fast parse (no error bookkeeping) stands for the rich one on valid input: on every
+    // example and test script both give the same tree, and the fast one reports no error
+    // exactly when the rich one reports none.
+    let root = env!("CARGO_MANIFEST_DIR");
+    let mut checked = 0;
+    for dir in ["examples", "tests/scripts", "bench"] {
+        let Ok(entries) = std::fs::read_dir(format!("{root}/{dir}")) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if !matches!(
+                path.extension().and_then(|e| e.to_str()),
+                Some("dq" | "asy")
+            ) {
+                continue;
+            }
+            let Ok(src) = std::fs::read_to_string(&path) else {
+                continue;
+            };
+            let (tokens, _) = lex(&src, 0);
+            let toks = super::parser::to_chumsky(&tokens);
+            let fast = super::parser::parse_program_tokens(0, &toks, src.len());
+            let rich = super::parser::parse_program_rich(0, &toks, src.len());
+            assert_eq!(fast.1.is_empty(), rich.1.is_empty(), "{}", path.display());
+            assert!(fast.0 == rich.0, "{}: the trees differ", path.display());
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "only {checked} scripts found");
+    // An error takes the rich path: its diagnostic names what was expected.
+    let (_, diags) = parse_program("real x = ;", 0);
+    assert!(
+        diags
+            .iter()
+            .any(|d| d.message == "expected expression, found `;`"),
+        "{diags:?}"
+    );
+}
