@@ -1,10 +1,37 @@
 //! Chumsky's errors to diagnostics: what was expected, in words, at the token found.
 
 use super::ast::{FileId, Span};
+use super::input::In;
 use super::lexer::Token;
 use crate::diagnostic::{Diagnostic, Phase};
+use chumsky::error::EmptyErr;
 use chumsky::error::{RichPattern, RichReason};
+use chumsky::label::LabelError;
 use chumsky::prelude::*;
+
+/// The errors the diagnostics are made from.
+pub(crate) type RichErr = Rich<'static, Token, SimpleSpan>;
+
+/// The error type a set of parsers is built with: chumsky's rich errors for diagnostics, or
+/// `EmptyErr`, which records nothing, for the first, fast attempt (see `parser::parse_program_tokens`).
+pub(crate) trait SyntaxError:
+    chumsky::error::Error<'static, In> + LabelError<'static, In, &'static str> + 'static
+{
+    /// An error of the parser's own, `msg` at `span` (a bad tuple, a bad `new`, …).
+    fn custom(span: SimpleSpan, msg: String) -> Self;
+}
+
+impl SyntaxError for RichErr {
+    fn custom(span: SimpleSpan, msg: String) -> Self {
+        Rich::custom(span, msg)
+    }
+}
+
+impl SyntaxError for EmptyErr {
+    fn custom(_: SimpleSpan, _: String) -> Self {
+        EmptyErr::default()
+    }
+}
 
 fn is_operator(t: &Token) -> bool {
     use Token::*;

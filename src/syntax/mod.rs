@@ -5,6 +5,7 @@
 
 pub mod ast;
 mod errors;
+mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;

@@ -5,10 +5,10 @@
 //! become diagnostics in `errors.rs`.
 
 use super::ast::*;
+pub(crate) use super::errors::{RichErr, SyntaxError};
+pub(crate) use super::input::{input, to_chumsky, In};
 use super::lexer::{Num, Token};
 use chumsky::error::EmptyErr;
-use chumsky::input::IterInput;
-use chumsky::label::LabelError;
 use chumsky::pratt::{infix, left, postfix, prefix, right};
 use chumsky::prelude::*;
 use std::cell::Cell;
@@ -17,52 +17,8 @@ use std::rc::Rc;
 /// Deepest nesting of brackets, blocks, prefix operators and nested statements accepted.
 pub const MAX_NESTING: usize = 200;
 
-/// The parser's input: tokens shared by reference count rather than borrowed, so that the
-/// parser's type names no input's lifetime and one parser serves every input.
-pub(crate) type In = IterInput<Tokens, SimpleSpan>;
 /// The parser's extra state: errors of type `E` (see [`SyntaxError`]).
 type Ex<E> = extra::Err<E>;
-/// The errors the diagnostics are made from.
-pub(crate) type RichErr = Rich<'static, Token, SimpleSpan>;
-
-/// The error type a set of parsers is built with: chumsky's rich errors for diagnostics, or
-/// `EmptyErr`, which records nothing, for the first, fast attempt (see [`parse_program_tokens`]).
-pub(crate) trait SyntaxError:
-    chumsky::error::Error<'static, In> + LabelError<'static, In, &'static str> + 'static
-{
-    /// An error of the parser's own, `msg` at `span` (a bad tuple, a bad `new`, …).
-    fn custom(span: SimpleSpan, msg: String) -> Self;
-}
-
-impl SyntaxError for RichErr {
-    fn custom(span: SimpleSpan, msg: String) -> Self {
-        Rich::custom(span, msg)
-    }
-}
-
-impl SyntaxError for EmptyErr {
-    fn custom(_: SimpleSpan, _: String) -> Self {
-        EmptyErr::default()
-    }
-}
-
-/// The tokens of one source, from a position on (cloning one costs a reference count).
-#[derive(Clone)]
-pub(crate) struct Tokens {
-    all: Rc<[(Token, SimpleSpan)]>,
-    next: usize,
-}
-
-impl Iterator for Tokens {
-    type Item = (Token, SimpleSpan);
-
-    fn next(&mut self) -> Option<Self::Item> {
-        let t = self.all.get(self.next)?.clone();
-        self.next += 1;
-        Some(t)
-    }
-}
-
 thread_local! {
     /// The file being parsed: every span the parser makes is in it.
     static FILE: Cell<FileId> = const { Cell::new(0) };
@@ -1031,28 +987,4 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
         program,
         expression,
     }
-}
-
-/// Converts lexer spans to chumsky's.
-pub(crate) fn to_chumsky(tokens: &[(Token, Span)]) -> Rc<[(Token, SimpleSpan)]> {
-    tokens
-        .iter()
-        .map(|(t, s)| {
-            (
-                t.clone(),
-                SimpleSpan::from(s.start as usize..s.end as usize),
-            )
-        })
-        .collect()
-}
-
-/// The parser's input: `tokens` and the end of a source of `len` bytes.
-pub(crate) fn input(tokens: &Rc<[(Token, SimpleSpan)]>, len: usize) -> In {
-    IterInput::new(
-        Tokens {
-            all: tokens.clone(),
-            next: 0,
-        },
-        SimpleSpan::from(len..len),
-    )
 }
