@@ -358,3 +358,35 @@ fn writing_a_pdf_ends_at_the_memory_limit_and_leaves_no_file() {
     assert_eq!(png.message, err.message);
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// Thin faces meeting at one point, in front of a curve that winds round it: each segment of
+/// the curve lies under thousands of faces, which the cut of hidden lines weighs one by one.
+const STAR_BEHIND_A_FAN: &str = "size(300, 300);\n\
+     currentprojection = orthographic(0, 0.0001, 10);\n\
+     triple disc(pair uv) { return (uv.x*cos(uv.y), uv.x*sin(uv.y), 0); }\n\
+     for (int d = 0; d < 3; ++d) draw(surface(disc, (0, 0), (1, 2pi), 1, 2000), white, nolight);\n\
+     path3 g = (0.01, 0, -0.5);\n\
+     for (int k = 1; k < 6000; ++k) { real a = k * 2.39996; g = g -- (0.01*cos(a), 0.01*sin(a), -0.5); }\n\
+     draw(g, red);";
+
+#[test]
+fn cutting_hidden_lines_stops_at_the_time_limit() {
+    let mut dq = Interpreter::new();
+    let limit = Duration::from_millis(500);
+    dq.set_limits(Limits {
+        timeout: Some(limit),
+        ..Limits::default()
+    });
+    dq.run("star.dq", STAR_BEHIND_A_FAN).unwrap();
+    let d = scratch("star");
+    let start = Instant::now();
+    let err = dq.write_picture(&d.join("star.svg")).unwrap_err();
+    assert!(err.message.contains("time limit"), "{err}");
+    assert!(
+        start.elapsed() < limit + Duration::from_secs(3),
+        "{:?}",
+        start.elapsed()
+    );
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
+    std::fs::remove_dir_all(&d).unwrap();
+}
