@@ -193,6 +193,41 @@ fn redeclaring_reuses_the_slot_of_an_unreferenced_variable() {
     assert_eq!(dq.eval("v").unwrap().as_real(), Some(20.0));
 }
 
+#[test]
+fn a_block_at_the_top_level_gives_its_variables_slots_back() {
+    let mut dq = session();
+    dq.run("<input>", "for (int k = 0; k < 3; ++k) n += k;")
+        .unwrap();
+    let slots = dq.session().global_types.len();
+    for _ in 0..1000 {
+        dq.run(
+            "<input>",
+            "for (int k = 0; k < 3; ++k) { int j = k * 2; n += j; }",
+        )
+        .unwrap();
+    }
+    assert_eq!(dq.session().global_types.len(), slots + 1);
+    assert_eq!(dq.global("n").and_then(|v| v.as_int()), Some(3 + 6 * 1000));
+    // A closure made in a block keeps the variable it captured, whatever takes the slot after.
+    dq.run(
+        "<input>",
+        "typedef int G(); G h; { int a = 5; h = new int() { return a; }; }",
+    )
+    .unwrap();
+    dq.run("<input>", "{ int b = 7; n = b; } int c = 9;")
+        .unwrap();
+    assert_eq!(dq.eval("h()").unwrap().as_int(), Some(5));
+    assert_eq!(dq.eval("c").unwrap().as_int(), Some(9));
+    // A slot freed by a check that fails is not lost, nor given twice.
+    assert!(dq
+        .run("<input>", "{ int d = 1; } int e = undefined_thing;")
+        .is_err());
+    dq.run("<input>", "{ int f = 2; n = f; } int g2 = 3; int g3 = 4;")
+        .unwrap();
+    assert_eq!(dq.eval("g2 + g3 + c").unwrap().as_int(), Some(16));
+    assert_eq!(dq.eval("h()").unwrap().as_int(), Some(5));
+}
+
 /// Releasing the diagnostics of an error inside an imported function keeps the import's
 /// source: the function lives on, and its next error is shown at its place again.
 #[test]

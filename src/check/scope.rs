@@ -56,7 +56,21 @@ impl<'s> Checker<'s> {
     }
 
     pub(super) fn pop_scope(&mut self) {
-        self.scopes().pop();
+        // A block of the top level (not the script's own top scope) ends: its variables' slots
+        // are free again, but for those a function refers to by slot.
+        let block_of_top_level = self.level() == 0 && self.session.scopes.len() > 2;
+        let Some(scope) = self.scopes().pop() else {
+            return;
+        };
+        if block_of_top_level {
+            for binding in scope.names.values().flatten() {
+                if let Meaning::Var { level: 0, slot, .. } = binding.meaning {
+                    if !self.session.referenced_globals.contains(&slot) {
+                        self.session.free_globals.push(slot);
+                    }
+                }
+            }
+        }
     }
 
     pub(super) fn level(&self) -> usize {
@@ -69,6 +83,12 @@ impl<'s> Checker<'s> {
     }
 
     pub(super) fn alloc_slot(&mut self, ty: &Type) -> u32 {
+        if self.level() == 0 {
+            if let Some(slot) = self.session.free_globals.pop() {
+                self.session.global_types[slot as usize] = ty.clone();
+                return slot;
+            }
+        }
         let f = self.cur();
         let slot = f.next_slot;
         f.next_slot += 1;

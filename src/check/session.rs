@@ -34,6 +34,10 @@ pub struct Session {
     /// variable takes a new slot, so that the function keeps the old variable, where an
     /// unreferenced one of the same type reuses its slot (a long session does not grow).
     pub(super) referenced_globals: HashSet<u32>,
+    /// Global slots of variables declared in a block of the top level whose block has ended
+    /// (and that no function refers to): the next declarations take them, so that a long
+    /// session of `for (int k …)` at the prompt does not grow by a slot an input.
+    pub(super) free_globals: Vec<u32>,
     /// The signatures of host functions, numbered after the built-ins.
     native_count: u32,
     /// The changes to the global scope since the oldest open mark, oldest first.
@@ -73,6 +77,7 @@ pub struct Mark {
     scopes: usize,
     talk: u8,
     import_aliases: usize,
+    free_globals: Vec<u32>,
 }
 
 /// The files imported so far, in order (so that a failed check can forget its own).
@@ -159,6 +164,7 @@ impl Session {
             files: crate::files::SessionFiles::default(),
             allow_redeclare: false,
             referenced_globals: HashSet::new(),
+            free_globals: Vec::new(),
             native_count: 0,
             undo: Vec::new(),
             open_marks: 0,
@@ -248,6 +254,7 @@ impl Session {
             scopes: self.scopes.len(),
             talk: self.talk,
             import_aliases: self.import_aliases.len(),
+            free_globals: self.free_globals.clone(),
         }
     }
 
@@ -287,6 +294,7 @@ impl Session {
         self.imported.truncate(mark.imported);
         self.talk = mark.talk;
         self.import_aliases.truncate(mark.import_aliases);
+        self.free_globals = mark.free_globals;
         self.close_mark();
     }
 
