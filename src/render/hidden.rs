@@ -94,7 +94,7 @@ pub(crate) fn order(
                 scene.faces.push((sources.len(), s));
                 sources.push(Source::Face(i));
             }
-            Prim::Line { pts, z, .. } if deep(z, pts.len()) => {
+            Prim::Line { pts, z, .. } if deep(z, pts.len()) && pts.len() >= 2 => {
                 for k in 0..pts.len() - 1 {
                     let (a, b) = (map.screen(pts[k], z[k]), map.screen(pts[k + 1], z[k + 1]));
                     scene.segments.push((sources.len(), a, b));
