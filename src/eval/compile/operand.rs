@@ -20,93 +20,37 @@ pub(in crate::eval) trait Plain: Copy + 'static {
     fn write(slot: &mut Value, x: Self);
 }
 
-impl Plain for i64 {
-    const NAME: &'static str = "an int";
-    #[inline(always)]
-    fn from_value(v: &Value) -> Option<i64> {
-        match v {
-            Value::Int(n) => Some(*n),
-            _ => None,
+/// `Plain` for a type held in one variant of `Value`.
+macro_rules! plain {
+    ($t:ty, $variant:ident, $name:literal) => {
+        impl Plain for $t {
+            const NAME: &'static str = $name;
+            #[inline(always)]
+            fn from_value(v: &Value) -> Option<$t> {
+                match v {
+                    Value::$variant(x) => Some(*x),
+                    _ => None,
+                }
+            }
+            #[inline(always)]
+            fn into_value(self) -> Value {
+                Value::$variant(self)
+            }
+            #[inline(always)]
+            fn write(slot: &mut Value, x: Self) {
+                match slot {
+                    Value::$variant(old) => *old = x,
+                    _ => *slot = Value::$variant(x),
+                }
+            }
         }
-    }
-    #[inline(always)]
-    fn into_value(self) -> Value {
-        Value::Int(self)
-    }
-    #[inline(always)]
-    fn write(slot: &mut Value, x: Self) {
-        match slot {
-            Value::Int(old) => *old = x,
-            _ => *slot = Value::Int(x),
-        }
-    }
+    };
 }
 
-impl Plain for f64 {
-    const NAME: &'static str = "a real";
-    #[inline(always)]
-    fn from_value(v: &Value) -> Option<f64> {
-        match v {
-            Value::Real(x) => Some(*x),
-            _ => None,
-        }
-    }
-    #[inline(always)]
-    fn into_value(self) -> Value {
-        Value::Real(self)
-    }
-    #[inline(always)]
-    fn write(slot: &mut Value, x: Self) {
-        match slot {
-            Value::Real(old) => *old = x,
-            _ => *slot = Value::Real(x),
-        }
-    }
-}
-
-impl Plain for DualQuat {
-    const NAME: &'static str = "a dualquat";
-    #[inline(always)]
-    fn from_value(v: &Value) -> Option<DualQuat> {
-        match v {
-            Value::DualQuat(q) => Some(*q),
-            _ => None,
-        }
-    }
-    #[inline(always)]
-    fn into_value(self) -> Value {
-        Value::DualQuat(self)
-    }
-    #[inline(always)]
-    fn write(slot: &mut Value, x: Self) {
-        match slot {
-            Value::DualQuat(old) => *old = x,
-            _ => *slot = Value::DualQuat(x),
-        }
-    }
-}
-
-impl Plain for bool {
-    const NAME: &'static str = "a bool";
-    #[inline(always)]
-    fn from_value(v: &Value) -> Option<bool> {
-        match v {
-            Value::Bool(b) => Some(*b),
-            _ => None,
-        }
-    }
-    #[inline(always)]
-    fn into_value(self) -> Value {
-        Value::Bool(self)
-    }
-    #[inline(always)]
-    fn write(slot: &mut Value, x: Self) {
-        match slot {
-            Value::Bool(old) => *old = x,
-            _ => *slot = Value::Bool(x),
-        }
-    }
-}
+plain!(i64, Int, "an int");
+plain!(f64, Real, "a real");
+plain!(DualQuat, DualQuat, "a dualquat");
+plain!(bool, Bool, "a bool");
 
 /// Where an operand of a fused operation comes from.
 pub(super) enum Operand<T> {
