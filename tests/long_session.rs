@@ -250,3 +250,13 @@ fn an_imported_function_keeps_its_source_after_its_error_is_released() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn variables_after_a_block_with_a_redeclaration_in_it_are_distinct() {
+    // The redeclared variable leaves the block's table, so its slot is given back once.
+    let mut dq = session();
+    dq.run("<input>", "{ real a = 1; real a = 2; }").unwrap();
+    dq.run("<input>", "real p = 3; real q = 4;").unwrap();
+    assert_eq!(dq.eval("p").unwrap().as_real(), Some(3.0));
+    assert_eq!(dq.eval("q").unwrap().as_real(), Some(4.0));
+}
