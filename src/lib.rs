@@ -21,6 +21,7 @@ pub mod render;
 pub mod repl;
 pub mod stdlib;
 pub mod stdout;
+pub mod suggest;
 pub mod syntax;
 pub mod types;
 pub mod value;
@@ -32,3 +33,9 @@ pub use interpreter::{Diagnostics, Interpreter};
 pub use progress::Progress;
 pub use types::Type;
 pub use value::Value;
+
+/// The Rust snippets of docs/embedding.md, compiled and run as doc tests, so the guide cannot
+/// drift from the API.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/embedding.md")]
+mod embedding_guide {}

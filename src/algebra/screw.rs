@@ -69,6 +69,19 @@ pub fn screw_axis(m: DualQuat) -> Result<DualQuat> {
     params("screw_axis", m).map(|p| p.1)
 }
 
+/// The pitch θ°/θ of the motor m's screw, with θ ∈ [0, π] as [`screw_angle`] gives it: the
+/// slide per radian of turn, signed along [`screw_axis`]. A pure translation has pitch +∞,
+/// the identity (no turn, no slide) pitch 0. A turn of 270° about **a** is the turn of 90°
+/// about −**a**, so its pitch is that of the 90° screw.
+pub fn pitch(m: DualQuat) -> Result<f64> {
+    let th = params("pitch", m)?.0;
+    Ok(match (th.a == 0.0, th.b == 0.0) {
+        (true, true) => 0.0,
+        (true, false) => f64::INFINITY,
+        _ => th.b / th.a,
+    })
+}
+
 /// Both screw parameters at once: (screw_angle(m), screw_axis(m)).
 pub fn screw_params(m: DualQuat) -> Result<(Dual, DualQuat)> {
     params("screw_params", m)
@@ -247,6 +260,19 @@ mod tests {
     }
 
     #[test]
+    fn the_pitch_is_the_slide_per_radian_of_the_turn_within_0_to_pi() {
+        let z = line(Vec3::ZERO, Vec3::Z).unwrap();
+        // 270° sliding 2 along Z is 90° about −Z sliding −2 along −Z: −2/(π/2).
+        let m = motor(Dual::new(1.5 * PI, 2.0), z).unwrap();
+        assert!((pitch(m).unwrap() + 4.0 / PI).abs() < 1e-14);
+        let m = motor(Dual::new(0.5, 0.25), z).unwrap();
+        assert!((pitch(m).unwrap() - 0.5).abs() < 1e-14);
+        assert_eq!(pitch(translator(3.0, Vec3::X).unwrap()).unwrap(), f64::INFINITY);
+        assert_eq!(pitch(DualQuat::IDENTITY).unwrap(), 0.0);
+        assert!(pitch(DualQuat::ZERO).is_err());
+    }
+
+    #[test]
     fn exactly_pi() {
         let ax = line(Vec3::new(1.0, 2.0, 0.0), Vec3::new(0.0, 1.0, 1.0)).unwrap();
         let m = motor(Dual::new(PI, 0.5), ax).unwrap();
@@ -337,6 +363,12 @@ mod tests {
             prop_assert!((0.0..=PI).contains(&th2.a));
             prop_assert!(ax2.is_line(1e-12));
             prop_assert!(pm_close(motor(th2, ax2).unwrap(), m, 1e-12));
+            // A turn in (−π, π] about A is |θ| about ±A with the slide's sign following:
+            // the pitch is the slide over the turn as given.
+            if th.a.abs() > 1e-3 {
+                let p = pitch(m).unwrap();
+                prop_assert!((p - th.b / th.a).abs() <= 1e-9 * (1.0 + p.abs()), "{} vs {}", p, th.b / th.a);
+            }
             // the same screw up to orientation of the axis
             if th.a.abs() > 1e-6 {
                 let flip = th.a < 0.0;

@@ -323,26 +323,9 @@ impl<'s> Checker<'s> {
     }
 
     fn suggest(&self, name: &str) -> Option<String> {
-        let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-        let mut best: Option<(usize, Rc<str>)> = None;
-        let candidates = self
-            .session
-            .scopes
-            .iter()
-            .flat_map(|s| s.names.keys().cloned());
-        for c in candidates.chain(Type::NAMES.iter().map(|&n| Rc::from(n))) {
-            let Some(d) = edit_distance_within(name, &c, limit) else {
-                continue;
-            };
-            if d > 0
-                && best
-                    .as_ref()
-                    .is_none_or(|(bd, bc)| (d, c.len(), &*c) < (*bd, bc.len(), &**bc))
-            {
-                best = Some((d, c));
-            }
-        }
-        best.map(|(_, c)| c.to_string())
+        let scoped = self.session.scopes.iter().flat_map(|s| s.names.keys());
+        let names = scoped.map(|n| &**n).chain(Type::NAMES.iter().copied());
+        crate::suggest::closest(name, names).map(str::to_string)
     }
 
     pub(super) fn unknown_name(&mut self, id: &ast::Ident) {
@@ -448,105 +431,5 @@ pub(super) fn place_of(level: usize, slot: u32, boxed: bool) -> Place {
         (0, true) => Place::GlobalCell(slot),
         (_, true) => Place::LocalCell(slot),
         (_, false) => Place::Local(slot),
-    }
-}
-
-/// The Levenshtein distance of `a` and `b` if it is at most `limit`, for "did you mean". Only
-/// the band of the table within `limit` of its diagonal can hold such a distance, so only it
-/// is computed: two long names (a script can make them a megabyte long) cost their length
-/// times the band, not the product of their lengths.
-fn edit_distance_within(a: &str, b: &str, limit: usize) -> Option<usize> {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    if a.len().abs_diff(b.len()) > limit {
-        return None;
-    }
-    // Beyond the band: more than `limit` whatever follows.
-    let far = limit + 1;
-    let width = 2 * limit + 1;
-    // row[k] is the distance of a[..i] and b[..j] for j = i + k − limit.
-    let column = |i: usize, k: usize| (i + k).checked_sub(limit).filter(|&j| j <= b.len());
-    let mut row: Vec<usize> = (0..width).map(|k| column(0, k).unwrap_or(far)).collect();
-    for (i, ca) in a.iter().enumerate().map(|(i, c)| (i + 1, c)) {
-        let mut next = vec![far; width];
-        for k in 0..width {
-            let Some(j) = column(i, k) else { continue };
-            next[k] = if j == 0 {
-                i
-            } else {
-                let replace = row[k] + usize::from(*ca != b[j - 1]);
-                let delete = row.get(k + 1).map_or(far, |d| d + 1);
-                let insert = k.checked_sub(1).map_or(far, |l| next[l] + 1);
-                replace.min(delete).min(insert).min(far)
-            };
-        }
-        row = next;
-    }
-    let d = row[b.len() + limit - a.len()];
-    (d <= limit).then_some(d)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::edit_distance_within;
-
-    /// The whole Levenshtein table, the reference.
-    fn edit_distance(a: &str, b: &str) -> usize {
-        let a: Vec<char> = a.chars().collect();
-        let b: Vec<char> = b.chars().collect();
-        let mut prev: Vec<usize> = (0..=b.len()).collect();
-        for (i, ca) in a.iter().enumerate() {
-            let mut cur = vec![i + 1; b.len() + 1];
-            for (j, cb) in b.iter().enumerate() {
-                cur[j + 1] = (prev[j] + usize::from(ca != cb))
-                    .min(prev[j + 1] + 1)
-                    .min(cur[j] + 1);
-            }
-            prev = cur;
-        }
-        prev[b.len()]
-    }
-
-    /// Every string over {a, b, Θ} of at most `n` characters.
-    fn words(n: usize) -> Vec<String> {
-        let mut all = vec![String::new()];
-        let mut last = vec![String::new()];
-        for _ in 0..n {
-            last = last
-                .iter()
-                .flat_map(|w| ['a', 'b', 'Θ'].map(|c| format!("{w}{c}")))
-                .collect();
-            all.extend(last.iter().cloned());
-        }
-        all
-    }
-
-    #[test]
-    fn the_band_agrees_with_the_whole_table() {
-        let words = words(4);
-        for a in &words {
-            for b in &words {
-                let d = edit_distance(a, b);
-                for limit in 0..=3 {
-                    let expected = (d <= limit).then_some(d);
-                    assert_eq!(
-                        edit_distance_within(a, b, limit),
-                        expected,
-                        "{a:?} {b:?} {limit}"
-                    );
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn long_names_cost_their_length() {
-        // The whole table of two 200,000-character names has 4·10¹⁰ cells.
-        let a = "y".repeat(200_000);
-        let b = format!("{}z", "y".repeat(199_999));
-        let start = std::time::Instant::now();
-        assert_eq!(edit_distance_within(&a, &b, 2), Some(1));
-        assert_eq!(edit_distance_within(&a, &"x".repeat(200_000), 2), None);
-        assert!(start.elapsed() < std::time::Duration::from_secs(5));
     }
 }

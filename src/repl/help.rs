@@ -124,32 +124,9 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
 
 /// The closest visible name, if it is close enough to be a likely misspelling.
 fn suggest(interp: &Interpreter, name: &str) -> Option<String> {
-    let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-    interp
-        .session()
-        .visible_names()
-        .iter()
-        .filter(|n| !n.starts_with("__"))
-        .map(|n| (edit_distance(n, name), n))
-        .filter(|(d, _)| *d <= limit)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, n)| n.to_string())
-}
-
-/// Levenshtein distance over characters.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
+    let names = interp.session().visible_names();
+    let shown = names.iter().map(|n| &**n).filter(|n| !n.starts_with("__"));
+    crate::suggest::closest(name, shown).map(str::to_string)
 }
 
 /// Long values are cut so a listing stays readable.
@@ -268,10 +245,7 @@ mod tests {
     }
 
     #[test]
-    fn distances_and_cuts() {
-        assert_eq!(edit_distance("motor", "motr"), 1);
-        assert_eq!(edit_distance("Θ", "Λ"), 1);
-        assert_eq!(edit_distance("", "abc"), 3);
+    fn long_values_are_cut() {
         assert_eq!(short("abc"), "abc");
         assert_eq!(short(&"é".repeat(300)).chars().count(), 201);
     }

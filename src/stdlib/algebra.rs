@@ -481,6 +481,11 @@ fn table() -> Vec<Builtin> {
             |m: DualQuat| screw::screw_angle(m)
         ),
         builtin!(
+            "real pitch(dualquat M)",
+            "The pitch θ°/θ of a motion's screw (θ ∈ [0, π]): slide per radian; inf for a pure translation, 0 for the identity.",
+            |m: DualQuat| screw::pitch(m)
+        ),
+        builtin!(
             "dualquat screw_axis(dualquat M)",
             "The unit line a motion screws about (Chasles).",
             |m: DualQuat| screw::screw_axis(m)
