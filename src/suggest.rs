@@ -14,7 +14,9 @@ pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
     let limit = if name.chars().count() <= 3 { 1 } else { 2 };
     let folded = name.to_lowercase();
     let initial_case = |s: &str| s.chars().next().map(char::is_uppercase);
-    let mut best: Option<((usize, bool, bool, usize), &'a str)> = None;
+    // Edits, then: not the same letters, not the same initial case, the length.
+    type Rank = (usize, bool, bool, usize);
+    let mut best: Option<(Rank, &'a str)> = None;
     for c in candidates {
         let Some(d) = distance_within(name, c, limit) else {
             continue;
@@ -89,8 +91,8 @@ mod tests {
         for (i, row) in d.iter_mut().enumerate() {
             row[0] = i;
         }
-        for j in 0..=b.len() {
-            d[0][j] = j;
+        for (j, cell) in d[0].iter_mut().enumerate() {
+            *cell = j;
         }
         for i in 1..=a.len() {
             for j in 1..=b.len() {
@@ -128,7 +130,11 @@ mod tests {
                 let d = distance(a, b);
                 for limit in 0..=3 {
                     let expected = (d <= limit).then_some(d);
-                    assert_eq!(distance_within(a, b, limit), expected, "{a:?} {b:?} {limit}");
+                    assert_eq!(
+                        distance_within(a, b, limit),
+                        expected,
+                        "{a:?} {b:?} {limit}"
+                    );
                 }
             }
         }

@@ -245,3 +245,29 @@ fn a_long_input_shows_a_status_line_that_is_gone_before_the_report() {
     ask(&mut p, "1 + 1", "2");
     leave(p);
 }
+
+#[test]
+fn greek_names_tab_to_letters_a_missing_semicolon_is_hinted_and_overloads_listed() {
+    let s = Scratch::new("greek");
+    let mut p = start(&s.history(), &s.0);
+    // `\Theta` then Tab becomes Θ, `\epsilon` the dual unit ε.
+    p.send("dual \\Theta\t").unwrap();
+    p.flush().unwrap();
+    expect(&mut p, "dual Θ").expect("\\Theta<Tab> gives Θ");
+    p.send(" = 1 + 2\\epsilon\t").unwrap();
+    p.flush().unwrap();
+    expect(&mut p, "2ε").expect("\\epsilon<Tab> gives ε");
+    // Without its `;` the declaration waits, and says why.
+    enter(&mut p, "", Some("hint: a statement ends with `;`"), "...> ");
+    quiet(&mut p, ";");
+    ask(&mut p, "Θ * Θ", "1+4ε");
+    // An unfinished expression gets no such hint: a `;` would not finish it.
+    more(&mut p, "real r = 1 +");
+    quiet(&mut p, "2;");
+    // `:type` of a name with overloads lists them all.
+    p.send_line(":type sin").unwrap();
+    expect(&mut p, "real sin(real x)").expect("the real overload");
+    expect(&mut p, "dual sin(dual").expect("the dual overload");
+    expect(&mut p, "dq> ").unwrap();
+    leave(p);
+}

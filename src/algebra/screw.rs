@@ -267,7 +267,10 @@ mod tests {
         assert!((pitch(m).unwrap() + 4.0 / PI).abs() < 1e-14);
         let m = motor(Dual::new(0.5, 0.25), z).unwrap();
         assert!((pitch(m).unwrap() - 0.5).abs() < 1e-14);
-        assert_eq!(pitch(translator(3.0, Vec3::X).unwrap()).unwrap(), f64::INFINITY);
+        assert_eq!(
+            pitch(translator(3.0, Vec3::X).unwrap()).unwrap(),
+            f64::INFINITY
+        );
         assert_eq!(pitch(DualQuat::IDENTITY).unwrap(), 0.0);
         assert!(pitch(DualQuat::ZERO).is_err());
     }

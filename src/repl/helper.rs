@@ -90,6 +90,9 @@ pub fn complete_at(names: &[String], line: &str, pos: usize) -> Option<(usize, V
         }
     }
     let start = word_start(line, pos);
+    if let Some(greek) = super::greek::complete(line, start, pos) {
+        return Some(greek);
+    }
     let prefix = &line[start..pos];
     if prefix.is_empty() || prefix.starts_with(|c: char| c.is_ascii_digit()) {
         return Some((pos, Vec::new()));

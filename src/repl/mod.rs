@@ -6,6 +6,7 @@
 //! unfinished continues on the next line after `...> `.
 
 mod command;
+mod greek;
 mod help;
 mod helper;
 
@@ -76,6 +77,9 @@ pub fn run(mut interp: Interpreter) -> ExitCode {
             Ok(line) => {
                 if input_incomplete(&pending, &line) {
                     pending = join(&pending, &line);
+                    if lacks_only_a_semicolon(&pending) {
+                        eprintln!("{SEMICOLON_HINT}");
+                    }
                     continue;
                 }
                 let input = join(&pending, &line);
@@ -107,6 +111,17 @@ pub fn run(mut interp: Interpreter) -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+/// Said when an input would be whole with a `;` at its end, so the `...> ` that follows is
+/// not a mystery.
+const SEMICOLON_HINT: &str =
+    "hint: a statement ends with `;`: type it to run the input (or go on with the next line)";
+
+/// Whether the input parses as a whole program once a `;` is added at its end.
+fn lacks_only_a_semicolon(input: &str) -> bool {
+    let with = format!("{input};");
+    !input.trim_end().ends_with(';') && syntax::parse_program(&with, 0).1.is_empty()
 }
 
 /// Where the history lives: `$DQ_HISTORY` if set (empty: keep none), else
@@ -225,7 +240,18 @@ impl Repl {
             Command::Help(Some(name)) => print!("{}", help::about(&self.interp, &name)),
             Command::Type(expr) => match self.interp.type_of(&expr) {
                 Ok(t) => println!("{t}"),
-                Err(d) => self.report(d),
+                Err(d) => {
+                    // A name with several overloads has no one type: list them all.
+                    let overloads = self.interp.session().signatures(expr.trim());
+                    if overloads.len() > 1 {
+                        self.interp.release(d);
+                        for sig in overloads {
+                            println!("{sig}");
+                        }
+                    } else {
+                        self.report(d);
+                    }
+                }
             },
             Command::Vars => print!("{}", help::vars(&self.interp)),
             Command::Save(file) => self.save(&file),

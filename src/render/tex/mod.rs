@@ -19,6 +19,7 @@ mod symbols;
 pub use fonts::Face;
 pub(crate) use fonts::{fonts, Fonts};
 pub(crate) use parse::MAX_NOTED;
+pub(crate) use symbols::GREEK;
 
 use ab_glyph::{Font, GlyphId};
 use layout::{Ctx, MBox, Setter};
