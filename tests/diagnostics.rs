@@ -74,6 +74,7 @@ cases! {
     cast_not_a_type => 1,
     cast_sign => 1,
     redeclare_clash => 1,
+    unknown_method => 1,
 }
 
 #[test]

@@ -573,3 +573,40 @@ fn the_output_limit_ends_huge_output() {
     dq.run("o.dq", "write(\"again\");").unwrap();
     assert_eq!(dq.take_output(), "again\n");
 }
+
+#[test]
+fn a_host_method_of_a_built_in_type_takes_its_receiver_first_and_named_defaults() {
+    let mut dq = dq::Interpreter::new();
+    // z.along(w, scale=k): the receiver arrives as the first argument.
+    dq.register("real pair.along(pair w, real scale = 1)", |a| {
+        let (z, w) = (a[0].as_pair().unwrap(), a[1].as_pair().unwrap());
+        Ok(Value::Real(
+            (z.x * w.x + z.y * w.y) * a[2].as_real().unwrap(),
+        ))
+    })
+    .unwrap();
+    assert_eq!(
+        dq.eval("(1, 2).along((3, 4))").unwrap().as_real(),
+        Some(11.0)
+    );
+    dq.run("t.dq", "pair z = (1, 2);").unwrap();
+    assert_eq!(
+        dq.eval("z.along(scale = 2, w = (3, 4))").unwrap().as_real(),
+        Some(22.0)
+    );
+    // Not a function of its own name, and only of its own type.
+    assert!(dq.check("t.dq", "along((1, 2), (3, 4));").is_err());
+    let err = dq.check("t.dq", "triple t; t.along((3, 4));").unwrap_err();
+    assert!(
+        dq.render(&err, false)
+            .contains("triple has no method `along`"),
+        "{}",
+        dq.render(&err, false)
+    );
+    let err = dq.check("t.dq", "(1, 2).along(\"x\", 2);").unwrap_err();
+    let text = dq.render(&err, false);
+    assert!(
+        text.contains("argument `w` of `pair.along` must be pair, found string"),
+        "{text}"
+    );
+}

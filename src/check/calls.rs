@@ -1,4 +1,5 @@
-//! Calls: arguments, calling named functions and function values, defaults, array methods.
+//! Calls: arguments, calling named functions and function values, defaults, array methods
+//! (the methods of the other built-in types are in `methods.rs`).
 
 use super::coerce::literal_cost;
 use super::ir::{Ex, ExKind, Place};
@@ -41,6 +42,7 @@ pub(super) fn value_signature(name: Rc<str>, ft: &crate::types::FunctionType) ->
             })
             .collect(),
         variadic: false,
+        receiver: None,
     }
 }
 
@@ -112,13 +114,7 @@ impl<'s> Checker<'s> {
             if let Type::Array(elem) = &t {
                 return self.array_method(x, elem, field, args, span);
             }
-            if t != Type::Error {
-                self.diags.push(err(
-                    field.span,
-                    format!("{t} has no method `{}`", field.name),
-                ));
-            }
-            return (x, Type::Error);
+            return self.method_call(x, t, target.span, field, args, span);
         }
         let suffix = self.write_suffix(callee, args);
         let args = suffix.as_ref().map_or(args, |(rest, _)| rest.as_slice());
@@ -222,7 +218,7 @@ impl<'s> Checker<'s> {
         }
     }
 
-    fn build_args(
+    pub(super) fn build_args(
         &mut self,
         sig: &Signature,
         order: Vec<Slot>,

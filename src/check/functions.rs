@@ -32,6 +32,7 @@ impl<'s> Checker<'s> {
             ret,
             params,
             variadic: false,
+            receiver: None,
         }
     }
 

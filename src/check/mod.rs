@@ -22,6 +22,7 @@ mod expressions;
 mod functions;
 mod import;
 pub mod ir;
+mod methods;
 mod operators;
 mod overloads;
 mod planar;

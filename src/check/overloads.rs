@@ -236,8 +236,11 @@ impl<'s> Checker<'s> {
         {
             return; // already reported
         }
+        // A method's receiver is not one of the arguments the call writes.
+        let methods = !cands.is_empty() && cands.iter().all(|(_, s)| s.receiver.is_some());
         let shown: Vec<String> = args
             .iter()
+            .skip(usize::from(methods))
             .map(|(n, a, _)| match n {
                 Some(n) => format!("{}={}", n.name, Self::arg_type_name(a)),
                 None => Self::arg_type_name(a),

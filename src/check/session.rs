@@ -40,6 +40,8 @@ pub struct Session {
     pub(super) free_globals: Vec<u32>,
     /// The signatures of host functions, numbered after the built-ins.
     native_count: u32,
+    /// The host functions that are methods of a built-in type, with their ids.
+    native_methods: Vec<(u32, Rc<Signature>)>,
     /// The changes to the global scope since the oldest open mark, oldest first.
     pub(super) undo: Vec<Undo>,
     open_marks: usize,
@@ -125,7 +127,11 @@ impl Session {
     pub fn new() -> Self {
         let mut prelude = Scope::default();
         for (id, entry) in stdlib::builtins().iter().enumerate() {
-            if entry.sig.name.starts_with("__") || entry.module.is_some() {
+            // A method is found through its receiver's type, not by name.
+            if entry.sig.name.starts_with("__")
+                || entry.module.is_some()
+                || entry.sig.receiver.is_some()
+            {
                 continue;
             }
             let sig = entry.sig.clone();
@@ -166,6 +172,7 @@ impl Session {
             referenced_globals: HashSet::new(),
             free_globals: Vec::new(),
             native_count: 0,
+            native_methods: Vec::new(),
             undo: Vec::new(),
             open_marks: 0,
             function_sources: Vec::new(),
@@ -192,6 +199,10 @@ impl Session {
         let id = stdlib::builtins().len() as u32 + self.native_count;
         self.native_count += 1;
         let sig = Rc::new(sig);
+        if sig.receiver.is_some() {
+            self.native_methods.push((id, sig));
+            return id;
+        }
         self.scopes[0]
             .names
             .entry(sig.name.clone())
@@ -356,6 +367,36 @@ impl Session {
             }
         }
         out
+    }
+
+    /// The methods of the built-in type `ty` called `name` (every method of `ty` for `None`):
+    /// the library's, then the host's, each with its built-in id.
+    pub fn methods(&self, ty: &Type, name: Option<&str>) -> Vec<(u32, Rc<Signature>)> {
+        let fits = |sig: &Signature| {
+            sig.receiver.as_ref() == Some(ty) && name.is_none_or(|n| *sig.name == *n)
+        };
+        let library = stdlib::builtins()
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.module.is_none() && fits(&e.sig))
+            .map(|(id, e)| (id as u32, e.sig.clone()));
+        let host = self
+            .native_methods
+            .iter()
+            .filter(|(_, sig)| fits(sig))
+            .cloned();
+        library.chain(host).collect()
+    }
+
+    /// Every method of a built-in type (the library's and the host's), for `:help` and
+    /// completion.
+    pub fn all_methods(&self) -> Vec<(u32, Rc<Signature>)> {
+        let library = stdlib::builtins()
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.module.is_none() && e.sig.receiver.is_some())
+            .map(|(id, e)| (id as u32, e.sig.clone()));
+        library.chain(self.native_methods.iter().cloned()).collect()
     }
 
     /// Every name visible at top level, for completion.

@@ -57,10 +57,29 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
         }
     }
     let mut out = String::new();
+    let session = interp.session();
     if Type::NAMES.contains(&name) {
         let _ = writeln!(out, "`{name}` is a built-in type.");
+        if let Some(ty) = Type::from_name(name) {
+            let methods = session.methods(&ty, None);
+            if !methods.is_empty() {
+                let _ = writeln!(out, "Its methods:");
+            }
+            for (sig, doc) in methods.iter().map(|(id, sig)| (sig, method_doc(*id))) {
+                let _ = writeln!(out, "{sig}\n    {doc}");
+            }
+        }
     }
-    let session = interp.session();
+    // Methods by their name (`add`) or with their type (`animation.add`).
+    for (id, sig) in session.all_methods() {
+        let qualified = sig
+            .receiver
+            .as_ref()
+            .is_some_and(|r| name.strip_prefix(&r.to_string()) == Some(&format!(".{}", sig.name)));
+        if *sig.name == *name || qualified {
+            let _ = writeln!(out, "{sig}\n    {}", method_doc(id));
+        }
+    }
     let sigs = session.signatures(name);
     for (sig, id) in session.signatures_with_ids(name) {
         let _ = writeln!(out, "{sig}");
@@ -120,6 +139,13 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
         out.push('\n');
     }
     out
+}
+
+/// The doc of a method: the table's, or the host's.
+fn method_doc(id: u32) -> &'static str {
+    stdlib::builtins()
+        .get(id as usize)
+        .map_or("a method the host defined", |e| e.doc)
 }
 
 /// The closest visible name, if it is close enough to be a likely misspelling.
@@ -243,6 +269,19 @@ mod tests {
         assert!(about(&interp, "int").starts_with("`int` is a built-in type.\n"));
         assert!(about(&interp, "motr").contains("did you mean `motor`?"));
         assert!(about(&interp, ":vars").starts_with(":vars\n"));
+    }
+
+    #[test]
+    fn help_lists_the_methods_of_a_type_and_finds_a_method_by_name() {
+        let interp = Interpreter::new();
+        let ty = about(&interp, "picture");
+        assert!(ty.contains("Its methods:\nvoid picture.erase()\n"), "{ty}");
+        assert!(ty.contains("bool picture.empty()\n"), "{ty}");
+        for name in ["empty", "picture.empty"] {
+            let h = about(&interp, name);
+            assert!(h.starts_with("bool picture.empty()\n    Whether"), "{h}");
+        }
+        assert!(about(&interp, "pair.empty").starts_with("nothing is called"));
     }
 
     #[test]

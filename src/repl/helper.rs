@@ -37,9 +37,19 @@ impl DqHelper {
     }
 }
 
+/// The methods of arrays, which the checker knows without the table.
+const ARRAY_METHODS: &[&str] = &[".push", ".pop", ".append"];
+
 /// The words Tab can complete to: keywords, built-in type names and every visible name
-/// (built-ins, constants, the user's own), without internal `__` names, sorted and unique.
+/// (built-ins, constants, the user's own), without internal `__` names, sorted and unique;
+/// and the methods of the built-in types as `.name`, offered after a `.`.
 pub fn completion_names<'a>(visible: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let methods: Vec<String> = crate::stdlib::builtins()
+        .iter()
+        .filter(|e| e.sig.receiver.is_some())
+        .map(|e| format!(".{}", e.sig.name))
+        .chain(ARRAY_METHODS.iter().map(|m| m.to_string()))
+        .collect();
     let mut names: Vec<String> = crate::syntax::keywords()
         .iter()
         .chain(Type::NAMES)
@@ -47,6 +57,7 @@ pub fn completion_names<'a>(visible: impl Iterator<Item = &'a str>) -> Vec<Strin
         .chain(visible)
         .filter(|n| !n.starts_with("__"))
         .map(str::to_string)
+        .chain(methods)
         .collect();
     names.sort();
     names.dedup();
@@ -94,9 +105,13 @@ pub fn complete_at(names: &[String], line: &str, pos: usize) -> Option<(usize, V
     if prefix.is_empty() || prefix.starts_with(|c: char| c.is_ascii_digit()) {
         return Some((pos, Vec::new()));
     }
-    // After `.` come fields, which the name table does not know.
+    // After `.` come methods (the table's, as `.name`); fields are not offered.
     if line[..start].ends_with('.') {
-        return Some((pos, Vec::new()));
+        let methods = candidates(names, &format!(".{prefix}"))
+            .into_iter()
+            .map(|m| m[1..].to_string())
+            .collect();
+        return Some((start, methods));
     }
     Some((start, candidates(names, prefix)))
 }
@@ -363,8 +378,20 @@ mod tests {
         assert_eq!(complete_at(&n, "", 0), Some((0, vec![])));
         assert_eq!(complete_at(&n, "1 + ", 4), Some((4, vec![])));
         assert_eq!(complete_at(&n, "2", 1), Some((1, vec![])));
-        assert_eq!(complete_at(&n, "Q.m", 3), Some((3, vec![])));
+        assert_eq!(complete_at(&n, "Q.zz", 4), Some((2, vec![])));
         assert_eq!(complete_at(&n, "zzz", 3), Some((0, vec![])));
+    }
+
+    #[test]
+    fn methods_complete_after_a_dot_and_only_there() {
+        let n = names();
+        assert_eq!(
+            complete_at(&n, "currentpicture.em", 17),
+            Some((15, vec!["empty".into()]))
+        );
+        assert_eq!(complete_at(&n, "a.pu", 4), Some((2, vec!["push".into()])));
+        // A method is no name of its own.
+        assert_eq!(complete_at(&n, "em", 2), Some((0, vec![])));
     }
 
     #[test]

@@ -331,6 +331,15 @@ fn table() -> Vec<Builtin> {
             m.picture.clear();
             m.shipped = false;
         }),
+        builtin!("void picture.erase()", "Clear this picture (currentpicture.erase() is erase(); a picture a script declares stays empty in DQ).", m; |pic: render::PictureFlags| {
+            if pic.current {
+                m.picture.clear();
+                m.shipped = false;
+            }
+        }),
+        builtin!("bool picture.empty()", "Whether nothing is drawn on this picture (a picture a script declares is always empty in DQ).", m; |pic: render::PictureFlags| {
+            !pic.current || m.picture.is_empty()
+        }),
         builtin!(
             "projection orthographic(triple camera, triple up = Z, triple target = O)",
             "A parallel projection looking from camera toward target.",

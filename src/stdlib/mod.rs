@@ -47,7 +47,13 @@ pub struct Signature {
     pub params: Vec<ParamSig>,
     /// Takes any number of further arguments of any type (`write`).
     pub variadic: bool,
+    /// For a method of a built-in type (`void animation.add(…)`), the type it belongs to: then
+    /// `params[0]` is the receiver, named [`RECEIVER`], and `x.name(…)` passes `x` there.
+    pub receiver: Option<Type>,
 }
+
+/// The name of a method's receiver parameter (one no call can name).
+pub const RECEIVER: &str = "#receiver";
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamSig {
@@ -78,9 +84,13 @@ impl Signature {
 
 impl std::fmt::Display for Signature {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} {}(", self.ret, self.name)?;
-        for (i, p) in self.params.iter().enumerate() {
-            if i > 0 {
+        match &self.receiver {
+            Some(r) => write!(f, "{} {r}.{}(", self.ret, self.name)?,
+            None => write!(f, "{} {}(", self.ret, self.name)?,
+        }
+        let skip = usize::from(self.receiver.is_some());
+        for (i, p) in self.params.iter().enumerate().skip(skip) {
+            if i > skip {
                 f.write_str(", ")?;
             }
             match &p.ty {
@@ -105,7 +115,7 @@ impl std::fmt::Display for Signature {
             }
         }
         if self.variadic {
-            f.write_str(if self.params.is_empty() {
+            f.write_str(if self.params.len() == skip {
                 "..."
             } else {
                 ", ..."
@@ -187,7 +197,7 @@ fn build_builtins() -> Vec<Entry> {
 pub fn builtin_id(name: &str) -> Option<u32> {
     builtins()
         .iter()
-        .position(|e| &*e.sig.name == name)
+        .position(|e| &*e.sig.name == name && e.sig.receiver.is_none())
         .map(|i| i as u32)
 }
 
@@ -332,7 +342,10 @@ impl<'a> Tokens<'a> {
         let first = s.chars().next()?;
         let len = if first == '"' {
             s[1..].find('"').map_or(s.len(), |i| i + 2)
-        } else if first.is_ascii_digit() || first == '-' || first == '.' {
+        } else if first.is_ascii_digit()
+            || first == '-'
+            || (first == '.' && s[1..].starts_with(|c: char| c.is_ascii_digit()))
+        {
             number_len(s)
         } else if is_name_char(first) {
             name_len(s)
@@ -392,13 +405,25 @@ fn parse_type(t: &mut Tokens) -> Result<Type, String> {
     }
 }
 
-/// Parses `ret name(T a, T b = default, R f(T), ...)`.
+/// Parses `ret name(T a, T b = default, R f(T), ...)`, or a method `ret type.name(…)`.
 pub fn parse_signature(s: &str) -> Result<Signature, String> {
     let mut t = Tokens::new(s);
     let ret = parse_type(&mut t)?;
-    let name: Rc<str> = t.next().ok_or("expected a name")?.into();
-    t.expect("(")?;
+    let mut name: Rc<str> = t.next().ok_or("expected a name")?.into();
     let mut params = Vec::new();
+    let mut receiver = None;
+    if t.peek() == Some(".") {
+        t.next();
+        let ty = Type::from_name(&name).ok_or_else(|| format!("unknown type {name}"))?;
+        name = t.next().ok_or("expected a method name")?.into();
+        params.push(ParamSig {
+            name: RECEIVER.into(),
+            ty: ty.clone(),
+            default: DefaultArg::Required,
+        });
+        receiver = Some(ty);
+    }
+    t.expect("(")?;
     let mut variadic = false;
     if t.peek() == Some(")") {
         t.next();
@@ -455,6 +480,7 @@ pub fn parse_signature(s: &str) -> Result<Signature, String> {
         ret,
         params,
         variadic,
+        receiver,
     })
 }
 
@@ -605,7 +631,11 @@ mod tests {
             for arity in arities {
                 let mut given: Vec<String> = args.iter().take(arity).cloned().collect();
                 given.resize(arity, "1".to_string());
-                let call = format!("{}({})", sig.name, given.join(", "));
+                let call = match sig.receiver {
+                    // A method: called on its first argument.
+                    Some(_) => format!("{}.{}({})", given[0], sig.name, given[1..].join(", ")),
+                    None => format!("{}({})", sig.name, given.join(", ")),
+                };
                 n += 1;
                 match sig.ret {
                     Type::Void => program.push_str(&format!("{call};\n")),
