@@ -79,4 +79,5 @@ scripts!(
     paths2d,
     transforms2d,
     methods,
+    strings,
 );

@@ -95,6 +95,13 @@ fn first_row_len(v: &Value) -> usize {
 }
 
 impl Machine {
+    /// Before a built-in makes or walks `n` bytes of text: the memory reserved, the work
+    /// charged.
+    pub fn check_text_len(&mut self, n: usize) -> Result<(), RtError> {
+        self.reserve(n)?;
+        self.charge(bytes(n))
+    }
+
     /// Whether an array of `n` elements may be made: within the length limit and the memory
     /// budget; the work of filling it is charged.
     pub fn check_array_len(&mut self, n: usize) -> Result<(), RtError> {

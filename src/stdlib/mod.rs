@@ -10,6 +10,7 @@ mod core;
 mod draw;
 mod geometry;
 mod planar;
+mod strings;
 mod talk;
 mod three;
 
@@ -167,6 +168,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(planar::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
+    out.extend(strings::sections());
     out.extend(asy_settings::sections());
     // LIBRARY-SECTIONS
     // The talk's library last: bound only by its import.

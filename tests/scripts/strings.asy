@@ -1,0 +1,20 @@
+// Asymptote's string functions, with asy 2.85's output as the expected one.
+write(length("hello"), length(""));
+write(find("abcabc", "c"), find("abcabc", "c", 3), find("abc", "z"), find("abc", ""));
+write(find("abc", "b", -5), find("abc", "", 5));
+write(rfind("abcabc", "c"), rfind("abcabc", "c", 4), rfind("abc", "z"), rfind("abcabc", "c", -5));
+write(substr("hello", 1, 3));
+write(substr("hello", 2));
+write("|" + substr("hello", 9, 2) + "|" + substr("hello", -2, 3) + "|");
+write(replace("aXbX", "X", "yy"), replace("abc", "", "X"));
+write(split("a,b,,c", ","));
+write(split("  a b  c "));
+write(split("", ","));
+write(insert("abc", 1, "X"), insert("abc", 10, "X"));
+write(erase("abcdef", 1, 2), erase("abcdef", 3, -1), erase("abc", 5, 1));
+write(reverse("abc"), reverse(""));
+write(upcase("aBc"), downcase("aBc"));
+write(ascii("A"), ascii(""));
+write("ab" < "b", "b" > "ab", "a" <= "a", "a" + "b" == "ab");
+string s = "x = " + string(2.5) + ";";
+write(s, length(s));
