@@ -1,7 +1,7 @@
 //! One error type for every stage (lexing, parsing, checking, running, I/O), reported through
 //! ariadne with byte spans.
 
-use crate::syntax::ast::{FileId, Span};
+use crate::span::{FileId, Span};
 use ariadne::{Cache, Config, IndexType, Label, Report, ReportKind, Source};
 use std::borrow::Cow;
 use std::cell::OnceCell;

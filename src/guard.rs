@@ -171,6 +171,12 @@ impl Guard {
     }
 }
 
+/// When less than this much stack is left, deep recursion (the checker's, the evaluator's)
+/// continues on a fresh segment…
+pub const STACK_RED_ZONE: usize = 128 * 1024;
+/// …of this size.
+pub const STACK_GROWTH: usize = 4 * 1024 * 1024;
+
 #[cfg(test)]
 mod tests {
     use super::*;

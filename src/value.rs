@@ -10,6 +10,9 @@ use std::cell::RefCell;
 use std::fmt::{self, Write as _};
 use std::rc::Rc;
 
+mod function;
+pub use function::{code_as, Cell, Closure, FunctionCode};
+
 /// A shared, mutable array (arrays have reference semantics, as in Asymptote).
 pub type Array = Rc<RefCell<Vec<Value>>>;
 
@@ -27,7 +30,7 @@ pub enum Value {
     DualQuat(DualQuat),
     Str(Rc<str>),
     Array(Array),
-    Function(Rc<crate::eval::Closure>),
+    Function(Rc<Closure>),
     Pen(Rc<Pen>),
     Path(Rc<Path2>),
     Path3(Rc<Path3>),
@@ -152,7 +155,7 @@ impl Value {
             _ => None,
         }
     }
-    pub fn as_function(&self) -> Option<&Rc<crate::eval::Closure>> {
+    pub fn as_function(&self) -> Option<&Rc<Closure>> {
         match self {
             Value::Function(f) => Some(f),
             _ => None,

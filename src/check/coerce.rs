@@ -46,7 +46,7 @@ impl<'s> Checker<'s> {
                 for c in steps {
                     // A constant converts now, unless converting it fails (reported at run time).
                     let folded = match &x.kind {
-                        ExKind::Const(v) => crate::eval::convert(c, v.clone()).ok(),
+                        ExKind::Const(v) => crate::ops::convert(c, v.clone()).ok(),
                         _ => None,
                     };
                     let s = x.span;

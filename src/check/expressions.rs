@@ -28,8 +28,8 @@ impl<'s> Checker<'s> {
             (ex(ExKind::Const(Value::Void), e.span), Type::Error)
         } else {
             stacker::maybe_grow(
-                crate::eval::STACK_RED_ZONE,
-                crate::eval::STACK_GROWTH,
+                crate::guard::STACK_RED_ZONE,
+                crate::guard::STACK_GROWTH,
                 || self.expr_inner(e, expected),
             )
         };
@@ -292,7 +292,7 @@ impl<'s> Checker<'s> {
                 match field_of(&t, &field.name).or_else(|| self.talk_field(&t, &field.name)) {
                     Some((f, ft)) => {
                         if let ExKind::Const(v) = &x.kind {
-                            if let Ok(v) = crate::eval::field(v.clone(), f) {
+                            if let Ok(v) = crate::ops::field(v.clone(), f) {
                                 return (k(ExKind::Const(v)), ft);
                             }
                         }

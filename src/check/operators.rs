@@ -42,7 +42,7 @@ impl<'s> Checker<'s> {
                     return (v, Type::Error);
                 }
                 if let ExKind::Const(c) = &v.kind {
-                    if let Ok(c) = crate::eval::unary(UnOp::Neg, c.clone()) {
+                    if let Ok(c) = crate::ops::unary(UnOp::Neg, c.clone()) {
                         return (ex(ExKind::Const(c), span), t);
                     }
                 }
@@ -481,7 +481,7 @@ impl<'s> Checker<'s> {
                     )
                 };
                 if scalar(x) && scalar(y) {
-                    if let Ok(v) = crate::eval::binary(*op, x.clone(), y.clone()) {
+                    if let Ok(v) = crate::ops::binary(*op, x.clone(), y.clone()) {
                         return ex(ExKind::Const(v), e.span);
                     }
                 }

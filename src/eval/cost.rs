@@ -6,8 +6,9 @@
 //! built-ins over arrays) charge in proportion, so that `--max-steps` and the guard's checks
 //! (interrupt, deadline, memory) come after a bounded amount of work, whatever one step costs.
 
-use super::{ops, Machine, RtError};
+use super::{Machine, RtError};
 use crate::check::ir::{BinOp, UnOp};
+use crate::ops;
 use crate::value::Value;
 use std::mem::size_of;
 

@@ -13,60 +13,24 @@ mod compile;
 mod cost;
 mod error;
 mod limits;
-mod ops;
 mod stack;
 
 use crate::check::ir::{Ex, Place, St};
 use crate::progress::{Progress, Stage};
 use crate::render::Picture;
 use crate::value::Value;
+pub use crate::value::{Cell, Closure};
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use crate::guard::Guard;
 pub use crate::guard::InterruptHandle;
+pub use crate::ops::{binary, convert, field, unary};
 pub use compile::census;
 pub use error::{RtError, RtErrorData};
 use limits::CHECK_EVERY;
 pub use limits::{Limits, DEFAULT_MAX_MEMORY};
-pub use ops::{binary, convert, field, unary};
 use stack::Stack;
-
-/// A shared variable captured by a closure.
-pub type Cell = Rc<RefCell<Value>>;
-
-/// A function value.
-pub enum Closure {
-    /// A user function, compiled, with the cells it captured.
-    User {
-        code: Rc<compile::Code>,
-        captures: Rc<[Cell]>,
-    },
-    /// An entry of the built-in table (or a host's native function), used as a value.
-    Builtin { id: u32, name: Rc<str> },
-    /// A built-in with its leading arguments already given (`LineSandwichFormula(A, Θ)`
-    /// returns the screw motion of lines about A by Θ as such a value).
-    Partial {
-        id: u32,
-        name: Rc<str>,
-        bound: Rc<[Value]>,
-    },
-}
-
-impl Closure {
-    pub fn name(&self) -> &str {
-        match self {
-            Closure::User { code, .. } => &code.func.name,
-            Closure::Builtin { name, .. } | Closure::Partial { name, .. } => name,
-        }
-    }
-}
-
-impl std::fmt::Debug for Closure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "<function {}>", self.name())
-    }
-}
 
 /// Where `write` goes.
 pub enum Output {
@@ -374,10 +338,7 @@ fn stack_floor() -> usize {
     }
 }
 
-/// When less than this much stack is left, recursion continues on a fresh segment…
-pub(crate) const STACK_RED_ZONE: usize = 128 * 1024;
-/// …of this size.
-pub(crate) const STACK_GROWTH: usize = 4 * 1024 * 1024;
+pub(crate) use crate::guard::{STACK_GROWTH, STACK_RED_ZONE};
 
 fn index_error(i: i64, len: usize) -> RtError {
     RtError::new(format!(

@@ -9,7 +9,7 @@ use crate::algebra::DualQuat;
 use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
 use crate::eval::{Cell, Closure, Machine, RtError};
 use crate::syntax::ast::Span;
-use crate::value::Value;
+use crate::value::{code_as, FunctionCode, Value};
 use std::rc::Rc;
 
 /// A user function, compiled.
@@ -20,6 +20,12 @@ pub struct Code {
     /// Whether the frame needs preparing on entry (defaults to fill, parameters to box).
     prepare: bool,
     body: Body,
+}
+
+impl FunctionCode for Code {
+    fn name(&self) -> &str {
+        &self.func.name
+    }
 }
 
 /// A function body, by the type of its result.
@@ -317,12 +323,17 @@ fn call_other<T: Returns>(
 #[inline(always)]
 pub(in crate::eval) fn invoke<R>(
     m: &mut Machine,
-    code: &Code,
+    code: &Rc<dyn FunctionCode>,
     captures: &Rc<[Cell]>,
     base: usize,
     span: Span,
     run: fn(&Body, &mut Machine) -> Result<R, RtError>,
 ) -> Result<R, RtError> {
+    // Only this compiler makes function code (see `crate::value::function`).
+    let Some(code) = code_as::<Code>(code) else {
+        m.stack.truncate(base);
+        return Err(RtError::new("internal error: a function of another evaluator").at(span));
+    };
     if let Err(err) = m.enter(span) {
         m.stack.truncate(base);
         return Err(err);

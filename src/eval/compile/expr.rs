@@ -5,9 +5,9 @@
 use super::census::made;
 use super::{not_a, Compiler, Repr, ValFn};
 use crate::check::ir::{Ex, ExKind, Place};
-use crate::eval::ops::{self, convert, field};
 use crate::eval::{index_error, Closure, Machine, RtError};
-use crate::value::{Array, Value};
+use crate::ops::{self, convert, field};
+use crate::value::{Array, FunctionCode, Value};
 use std::rc::Rc;
 
 impl Compiler {
@@ -270,7 +270,7 @@ impl Compiler {
                         .map(|p| m.cell(*p))
                         .collect::<Result<Vec<_>, _>>()?;
                     Ok(Value::Function(Rc::new(Closure::User {
-                        code: code.clone(),
+                        code: code.clone() as Rc<dyn FunctionCode>,
                         captures: cells.into(),
                     })))
                 })

@@ -8,8 +8,8 @@ use super::typed::write_plain;
 use super::{Compiler, Flow, StFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::{BinOp, Ex, ExKind, Place, St, Unboxed};
-use crate::eval::ops::{compare, int_arith};
 use crate::eval::{compile::not_a, Machine, RtError};
+use crate::ops::{compare, int_arith};
 use crate::syntax::ast::Span;
 use crate::value::Value;
 

@@ -26,8 +26,6 @@ use crate::check::ir::{Conversion, Ex, ExKind, St, UnOp};
 use crate::types::Type;
 use crate::value::Value;
 
-pub(super) use call::Code;
-
 pub(super) type Compiled<T> = Box<dyn Fn(&mut Machine) -> Result<T, RtError>>;
 pub(super) type IntFn = Compiled<i64>;
 pub(super) type RealFn = Compiled<f64>;

@@ -5,8 +5,8 @@
 use super::{not_a, BoolFn, Compiled, DqFn, IntFn, RealFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::BinOp;
-use crate::eval::ops::{int_arith, real_arith};
 use crate::eval::{Machine, RtError};
+use crate::ops::{int_arith, real_arith};
 use crate::syntax::ast::Span;
 use crate::value::Value;
 

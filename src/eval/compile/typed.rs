@@ -117,7 +117,7 @@ impl Compiler {
                 update(*place, value, *yield_old, move |x, y| {
                     match op_int(op, x, y) {
                         Some(n) => Ok(n),
-                        None => crate::eval::ops::int_arith(op, x, y)
+                        None => crate::ops::int_arith(op, x, y)
                             .map_err(|msg| RtError::new(msg).at(span)),
                     }
                 })
@@ -180,7 +180,7 @@ impl Compiler {
                 let value = self.real(value);
                 let op = *op;
                 update(*place, value, *yield_old, move |x, y| {
-                    crate::eval::ops::real_arith(op, x, y).map_err(|msg| RtError::new(msg).at(span))
+                    crate::ops::real_arith(op, x, y).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
             _ => {
@@ -309,7 +309,7 @@ impl Compiler {
     }
 }
 
-/// The quick int operators, `None` on overflow (then [`crate::eval::ops::int_arith`] says
+/// The quick int operators, `None` on overflow (then [`crate::ops::int_arith`] says
 /// which).
 #[inline(always)]
 fn op_int(op: BinOp, x: i64, y: i64) -> Option<i64> {

@@ -5,6 +5,7 @@
 use super::REAL_EPSILON;
 use crate::algebra::{Dual, DualQuat, Quat, Vec3};
 use crate::eval::RtError;
+pub use crate::ops::{dual_parameter, quat_to_point};
 use crate::stdlib::convert::FromValue;
 use crate::value::{Array, Value};
 
@@ -74,18 +75,6 @@ pub(super) fn q_cross(p: Quat, q: Quat) -> Result<Quat, RtError> {
     Ok(Quat::pure(p.vector().cross(q.vector())))
 }
 
-/// The library's cast of a Quaternion to a triple: the point of a mass point.
-pub fn quat_to_point(q: Quat) -> Vec3 {
-    let v = q.vector();
-    if q.w.abs() < REAL_EPSILON {
-        v
-    } else {
-        // vec(q)/q.w, a triple divided as asy divides one: by the reciprocal.
-        let r = 1.0 / q.w;
-        Vec3::new(v.x * r, v.y * r, v.z * r)
-    }
-}
-
 pub(super) fn with_vec(w: f64, v: Vec3) -> Quat {
     Quat::new(w, v.x, v.y, v.z)
 }
@@ -137,15 +126,6 @@ pub(super) fn d_sub(x: Dual, y: Dual) -> Dual {
 
 pub(super) fn d_mul(x: Dual, y: Dual) -> Dual {
     Dual::new(x.a * y.a, x.a * y.b + x.b * y.a)
-}
-
-/// The dual number's parameter p = b/a, or inf when |a| ≤ realEpsilon (`Dual.p`).
-pub fn dual_parameter(z: Dual) -> f64 {
-    if z.a.abs() <= REAL_EPSILON {
-        f64::INFINITY
-    } else {
-        z.b / z.a
-    }
 }
 
 pub(super) fn dq_add(p: DualQuat, q: DualQuat) -> DualQuat {

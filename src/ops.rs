@@ -1,7 +1,9 @@
-//! The operators on values, once the checker has settled the operand types.
+//! The operators on values, once the checker has settled the operand types. Below both the
+//! checker (which folds constants through them) and the evaluator (which runs them), so they
+//! know only values and the operator enums ([`crate::operator`]).
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
-use crate::check::ir::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp};
+use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp};
 use crate::render::{Join, Path2};
 use crate::value::Value;
 use std::rc::Rc;
@@ -298,7 +300,7 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
             three_d,
         ),
         BinOp::ElementWise { op, shape } => elementwise(op, shape, a, b),
-        BinOp::MatMul => mat_mul(&a, &b, &mut || Ok(())).map_err(|e| e.message.clone()),
+        BinOp::MatMul => mat_mul::<String>(&a, &b, &mut || Ok(())),
         BinOp::MatVec => {
             let x = matrix(&a)?;
             let v = vector(&b)?;
@@ -321,11 +323,11 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
 
 /// The product of two `real[][]` matrices; `poll` is called before each row of the result
 /// (the evaluator charges the row's work there, so that a long product can be stopped).
-pub fn mat_mul(
+pub fn mat_mul<E: From<String>>(
     a: &Value,
     b: &Value,
-    poll: &mut dyn FnMut() -> Result<(), super::RtError>,
-) -> Result<Value, super::RtError> {
+    poll: &mut dyn FnMut() -> Result<(), E>,
+) -> Result<Value, E> {
     let x = matrix(a)?;
     let y = matrix(b)?;
     let inner = y.len();
@@ -474,7 +476,7 @@ pub fn convert(c: Conversion, v: Value) -> R {
             crate::algebra::Quat::new(0.0, 0.0, 0.0, 0.0),
         )),
         (Conversion::TripleToQuat, Triple(t)) => Quat(crate::algebra::Quat::pure(t)),
-        (Conversion::QuatToPoint, Quat(q)) => Triple(crate::stdlib::quat_to_point(q)),
+        (Conversion::QuatToPoint, Quat(q)) => Triple(quat_to_point(q)),
         (Conversion::PairToPath, Pair(p)) => Path(Rc::new(Path2::point(p))),
         (Conversion::TripleToPath3, Triple(p)) => Path3(Rc::new(crate::render::Path3::point(p))),
         (Conversion::StringToLabel, Str(s)) => Label(Rc::new(crate::render::LabelSpec::text(&s))),
@@ -508,7 +510,7 @@ pub fn field(v: Value, f: Field) -> R {
         (Triple(p), Field::Z) => Real(p.z),
         (Dual(z), Field::A) => Real(z.a),
         (Dual(z), Field::B) => Real(z.b),
-        (Dual(z), Field::DualParameter) => Real(crate::stdlib::dual_parameter(z)),
+        (Dual(z), Field::DualParameter) => Real(dual_parameter(z)),
         (Quat(q), Field::W) => Real(q.w),
         (Quat(q), Field::X) => Real(q.x),
         (Quat(q), Field::Y) => Real(q.y),
@@ -615,5 +617,29 @@ pub fn make_triple(x: Value, y: Value, z: Value) -> R {
     match (x.as_real(), y.as_real(), z.as_real()) {
         (Some(x), Some(y), Some(z)) => Ok(Value::Triple(Vec3::new(x, y, z))),
         _ => Err("internal error: triple of non-reals".into()),
+    }
+}
+
+/// The talk's library's `realEpsilon` (Asymptote's), below which its casts treat a part as 0.
+const REAL_EPSILON: f64 = f64::EPSILON;
+
+/// The library's cast of a Quaternion to a triple: the point of a mass point.
+pub fn quat_to_point(q: Quat) -> Vec3 {
+    let v = q.vector();
+    if q.w.abs() < REAL_EPSILON {
+        v
+    } else {
+        // vec(q)/q.w, a triple divided as asy divides one: by the reciprocal.
+        let r = 1.0 / q.w;
+        Vec3::new(v.x * r, v.y * r, v.z * r)
+    }
+}
+
+/// The dual number's parameter p = b/a, or inf when |a| ≤ realEpsilon (`Dual.p`).
+pub fn dual_parameter(z: Dual) -> f64 {
+    if z.a.abs() <= REAL_EPSILON {
+        f64::INFINITY
+    } else {
+        z.b / z.a
     }
 }
