@@ -108,6 +108,21 @@ impl From<Vec<Diagnostic>> for Diagnostics {
     }
 }
 
+/// The checker takes its library from whoever makes the session; here, where the layers meet,
+/// the standard one.
+impl Session {
+    /// A session with the standard library's prelude: every built-in and constant in scope.
+    pub fn new() -> Self {
+        Session::with_library(crate::stdlib::library())
+    }
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// A DQ interpreter: its global state persists from one `run` to the next.
 pub struct Interpreter {
     session: Session,
@@ -126,13 +141,15 @@ impl Interpreter {
     /// A fresh interpreter with the whole library in scope. `write` goes to stdout until
     /// [`Interpreter::capture_output`] is called.
     pub fn new() -> Self {
-        let session = Session::new();
-        let mut machine = Machine::new();
-        machine.globals = Session::prelude_values();
-        machine.projection_slot = session.global_slot(crate::check::well_known::CURRENTPROJECTION);
-        machine.picture_slot = session.global_slot(crate::check::well_known::CURRENTPICTURE);
-        machine.render_slot = session.global_slot(crate::check::well_known::RENDER);
-        machine.files = session.files.clone();
+        let library = crate::stdlib::library();
+        let session = Session::with_library(library);
+        let mut machine = Machine::new(library);
+        machine.globals = session.prelude_values();
+        machine.host.projection_slot =
+            session.global_slot(crate::check::well_known::CURRENTPROJECTION);
+        machine.host.picture_slot = session.global_slot(crate::check::well_known::CURRENTPICTURE);
+        machine.host.render_slot = session.global_slot(crate::check::well_known::RENDER);
+        machine.host.files = session.files.clone();
         Interpreter {
             session,
             machine,
@@ -144,7 +161,7 @@ impl Interpreter {
     /// unless the whole source checks.
     pub fn run(&mut self, name: &str, source: &str) -> Result<(), Diagnostics> {
         self.machine.start_guard();
-        self.machine.files.start_run();
+        self.machine.host.files.start_run();
         let file = self.session.sources.add(name, source);
         let result = self.run_file_id(file, source);
         self.forget_if_unused(file, result.is_ok());
@@ -184,7 +201,7 @@ impl Interpreter {
     /// Runs a file from disk; its imports resolve relative to it.
     pub fn run_path(&mut self, path: &Path) -> Result<(), Diagnostics> {
         self.machine.start_guard();
-        self.machine.files.start_run();
+        self.machine.host.files.start_run();
         let (file, source) = self.read_file(path)?;
         self.run_file_id(file, &source)
     }
@@ -273,7 +290,7 @@ impl Interpreter {
     /// Evaluates one expression against the current globals.
     pub fn eval(&mut self, expr: &str) -> Result<Value, Diagnostics> {
         self.machine.start_guard();
-        self.machine.files.start_run();
+        self.machine.host.files.start_run();
         let (file, (x, _)) = self.check_expr(expr)?;
         self.pin_function_sources();
         self.machine.globals.resize(
@@ -413,7 +430,7 @@ impl Interpreter {
     ) -> Result<(), String> {
         let sig = crate::stdlib::parse_signature(signature)?;
         self.session.add_native(sig);
-        self.machine.natives.push(Rc::new(f));
+        self.machine.host.natives.push(Rc::new(f));
         Ok(())
     }
 
@@ -428,10 +445,10 @@ impl Interpreter {
     /// assert_eq!(dq.take_output(), "");
     /// ```
     pub fn capture_output(&mut self) {
-        if let Output::Stdout = self.machine.output {
-            self.machine.output = Output::Buffer(String::new());
+        if let Output::Stdout = self.machine.host.output {
+            self.machine.host.output = Output::Buffer(String::new());
         }
-        self.machine.asy.capture_notes();
+        self.machine.host.asy.capture_notes();
     }
 
     /// The dialect `write` prints in from now on: [`Dialect::Asymptote`](crate::Dialect) prints
@@ -445,18 +462,18 @@ impl Interpreter {
     /// assert_eq!(dq.take_output(), "x = 0.333333333333333\t2\n");
     /// ```
     pub fn set_dialect(&mut self, dialect: crate::Dialect) {
-        self.machine.asy.dialect = dialect;
+        self.machine.host.asy.dialect = dialect;
     }
 
     /// The dialect `write` prints in.
     pub fn dialect(&self) -> crate::Dialect {
-        self.machine.asy.dialect
+        self.machine.host.asy.dialect
     }
 
     /// The picture format a `settings.outformat` line chose (`None` if no such line ran): the
     /// `dq` command writes the picture in it when no `-o` is given.
     pub fn outformat(&self) -> Option<crate::dialect::PictureFormat> {
-        self.machine.asy.outformat
+        self.machine.host.asy.outformat
     }
 
     /// The notes on ignored Asymptote settings (`settings.tex = …`) and on TeX commands that
@@ -475,12 +492,12 @@ impl Interpreter {
     /// );
     /// ```
     pub fn take_notes(&mut self) -> Vec<String> {
-        self.machine.asy.take_notes()
+        self.machine.host.asy.take_notes()
     }
 
     /// What `write` printed since the last call (when capturing).
     pub fn take_output(&mut self) -> String {
-        match &mut self.machine.output {
+        match &mut self.machine.host.output {
             Output::Buffer(b) => std::mem::take(b),
             Output::Stdout => String::new(),
         }
@@ -501,7 +518,7 @@ impl Interpreter {
     /// assert!(err.to_string().contains("output limit"));
     /// ```
     pub fn set_limits(&mut self, limits: Limits) {
-        self.machine.files.set_max_source(limits.max_source);
+        self.machine.host.files.set_max_source(limits.max_source);
         self.machine.limits = limits;
     }
 
@@ -513,7 +530,7 @@ impl Interpreter {
     /// What the interpreter is doing and how far it has got, readable from another thread
     /// (the `dq` command's status line; see [`Progress`]).
     pub fn progress(&self) -> Progress {
-        self.machine.progress.clone()
+        self.machine.host.progress.clone()
     }
 
     /// The limits in force.
@@ -528,8 +545,8 @@ impl Interpreter {
     pub fn picture(&mut self) -> &crate::render::Picture {
         self.machine.sync_picture();
         let guard = self.machine.guard().clone();
-        self.machine.picture.set_guard(guard);
-        &self.machine.picture
+        self.machine.host.picture.set_guard(guard);
+        &self.machine.host.picture
     }
 
     /// The picture as PNG bytes.
@@ -561,23 +578,24 @@ impl Interpreter {
     pub fn write_picture(&mut self, path: &Path) -> Result<(), crate::render::RenderError> {
         self.picture();
         self.machine
+            .host
             .picture
-            .write_file_sparing(path, &self.machine.files)
+            .write_file_sparing(path, &self.machine.host.files)
     }
 
     /// The files this session has read and the pictures written in this run (a host that
     /// reads a script itself can add it with [`SessionFiles::protect`]).
     pub fn files(&self) -> &SessionFiles {
-        &self.machine.files
+        &self.machine.host.files
     }
 
     /// Where `shipout()` without a name writes.
     pub fn set_default_output(&mut self, path: impl Into<std::path::PathBuf>) {
-        self.machine.default_output = path.into();
+        self.machine.host.default_output = path.into();
     }
 
     pub fn picture_mut(&mut self) -> &mut crate::render::Picture {
-        &mut self.machine.picture
+        &mut self.machine.host.picture
     }
 
     /// The sources read so far, for rendering diagnostics.

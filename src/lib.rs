@@ -21,6 +21,8 @@ pub mod ops;
 pub mod progress;
 pub mod render;
 pub mod repl;
+pub mod runtime;
+pub mod signature;
 pub mod span;
 pub mod stdlib;
 pub mod stdout;

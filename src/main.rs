@@ -437,7 +437,7 @@ fn finish(
             _ => usage_error(&e),
         };
     }
-    if interp.machine().shipped {
+    if interp.machine().host.shipped {
         return ExitCode::SUCCESS;
     }
     // `settings.outformat = "svg";` chooses the format of a picture named after the script.

@@ -121,7 +121,7 @@ impl<'s> Checker<'s> {
 
     /// The call of the hidden built-in that carries out a settings line at run time.
     fn setting_call(&mut self, name: &str, value: Ex, span: Span) -> Option<Ex> {
-        let id = crate::stdlib::builtin_id("__asy_setting")?;
+        let id = self.session.library.id("__asy_setting")?;
         let name = ex(ExKind::Const(Value::string(name)), span);
         Some(ex(
             ExKind::CallBuiltin {
@@ -177,11 +177,17 @@ impl<'s> Checker<'s> {
             };
             return Some(self.expr(&plain, None).0);
         }
-        let Some((_, ty)) = crate::stdlib::asy_settings::SETTINGS
+        let Some((_, ty)) = self
+            .session
+            .library
+            .asy_settings
             .iter()
             .find(|(n, _)| *n == name)
         else {
-            let known: Vec<String> = crate::stdlib::asy_settings::SETTINGS
+            let known: Vec<String> = self
+                .session
+                .library
+                .asy_settings
                 .iter()
                 .map(|(n, _)| format!("settings.{n}"))
                 .collect();

@@ -5,7 +5,7 @@ use super::ir::{Ex, ExKind, Place};
 use super::overloads::Cost;
 use super::scope::{Binding, Meaning};
 use super::{err, ex, Checker};
-use crate::stdlib::{DefaultArg, ParamSig, Signature};
+use crate::signature::{DefaultArg, ParamSig, Signature};
 use crate::syntax::ast::{self, Expr, ExprKind, Span};
 use crate::types::Type;
 use crate::value::Value;

@@ -4,7 +4,7 @@ use super::ir::{Ex, ExKind, FunctionIr, Place, St, StKind};
 use super::scope::{place_of, Binding, Meaning};
 use super::statements::always_returns;
 use super::{err, ex, scan, Checker, FnCtx};
-use crate::stdlib::{DefaultArg, ParamSig, Signature};
+use crate::signature::{DefaultArg, ParamSig, Signature};
 use crate::syntax::ast;
 use crate::types::Type;
 use crate::value::Value;

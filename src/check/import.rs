@@ -27,7 +27,7 @@ impl<'s> Checker<'s> {
                 }
                 // The talk's library is recognised by its file name, whether or not the file
                 // is there: DQ implements it natively.
-                if let Some(module) = crate::stdlib::TalkModule::from_path(path) {
+                if let Some(module) = crate::runtime::TalkModule::from_path(path) {
                     self.import_talk(module);
                     return;
                 }

@@ -177,7 +177,7 @@ impl<'s> Checker<'s> {
             let args = vec![x, y];
             return (ex(ExKind::CallBuiltin { id, args }, span), ret);
         }
-        if let Some((id, ret)) = Self::planar_operator(op, &lt, &rt) {
+        if let Some((id, ret)) = self.planar_operator(op, &lt, &rt) {
             let args = vec![x, y];
             return (ex(ExKind::CallBuiltin { id, args }, span), ret);
         }

@@ -4,7 +4,7 @@
 use super::calls::{ArgVal, Slot};
 use super::scope::Binding;
 use super::{err, Checker};
-use crate::stdlib::{DefaultArg, Signature};
+use crate::signature::{DefaultArg, Signature};
 use crate::syntax::ast::{self, Span};
 use crate::types::Type;
 use std::rc::Rc;
@@ -42,7 +42,7 @@ impl<'s> Checker<'s> {
         // The signatures that tie with `best`.
         let mut tied: Vec<Rc<Signature>> = Vec::new();
         for (b, sig) in cands {
-            let talk = Self::is_talk(b);
+            let talk = self.is_talk(b);
             if let Some((order, cost)) = self.match_signature(sig, args, talk) {
                 match &best {
                     Some((_, _, _, c)) if *c < cost => {}

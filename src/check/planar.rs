@@ -7,13 +7,14 @@ use super::calls::ArgVal;
 use super::ir::ExKind;
 use super::scope::Meaning;
 use super::{ex, Checker};
-use crate::stdlib;
+use crate::runtime::Library;
 use crate::syntax::ast::{self, BinaryOp, Expr, ExprKind};
 use crate::types::Type;
 
 /// The hidden built-in `name` whose parameters are exactly `params`.
-fn hidden(name: &str, params: &[&Type]) -> Option<u32> {
-    stdlib::builtins()
+fn hidden(library: &Library, name: &str, params: &[&Type]) -> Option<u32> {
+    library
+        .entries
         .iter()
         .position(|e| {
             &*e.sig.name == name
@@ -26,14 +27,19 @@ fn hidden(name: &str, params: &[&Type]) -> Option<u32> {
 impl<'s> Checker<'s> {
     /// `t * x` for a transform t and a transform, pair or path x: the built-in that does it
     /// and the result's type.
-    pub(super) fn planar_operator(op: BinaryOp, lt: &Type, rt: &Type) -> Option<(u32, Type)> {
+    pub(super) fn planar_operator(
+        &self,
+        op: BinaryOp,
+        lt: &Type,
+        rt: &Type,
+    ) -> Option<(u32, Type)> {
         if op != BinaryOp::Mul || *lt != Type::Transform {
             return None;
         }
         if !matches!(rt, Type::Transform | Type::Pair | Type::Path) {
             return None;
         }
-        hidden("__transform_mul", &[lt, rt]).map(|id| (id, rt.clone()))
+        hidden(self.session.library, "__transform_mul", &[lt, rt]).map(|id| (id, rt.clone()))
     }
 
     /// The arguments of the library's `write` with each `transform` in asy's text.
@@ -54,7 +60,11 @@ impl<'s> Checker<'s> {
         if &*id.name != "write" || !library {
             return;
         }
-        let Some(text) = hidden("__transform_text", &[&Type::Transform]) else {
+        let Some(text) = hidden(
+            self.session.library,
+            "__transform_text",
+            &[&Type::Transform],
+        ) else {
             return;
         };
         for (_, arg, span) in args.iter_mut() {

@@ -4,7 +4,7 @@
 use super::ir::Place;
 use super::session::Undo;
 use super::{err, Checker, FnCtx};
-use crate::stdlib::Signature;
+use crate::signature::Signature;
 use crate::syntax::ast::{self, Span, TypeExpr, TypeExprKind};
 use crate::types::Type;
 use std::collections::HashMap;
@@ -423,7 +423,7 @@ impl<'s> Checker<'s> {
 
 /// For a type name of the talk's library used without its import: which import binds it.
 fn talk_name_note(name: &str) -> Option<String> {
-    let m = crate::stdlib::TalkModule::ALL
+    let m = crate::runtime::TalkModule::ALL
         .into_iter()
         .find(|m| m.type_name().0 == name)?;
     Some(format!(

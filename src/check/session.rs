@@ -3,7 +3,8 @@
 
 use super::scope::{Binding, Meaning, Scope};
 use crate::diagnostic::SourceMap;
-use crate::stdlib::{self, Signature};
+use crate::runtime::Library;
+use crate::signature::Signature;
 use crate::types::Type;
 use crate::value::Value;
 use std::collections::{HashMap, HashSet};
@@ -47,11 +48,13 @@ pub struct Session {
     /// declaration or a lambda), whose code, and so the spans into that source, may outlive
     /// the run.
     pub(crate) function_sources: Vec<crate::syntax::ast::FileId>,
-    /// The files of the talk's library imported so far (bits of [`stdlib::TalkModule`]).
+    /// The files of the talk's library imported so far (bits of [`crate::runtime::TalkModule`]).
     pub(super) talk: u8,
     /// The `as` names of file imports (`import "lib.asy" as lib;`), for the error that says
     /// that `lib.name` is not supported.
     pub(super) import_aliases: Vec<Rc<str>>,
+    /// The built-ins and constants of the prelude, handed over by whoever made the session.
+    pub library: &'static Library,
 }
 
 /// A change to the global scope, as the undo log records it.
@@ -114,17 +117,11 @@ pub mod well_known {
     pub const RENDER: &str = "render";
 }
 
-impl Default for Session {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl Session {
-    /// A session with the prelude: every built-in and constant in scope.
-    pub fn new() -> Self {
+    /// A session with the prelude of `library`: every built-in and constant in scope.
+    pub fn with_library(library: &'static Library) -> Self {
         let mut prelude = Scope::default();
-        for (id, entry) in stdlib::builtins().iter().enumerate() {
+        for (id, entry) in library.entries.iter().enumerate() {
             if entry.sig.name.starts_with("__") || entry.module.is_some() {
                 continue;
             }
@@ -139,7 +136,7 @@ impl Session {
                 });
         }
         let mut global_types = Vec::new();
-        for (c, ty) in stdlib::constants() {
+        for (c, ty) in &library.constants {
             let slot = global_types.len() as u32;
             global_types.push(ty.clone());
             prelude
@@ -171,12 +168,14 @@ impl Session {
             function_sources: Vec::new(),
             talk: 0,
             import_aliases: Vec::new(),
+            library,
         }
     }
 
     /// The values of the prelude's globals, in slot order.
-    pub fn prelude_values() -> Vec<Value> {
-        stdlib::constants()
+    pub fn prelude_values(&self) -> Vec<Value> {
+        self.library
+            .constants
             .iter()
             .map(|(c, _)| c.value.clone())
             .collect()
@@ -189,7 +188,7 @@ impl Session {
 
     /// Registers a host function; returns its built-in id.
     pub fn add_native(&mut self, sig: Signature) -> u32 {
-        let id = stdlib::builtins().len() as u32 + self.native_count;
+        let id = self.library.entries.len() as u32 + self.native_count;
         self.native_count += 1;
         let sig = Rc::new(sig);
         self.scopes[0]

@@ -1,6 +1,6 @@
 //! The talk's Asymptote library, recognised by file name: `import ".../dual.asy" as dual;`
 //! (and quaternion.asy, dualquaternion.asy) binds the library's names, implemented in
-//! [`crate::stdlib`]'s talk sections, beside the prelude's; and the library's casts as
+//! the library's talk sections, beside the prelude's; and the library's casts as
 //! overload resolution ranks them.
 //!
 //! The library's functions join the prelude's overloads of their names (so `sqrt(2.0)` is
@@ -15,7 +15,8 @@ use super::overloads::Cost;
 use super::scope::{Binding, Meaning};
 use super::session::Undo;
 use super::{err, Checker};
-use crate::stdlib::{self, Signature, TalkModule};
+use crate::runtime::{Entry, TalkModule};
+use crate::signature::Signature;
 use crate::syntax::ast::{self, BinaryOp, Expr, ExprKind};
 use crate::types::Type;
 use std::rc::Rc;
@@ -45,7 +46,8 @@ impl<'s> Checker<'s> {
                     ty,
                 })
             });
-            for (id, entry) in stdlib::builtins().iter().enumerate() {
+            let library = self.session.library;
+            for (id, entry) in library.entries.iter().enumerate() {
                 if entry.module != Some(m) || entry.sig.name.starts_with("__") {
                     continue;
                 }
@@ -58,7 +60,7 @@ impl<'s> Checker<'s> {
                     },
                 };
                 self.change_prelude(&sig.name, |list| {
-                    list.retain(|b| !hidden_by(b, &sig));
+                    list.retain(|b| !hidden_by(&library.entries, b, &sig));
                     list.push(binding);
                 });
             }
@@ -79,9 +81,12 @@ impl<'s> Checker<'s> {
     }
 
     /// Whether a binding is one of the talk's library.
-    pub(super) fn is_talk(b: &Binding) -> bool {
+    pub(super) fn is_talk(&self, b: &Binding) -> bool {
         match b.meaning {
-            Meaning::Builtin { id, .. } => stdlib::builtins()
+            Meaning::Builtin { id, .. } => self
+                .session
+                .library
+                .entries
                 .get(id as usize)
                 .is_some_and(|e| e.module.is_some()),
             _ => false,
@@ -140,7 +145,7 @@ impl<'s> Checker<'s> {
         };
         let mut best: Option<(u32, Cost)> = None;
         let mut tied = false;
-        for (id, e) in stdlib::builtins().iter().enumerate() {
+        for (id, e) in self.session.library.entries.iter().enumerate() {
             let imported = e.module.is_some_and(|m| self.talk_imported(m));
             if !imported || &*e.sig.name != name {
                 continue;
@@ -163,7 +168,7 @@ impl<'s> Checker<'s> {
             }
         }
         let (id, _) = best.filter(|_| !tied)?;
-        let sig = &stdlib::builtins()[id as usize].sig;
+        let sig = &self.session.library.entries[id as usize].sig;
         Some((
             id,
             sig.params[0].ty.clone(),
@@ -214,14 +219,11 @@ impl<'s> Checker<'s> {
 /// Whether the library's `sig` hides a prelude binding of its name: one that takes the same
 /// parameter types, and DQ's `approx_equal` of reals (of triples), which `asy` resolves to the
 /// library's of Duals (of Quaternions) through its casts, with its default tolerance.
-fn hidden_by(b: &Binding, sig: &Signature) -> bool {
+fn hidden_by(entries: &[Entry], b: &Binding, sig: &Signature) -> bool {
     let Meaning::Builtin { id, sig: old } = &b.meaning else {
         return false;
     };
-    if stdlib::builtins()
-        .get(*id as usize)
-        .is_none_or(|e| e.module.is_some())
-    {
+    if entries.get(*id as usize).is_none_or(|e| e.module.is_some()) {
         return false;
     }
     let types = |s: &Signature| s.params.iter().map(|p| p.ty.clone()).collect::<Vec<_>>();

@@ -245,23 +245,23 @@ impl Machine {
     /// Records that an Asymptote setting is ignored (see [`crate::dialect::AsySettings::ignored`]);
     /// the run ends with one line saying so ([`Machine::print_asy_note`]).
     pub fn asy_ignored(&mut self, key: &str, item: String, why: &str) {
-        self.asy.ignored(key, item, why);
+        self.host.asy.ignored(key, item, why);
     }
 
     /// Prints, on stderr, the one line on the settings ignored since the last time, if any.
     pub fn print_asy_note(&mut self) {
         // Label commands DQ does not typeset are told on the same line.
-        for name in self.picture.take_unsupported_tex() {
-            self.asy.ignored(
+        for name in self.host.picture.take_unsupported_tex() {
+            self.host.asy.ignored(
                 &format!("tex {name}"),
                 name,
                 "TeX commands DQ's labels do not typeset, left out",
             );
         }
-        if let Some(text) = self.asy.note() {
+        if let Some(text) = self.host.asy.note() {
             // After what the script printed, and not over a status line.
             let _ = crate::stdout::flush();
-            self.progress.clear();
+            self.host.progress.clear();
             eprintln!("{text}");
         }
     }

@@ -2,16 +2,17 @@
 //! and a step); user functions' calls are compiled (see `compile::call`).
 
 use super::*;
-use crate::syntax::ast::Span;
+use crate::span::Span;
 
 impl Machine {
     pub(super) fn call_builtin(&mut self, id: u32, args: &[Value]) -> Result<Value, RtError> {
-        let table = crate::stdlib::builtins();
+        let table = &self.library.entries;
         if let Some(entry) = table.get(id as usize) {
             self.charge_arguments(args)?;
             return (entry.imp)(self, args);
         }
         let native = self
+            .host
             .natives
             .get(id as usize - table.len())
             .cloned()

@@ -3,47 +3,10 @@
 
 use super::{Machine, RtError};
 use crate::guard::{Guard, InterruptHandle};
-use std::time::Duration;
+pub use crate::runtime::{Limits, DEFAULT_MAX_MEMORY};
 
 /// How often (in steps) the evaluator asks its [`Guard`].
 pub(super) const CHECK_EVERY: u64 = 1024;
-
-/// The default memory budget of a run: with the interpreter's own needs it keeps a run
-/// under 1 GiB.
-pub const DEFAULT_MAX_MEMORY: usize = 512 << 20;
-
-/// Bounds that end a runaway script with a clear error.
-#[derive(Clone, Debug)]
-pub struct Limits {
-    /// Loop iterations plus calls, and built-ins' work in proportion to its cost.
-    pub max_steps: Option<u64>,
-    /// The most bytes a run may hold (see [`crate::metered`]): `None` for no bound.
-    pub max_memory: Option<usize>,
-    pub max_call_depth: usize,
-    pub max_array_len: usize,
-    /// Bytes that `write` may print.
-    pub max_output: usize,
-    pub timeout: Option<Duration>,
-    /// Pictures `shipout` may write in one run.
-    pub max_files: usize,
-    /// Bytes of one script or import (which must be a regular file).
-    pub max_source: usize,
-}
-
-impl Default for Limits {
-    fn default() -> Self {
-        Limits {
-            max_steps: None,
-            max_memory: Some(DEFAULT_MAX_MEMORY),
-            max_call_depth: 10_000,
-            max_array_len: 100_000_000,
-            max_output: usize::MAX,
-            timeout: None,
-            max_files: crate::files::DEFAULT_MAX_FILES,
-            max_source: crate::files::DEFAULT_MAX_SOURCE,
-        }
-    }
-}
 
 impl Machine {
     #[inline]
@@ -92,7 +55,7 @@ impl Machine {
             }
         }
         self.next_check = self.check_after(self.steps);
-        self.progress.set_steps(self.steps);
+        self.host.progress.set_steps(self.steps);
         self.guard
             .check()
             .map_err(|stop| RtError::new(stop.to_string()))

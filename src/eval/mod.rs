@@ -11,13 +11,12 @@ mod asy_write;
 mod call;
 mod compile;
 mod cost;
-mod error;
 mod limits;
+mod runtime;
 mod stack;
 
 use crate::check::ir::{Ex, Place, St};
-use crate::progress::{Progress, Stage};
-use crate::render::Picture;
+use crate::progress::Stage;
 use crate::value::Value;
 pub use crate::value::{Cell, Closure};
 use std::cell::RefCell;
@@ -26,20 +25,12 @@ use std::rc::Rc;
 use crate::guard::Guard;
 pub use crate::guard::InterruptHandle;
 pub use crate::ops::{binary, convert, field, unary};
+use crate::runtime::{Host, Library};
+pub use crate::runtime::{NativeFn, Output, RtError, RtErrorData};
 pub use compile::census;
-pub use error::{RtError, RtErrorData};
 use limits::CHECK_EVERY;
 pub use limits::{Limits, DEFAULT_MAX_MEMORY};
 use stack::Stack;
-
-/// Where `write` goes.
-pub enum Output {
-    Stdout,
-    Buffer(String),
-}
-
-/// A host function registered through the embedding API.
-pub type NativeFn = Rc<dyn Fn(&[Value]) -> Result<Value, String>>;
 
 /// The running state of an interpreter.
 pub struct Machine {
@@ -54,22 +45,11 @@ pub struct Machine {
     /// The bounds of the current run: interrupt, deadline, memory (see [`Guard`]).
     guard: Guard,
     pub limits: Limits,
-    pub output: Output,
     written: usize,
-    pub picture: Picture,
-    /// Whether `shipout` wrote the picture already (then nothing is written at the end).
-    pub shipped: bool,
-    /// The global slot of `currentprojection`, which the picture uses at output.
-    pub projection_slot: Option<u32>,
-    /// The global slots of `currentpicture` (its `keepAspect`) and of `render`.
-    pub picture_slot: Option<u32>,
-    pub render_slot: Option<u32>,
-    /// Where `shipout()` without a name writes.
-    pub default_output: std::path::PathBuf,
-    /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
-    pub files: crate::files::SessionFiles,
-    /// Host functions, numbered after the static built-ins.
-    pub natives: Vec<NativeFn>,
+    /// The host parts: output, picture, files, host functions, settings, status line.
+    pub host: Host,
+    /// The table of built-ins, which `CallBuiltin` ids index.
+    pub library: &'static Library,
     arg_pool: Vec<Vec<Value>>,
     /// The value of the `return` unwinding to its call.
     returned: compile::Returned,
@@ -79,23 +59,11 @@ pub struct Machine {
     stack_floor: usize,
     /// Bytes of the stack segments that deep evaluation has added (see [`Machine::grow`]).
     stack_segments: usize,
-    /// Steps so far and the stage, for a status line (see [`Progress`]).
-    pub progress: Progress,
-    /// The dialect `write` prints in, and what the run's Asymptote settings lines asked for.
-    pub asy: crate::dialect::AsySettings,
-}
-
-impl Default for Machine {
-    fn default() -> Self {
-        Self::new()
-    }
 }
 
 impl Machine {
-    pub fn new() -> Self {
-        let progress = Progress::default();
-        let mut picture = Picture::new();
-        picture.report_to(progress.clone());
+    /// A machine that calls the built-ins of `library`.
+    pub fn new(library: &'static Library) -> Self {
         Machine {
             globals: Vec::new(),
             stack: Stack::new(),
@@ -106,22 +74,13 @@ impl Machine {
             next_check: CHECK_EVERY,
             guard: Guard::default(),
             limits: Limits::default(),
-            output: Output::Stdout,
             written: 0,
-            picture,
-            shipped: false,
-            projection_slot: None,
-            picture_slot: None,
-            render_slot: None,
-            default_output: std::path::PathBuf::from("out.png"),
-            files: crate::files::SessionFiles::default(),
-            natives: Vec::new(),
+            host: Host::default(),
+            library,
             arg_pool: Vec::new(),
             returned: Default::default(),
             stack_floor: usize::MAX,
             stack_segments: 0,
-            progress,
-            asy: Default::default(),
         }
     }
 
@@ -135,11 +94,11 @@ impl Machine {
         self.base = 0;
         self.depth = 0;
         self.stack_floor = stack_floor();
-        self.progress.set_steps(0);
-        self.progress.set_stage(Stage::Running);
+        self.host.progress.set_steps(0);
+        self.host.progress.set_stage(Stage::Running);
         // The checker allows no `break`, `continue` or `return` outside their constructs.
         let result = program(self).map(drop);
-        self.progress.set_stage(Stage::Idle);
+        self.host.progress.set_stage(Stage::Idle);
         result
     }
 
@@ -152,10 +111,10 @@ impl Machine {
         self.base = 0;
         self.depth = 0;
         self.stack_floor = stack_floor();
-        self.progress.set_steps(0);
-        self.progress.set_stage(Stage::Running);
+        self.host.progress.set_steps(0);
+        self.host.progress.set_stage(Stage::Running);
         let result = e(self);
-        self.progress.set_stage(Stage::Idle);
+        self.host.progress.set_stage(Stage::Idle);
         result
     }
 
@@ -190,15 +149,15 @@ impl Machine {
     pub fn sync_picture(&mut self) {
         let globals = &self.globals;
         let global = |slot: Option<u32>| slot.and_then(|s| globals.get(s as usize));
-        if let Some(Value::Projection(p)) = global(self.projection_slot) {
-            self.picture.projection = **p;
+        if let Some(Value::Projection(p)) = global(self.host.projection_slot) {
+            self.host.picture.projection = **p;
         }
-        if let Some(Value::Picture(flags)) = global(self.picture_slot) {
-            self.picture.flags = *flags;
+        if let Some(Value::Picture(flags)) = global(self.host.picture_slot) {
+            self.host.picture.flags = *flags;
         }
         // `render` at its initial -1 is unset: DQ's own view (see `Picture::view`).
-        if let Some(Value::Int(r)) = global(self.render_slot) {
-            self.picture.render = (*r != -1).then_some(*r);
+        if let Some(Value::Int(r)) = global(self.host.render_slot) {
+            self.host.picture.render = (*r != -1).then_some(*r);
         }
     }
 
@@ -211,9 +170,9 @@ impl Machine {
                 self.limits.max_output
             )));
         }
-        match &mut self.output {
+        match &mut self.host.output {
             Output::Stdout => {
-                self.progress.before_output(text);
+                self.host.progress.before_output(text);
                 // A closed pipe or a full disk stops the run; the `dq` command tells which
                 // (see `crate::stdout`).
                 crate::stdout::write(text).map_err(RtError::new)?;

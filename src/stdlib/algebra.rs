@@ -5,9 +5,10 @@ use super::convert::{from_matrix, matrix3, matrix4, FromValue, IntoResult};
 use super::core::builtin;
 use super::Builtin;
 use crate::algebra::{geometry as g, screw, Dual, DualQuat, Quat, Vec3};
+use crate::runtime::RtError;
 #[allow(unused_imports)]
-use crate::eval::Machine;
-use crate::eval::{Closure, RtError};
+use crate::runtime::Runtime;
+use crate::value::Closure;
 use crate::value::Value;
 use std::rc::Rc;
 

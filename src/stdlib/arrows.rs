@@ -5,8 +5,8 @@ use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
 use super::draw::checked;
 use super::{Builtin, Constant};
-use crate::eval::{Machine, RtError};
 use crate::render::{bounds, Arrow, ArrowSpec, Position};
+use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
 
 /// Which heads an arrowbar draws and how they look.

@@ -5,7 +5,7 @@ use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
 use super::Builtin;
 use crate::dialect::PictureFormat;
-use crate::eval::{Machine, RtError};
+use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -31,7 +31,7 @@ fn shown(v: &Value) -> String {
 
 /// `settings.NAME = value;` or `prc = value;` (`written` as the script wrote it), and
 /// `import sizeNN;` as the setting `size`.
-fn setting(m: &mut Machine, written: &str, value: &Value) {
+fn setting(m: &mut dyn Runtime, written: &str, value: &Value) {
     let name = written.strip_prefix("settings.").unwrap_or(written);
     let assigned = format!("{written} = {}", shown(value));
     match (name, value) {

@@ -2,7 +2,7 @@
 //! mismatch here is an internal error, reported rather than panicking.
 
 use crate::algebra::{AlgebraError, Dual, DualQuat, Quat, Vec2, Vec3};
-use crate::eval::RtError;
+use crate::runtime::RtError;
 use crate::value::{Array, Value};
 use std::rc::Rc;
 

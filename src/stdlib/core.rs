@@ -3,8 +3,8 @@
 use super::convert::{FromValue, IntoResult};
 use super::{Builtin, Constant};
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
-use crate::eval::{Machine, RtError};
-use crate::syntax::ast::Span;
+use crate::runtime::{RtError, Runtime};
+use crate::span::Span;
 use crate::value::{Array, Value};
 use std::rc::Rc;
 
@@ -18,7 +18,7 @@ macro_rules! builtin {
         Builtin {
             sig: $sig,
             doc: $doc,
-            imp: |$m: &mut Machine, args: &[Value]| -> Result<Value, RtError> {
+            imp: |$m: &mut dyn Runtime, args: &[Value]| -> Result<Value, RtError> {
                 #[allow(unused_mut, unused_variables)]
                 let mut it = args.iter();
                 $(
@@ -68,7 +68,7 @@ fn dq8(q: DualQuat) -> [f64; 8] {
     [a, b, c, d, e, f, g, h]
 }
 
-fn write_values(m: &mut Machine, args: &[Value]) -> Result<Value, RtError> {
+fn write_values(m: &mut dyn Runtime, args: &[Value]) -> Result<Value, RtError> {
     // `suffix=none` reaches here as a trailing `void`, which no script can pass (see
     // `Checker::write_suffix`).
     let (args, newline) = match args {
@@ -87,7 +87,7 @@ fn write_values(m: &mut Machine, args: &[Value]) -> Result<Value, RtError> {
     Ok(Value::Void)
 }
 
-fn string_of(m: &mut Machine, x: Value) -> Result<String, RtError> {
+fn string_of(m: &mut dyn Runtime, x: Value) -> Result<String, RtError> {
     if m.asy.dialect == crate::dialect::Dialect::Asymptote {
         return m.string_asy(&x);
     }
@@ -112,7 +112,7 @@ fn sum_values(a: &Array) -> Result<Value, RtError> {
             Some(acc) => match (acc, v) {
                 (Value::Int(x), Value::Int(y)) if x.checked_add(*y).is_some() => Value::Int(x + y),
                 (Value::Real(x), Value::Real(y)) => Value::Real(x + y),
-                (x, _) => crate::eval::binary(crate::check::ir::BinOp::Add, x, v.clone())
+                (x, _) => crate::ops::binary(crate::operator::BinOp::Add, x, v.clone())
                     .map_err(RtError::new)?,
             },
         });

@@ -5,12 +5,12 @@ use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
 use super::{Builtin, Constant};
 use crate::algebra::{Vec2, Vec3};
-use crate::eval::{Machine, RtError};
 use crate::render::{
     self, bounds, ArrowSpec, Axis, Join, LineType, Path2, Path3, Pen, Projection, ProjectionKind,
     Rgb, Surface,
 };
-use crate::syntax::ast::Span;
+use crate::runtime::{RtError, Runtime};
+use crate::span::Span;
 use crate::value::{Array, Value};
 use std::rc::Rc;
 
@@ -79,19 +79,29 @@ pub(super) fn checked<T>(name: &str, r: Result<T, String>) -> Result<T, RtError>
 
 /// What a drawing call adds to the picture, asked of the memory budget first: `count` copies
 /// of `T` (the points of a path, the grid of a surface).
-pub(super) fn reserve<T>(m: &Machine, count: usize) -> Result<(), RtError> {
+pub(super) fn reserve<T>(m: &dyn Runtime, count: usize) -> Result<(), RtError> {
     m.reserve(count.saturating_mul(std::mem::size_of::<T>()))
 }
 
 /// `draw(path)`: the path's points and the pen checked, their room reserved, then drawn.
-pub(super) fn draw_path2(m: &mut Machine, g: &Path2, p: &Pen, a: ArrowSpec) -> Result<(), RtError> {
+pub(super) fn draw_path2(
+    m: &mut dyn Runtime,
+    g: &Path2,
+    p: &Pen,
+    a: ArrowSpec,
+) -> Result<(), RtError> {
     checked("draw", bounds::path2(g).and(bounds::pen(p)))?;
     reserve::<(Vec2, Join)>(m, g.nodes.len())?;
     m.picture.draw_path2(g, p, a);
     Ok(())
 }
 
-pub(super) fn draw_path3(m: &mut Machine, g: &Path3, p: &Pen, a: ArrowSpec) -> Result<(), RtError> {
+pub(super) fn draw_path3(
+    m: &mut dyn Runtime,
+    g: &Path3,
+    p: &Pen,
+    a: ArrowSpec,
+) -> Result<(), RtError> {
     checked("draw", bounds::path3(g).and(bounds::pen(p)))?;
     reserve::<(Vec3, Join)>(m, g.nodes.len())?;
     m.picture.draw_path3(g, p, a);
@@ -99,7 +109,7 @@ pub(super) fn draw_path3(m: &mut Machine, g: &Path3, p: &Pen, a: ArrowSpec) -> R
 }
 
 pub(super) fn draw_surface(
-    m: &mut Machine,
+    m: &mut dyn Runtime,
     s: &Surface,
     surface_pen: &Pen,
     mesh: Option<&Pen>,
@@ -117,13 +127,13 @@ pub(super) fn draw_surface(
     Ok(())
 }
 
-pub(super) fn dot2(m: &mut Machine, z: Vec2, p: &Pen) -> Result<(), RtError> {
+pub(super) fn dot2(m: &mut dyn Runtime, z: Vec2, p: &Pen) -> Result<(), RtError> {
     checked("dot", bounds::point2(z).and(bounds::pen(p)))?;
     m.picture.dot2(z, p);
     Ok(())
 }
 
-pub(super) fn dot3(m: &mut Machine, z: Vec3, p: &Pen) -> Result<(), RtError> {
+pub(super) fn dot3(m: &mut dyn Runtime, z: Vec3, p: &Pen) -> Result<(), RtError> {
     checked("dot", bounds::point3(z).and(bounds::pen(p)))?;
     m.picture.dot3(z, p);
     Ok(())
@@ -141,7 +151,7 @@ fn align(v: Vec2) -> Result<(), String> {
     }
 }
 
-fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
+fn label2(m: &mut dyn Runtime, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
     checked(
         "label",
         bounds::point2(z).and(align(al)).and(bounds::pen(p)),
@@ -151,7 +161,7 @@ fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), Rt
     Ok(())
 }
 
-fn label3(m: &mut Machine, s: &str, z: Vec3, al: Vec2, p: &Pen) -> Result<(), RtError> {
+fn label3(m: &mut dyn Runtime, s: &str, z: Vec3, al: Vec2, p: &Pen) -> Result<(), RtError> {
     checked(
         "label",
         bounds::point3(z).and(align(al)).and(bounds::pen(p)),
@@ -163,7 +173,7 @@ fn label3(m: &mut Machine, s: &str, z: Vec3, al: Vec2, p: &Pen) -> Result<(), Rt
 
 /// `xaxis3` and the others: the ends and the pen checked, then drawn.
 fn axis3(
-    m: &mut Machine,
+    m: &mut dyn Runtime,
     axis: Axis,
     label: &str,
     (min, max): (f64, f64),
@@ -220,7 +230,7 @@ fn projection(
 }
 
 fn sample_surface(
-    m: &mut Machine,
+    m: &mut dyn Runtime,
     f: &Value,
     a: Vec2,
     b: Vec2,
@@ -255,7 +265,7 @@ fn sample_surface(
     Ok(Value::Surface(Rc::new(s)))
 }
 
-fn graph(m: &Machine, points: &Array) -> Result<Value, RtError> {
+fn graph(m: &dyn Runtime, points: &Array) -> Result<Value, RtError> {
     reserve::<(Vec3, Join)>(m, points.borrow().len())?;
     let pts: Vec<Vec3> = points
         .borrow()
@@ -272,7 +282,7 @@ fn graph(m: &Machine, points: &Array) -> Result<Value, RtError> {
     Ok(Value::Path3(Rc::new(path)))
 }
 
-fn graph2(m: &Machine, points: &Array) -> Result<Value, RtError> {
+fn graph2(m: &dyn Runtime, points: &Array) -> Result<Value, RtError> {
     reserve::<(Vec2, Join)>(m, points.borrow().len())?;
     let pts: Vec<Vec2> = points
         .borrow()
@@ -289,7 +299,7 @@ fn graph2(m: &Machine, points: &Array) -> Result<Value, RtError> {
     Ok(Value::Path(Rc::new(path)))
 }
 
-fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
+fn shipout(m: &mut dyn Runtime, name: &str) -> Result<(), RtError> {
     m.sync_picture();
     let path = if name.is_empty() {
         m.default_output.clone()
@@ -301,7 +311,8 @@ fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
             p
         }
     };
-    m.files.count_picture(m.limits.max_files)?;
+    let max_files = m.limits().max_files;
+    m.files.count_picture(max_files)?;
     let guard = m.guard().clone();
     m.picture.set_guard(guard);
     m.picture

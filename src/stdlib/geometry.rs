@@ -7,8 +7,8 @@ use super::core::builtin;
 use super::draw::{checked, draw_path2, reserve};
 use super::{Builtin, Constant};
 use crate::algebra::Vec2;
-use crate::eval::{Machine, RtError};
 use crate::render::{bounds, intersect, shapes, ArrowSpec, Join, Path2, Pen, Rgb};
+use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -97,7 +97,7 @@ fn fillable(name: &str, g: &Path2) -> Result<(), RtError> {
     Ok(())
 }
 
-fn fill(m: &mut Machine, name: &str, g: &Path2, p: &Pen) -> Result<(), RtError> {
+fn fill(m: &mut dyn Runtime, name: &str, g: &Path2, p: &Pen) -> Result<(), RtError> {
     fillable(name, g)?;
     checked(name, bounds::pen(p))?;
     reserve::<(Vec2, Join)>(m, g.nodes.len())?;
@@ -107,7 +107,7 @@ fn fill(m: &mut Machine, name: &str, g: &Path2, p: &Pen) -> Result<(), RtError> 
 
 /// `unfill(g)`: the inside of g painted with the background (white in every output format),
 /// which is what asy's clearing of it shows on its white page.
-fn unfill(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
+fn unfill(m: &mut dyn Runtime, g: &Path2) -> Result<(), RtError> {
     let white = Pen::color(Rgb {
         r: 1.0,
         g: 1.0,
@@ -118,7 +118,7 @@ fn unfill(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
 }
 
 /// `intersectionpoints(p, q)`: a step charged for each pair of segments compared.
-fn intersection_points(m: &mut Machine, p: &Path2, q: &Path2) -> Result<Value, RtError> {
+fn intersection_points(m: &mut dyn Runtime, p: &Path2, q: &Path2) -> Result<Value, RtError> {
     checked("intersectionpoints", bounds::path2(p).and(bounds::path2(q)))?;
     if p.nodes.is_empty() || q.nodes.is_empty() {
         return Err(RtError::new(

@@ -15,137 +15,29 @@ mod three;
 
 pub use talk::{dual_parameter, quat_to_point, TalkModule};
 
-use crate::eval::{Machine, RtError};
+pub use crate::runtime::{Builtin, BuiltinFn, Constant, Entry, Library};
+pub use crate::signature::{DefaultArg, ParamSig, Signature};
 use crate::types::Type;
 use crate::value::Value;
 use std::rc::Rc;
 
-/// The implementation of a built-in: its arguments arrive complete and of the declared types.
-pub type BuiltinFn = fn(&mut Machine, &[Value]) -> Result<Value, RtError>;
-
-/// One entry of the table.
-pub struct Builtin {
-    /// The signature as DQ declares it, e.g. `dualquat motor(dual Theta, dualquat A)`.
-    pub sig: &'static str,
-    pub doc: &'static str,
-    pub imp: BuiltinFn,
-}
-
-/// A named global value the prelude defines (`pi`, `eps`, `red`, `currentpen`, …).
-pub struct Constant {
-    pub name: &'static str,
-    pub ty: &'static str,
-    pub doc: &'static str,
-    pub value: Value,
-}
-
-/// A parsed signature.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Signature {
-    pub name: Rc<str>,
-    pub ret: Type,
-    pub params: Vec<ParamSig>,
-    /// Takes any number of further arguments of any type (`write`).
-    pub variadic: bool,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamSig {
-    pub name: Rc<str>,
-    pub ty: Type,
-    pub default: DefaultArg,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub enum DefaultArg {
-    Required,
-    /// A literal value.
-    Value(Value),
-    /// The current value of a global (`currentpen`), or of an earlier parameter (`nv = nu`).
-    Name(Rc<str>),
-    /// A user function's default, evaluated by the callee.
-    Callee,
-}
-
-impl Signature {
-    pub fn function_type(&self) -> Type {
-        Type::function(
-            self.ret.clone(),
-            self.params.iter().map(|p| p.ty.clone()).collect(),
-        )
-    }
-}
-
-impl std::fmt::Display for Signature {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} {}(", self.ret, self.name)?;
-        for (i, p) in self.params.iter().enumerate() {
-            if i > 0 {
-                f.write_str(", ")?;
-            }
-            match &p.ty {
-                // As declared: `triple f(pair)`.
-                Type::Function(ft) => {
-                    write!(f, "{} {}(", ft.ret, p.name)?;
-                    for (i, t) in ft.params.iter().enumerate() {
-                        if i > 0 {
-                            f.write_str(", ")?;
-                        }
-                        write!(f, "{t}")?;
-                    }
-                    f.write_str(")")?;
-                }
-                t => write!(f, "{t} {}", p.name)?,
-            }
-            match &p.default {
-                DefaultArg::Required => {}
-                DefaultArg::Value(v) => write!(f, " = {}", DisplayLiteral(v))?,
-                DefaultArg::Name(n) => write!(f, " = {n}")?,
-                DefaultArg::Callee => f.write_str(" = …")?,
-            }
-        }
-        if self.variadic {
-            f.write_str(if self.params.is_empty() {
-                "..."
-            } else {
-                ", ..."
-            })?;
-        }
-        f.write_str(")")
-    }
-}
-
-struct DisplayLiteral<'a>(&'a Value);
-impl std::fmt::Display for DisplayLiteral<'_> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.0 {
-            Value::Str(s) => write!(f, "\"{s}\""),
-            v => write!(f, "{v}"),
-        }
-    }
-}
-
-/// A built-in with its parsed signature.
-pub struct Entry {
-    /// The part of the library it belongs to (a heading of the reference).
-    pub section: &'static str,
-    /// Shared with every scope that binds it (the session's prelude, an import).
-    pub sig: Rc<Signature>,
-    pub doc: &'static str,
-    pub imp: BuiltinFn,
-    /// The file of the talk's library that binds it (`import ".../dual.asy"`); `None` for the
-    /// prelude.
-    pub module: Option<TalkModule>,
-}
-
-/// The whole table, parsed once.
-pub fn builtins() -> &'static [Entry] {
+/// The whole library, made once: the interpreter hands it to the checker and the machine.
+pub fn library() -> &'static Library {
     // Values hold `Rc`s, so the table is per thread; it is built once and lives for the
     // thread's lifetime.
     thread_local! {
-        static TABLE: &'static [Entry] = Box::leak(build_builtins().into_boxed_slice());
+        static LIBRARY: &'static Library = Box::leak(Box::new(Library {
+            entries: build_builtins(),
+            constants: build_constants(),
+            asy_settings: asy_settings::SETTINGS,
+        }));
     }
-    TABLE.with(|t| *t)
+    LIBRARY.with(|l| *l)
+}
+
+/// The built-ins of the table, in id order.
+pub fn builtins() -> &'static [Entry] {
+    &library().entries
 }
 
 /// The library's sections, in the order of the reference.
@@ -185,10 +77,7 @@ fn build_builtins() -> Vec<Entry> {
 
 /// The id of a built-in by its exact name (for the library's internal helpers).
 pub fn builtin_id(name: &str) -> Option<u32> {
-    builtins()
-        .iter()
-        .position(|e| &*e.sig.name == name)
-        .map(|i| i as u32)
+    library().id(name)
 }
 
 /// The library reference in Markdown, generated from the table (docs/library.md).
@@ -223,19 +112,9 @@ pub fn reference_markdown() -> String {
     out
 }
 
-/// The name of a built-in by id (host functions come after the table).
-pub fn builtin_name(id: u32, _natives: usize) -> Rc<str> {
-    builtins()
-        .get(id as usize)
-        .map_or_else(|| Rc::from("native"), |e| e.sig.name.clone())
-}
-
 /// The prelude's constants, with their types parsed.
 pub fn constants() -> &'static [(Constant, Type)] {
-    thread_local! {
-        static TABLE: &'static [(Constant, Type)] = Box::leak(build_constants().into_boxed_slice());
-    }
-    TABLE.with(|t| *t)
+    &library().constants
 }
 
 fn build_constants() -> Vec<(Constant, Type)> {

@@ -7,9 +7,9 @@ use super::core::builtin;
 use super::draw::checked;
 use super::Builtin;
 use crate::algebra::Vec2;
-use crate::eval::{Machine, RtError};
 use crate::render::planar::Transform2;
 use crate::render::{bounds, Path2};
+use crate::runtime::{RtError, Runtime};
 use crate::value::{format_real, Value};
 use std::rc::Rc;
 
@@ -47,7 +47,7 @@ fn point(name: &str, z: Vec2) -> Result<Vec2, RtError> {
 
 /// asy's `write(t)`: `(x,y,xx,xy,yx,yy)`, each number as `write` prints a real in the
 /// script's dialect.
-fn text(m: &mut Machine, t: Transform2) -> Result<Value, RtError> {
+fn text(m: &mut dyn Runtime, t: Transform2) -> Result<Value, RtError> {
     let mut out = String::from("(");
     for (i, x) in t.numbers().iter().enumerate() {
         if i > 0 {

@@ -9,12 +9,12 @@ use super::core::builtin;
 use super::draw::{checked, dot2, dot3, draw_path2, draw_path3, draw_surface, Light};
 use super::{Builtin, Constant};
 use crate::algebra::{Vec2, Vec3};
-use crate::eval::{Machine, RtError};
 use crate::render::pathtime::Measured;
 use crate::render::{
     bounds, ArrowSpec, Axis, AxisPlacement, AxisSpec, Join, LabelSpec, Path2, Path3, Pen,
     PictureFlags, Position, Surface, Ticks3, Transform3,
 };
+use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -287,7 +287,7 @@ fn arc(c: Vec3, v1: Vec3, v2: Vec3, normal: Vec3, ccw: bool) -> Result<Value, Rt
 /// centroid to its outline (sampled along its Bézier segments). Only regions that every
 /// ray from the centroid leaves once (convex ones, discs) are drawn right, so others are
 /// refused.
-fn planar_surface(m: &Machine, g: &Path3) -> Result<Value, RtError> {
+fn planar_surface(m: &dyn Runtime, g: &Path3) -> Result<Value, RtError> {
     checked("surface", bounds::path3(g))?;
     if !g.cyclic || g.nodes.len() < 2 {
         return Err(RtError::new(
@@ -365,7 +365,7 @@ fn fan_outline(s: &Surface) -> Option<Path3> {
 /// `draw(s, nu, nv, surfacepen, meshpen, light)`: DQ's surfaces are sampled grids already,
 /// so nu and nv (Asymptote's mesh lines a patch) only have to be at least 1.
 fn draw_surface_mesh(
-    m: &mut Machine,
+    m: &mut dyn Runtime,
     s: &Surface,
     (nu, nv): (i64, i64),
     surface_pen: &Pen,
@@ -399,7 +399,7 @@ fn axis_name(axis: Axis) -> &'static str {
 /// `above` only orders drawing in Asymptote's 2-D output; DQ sorts 3-D by depth.
 #[allow(clippy::too_many_arguments)]
 fn axis3(
-    m: &mut Machine,
+    m: &mut dyn Runtime,
     axis: Axis,
     (pic, label): (PictureFlags, &LabelSpec),
     placement: AxisPlacement,

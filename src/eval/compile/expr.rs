@@ -256,7 +256,7 @@ impl Compiler {
                 Box::new(move |m| {
                     Ok(Value::Function(Rc::new(Closure::Builtin {
                         id,
-                        name: crate::stdlib::builtin_name(id, m.natives.len()),
+                        name: m.library.name(id),
                     })))
                 })
             }

@@ -4,8 +4,8 @@
 
 use super::REAL_EPSILON;
 use crate::algebra::{Dual, DualQuat, Quat, Vec3};
-use crate::eval::RtError;
 pub use crate::ops::{dual_parameter, quat_to_point};
+use crate::runtime::RtError;
 use crate::stdlib::convert::FromValue;
 use crate::value::{Array, Value};
 

@@ -4,7 +4,7 @@
 
 use super::arith::*;
 use crate::algebra::{Dual, DualQuat, Quat, Vec3};
-use crate::eval::{Machine, RtError};
+use crate::runtime::{RtError, Runtime};
 use crate::stdlib::convert::{FromValue, IntoResult};
 use crate::stdlib::core::builtin;
 use crate::stdlib::Builtin;

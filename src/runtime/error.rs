@@ -1,6 +1,6 @@
 //! Runtime errors: a message, where it happened, and the calls that led there.
 
-use crate::syntax::ast::Span;
+use crate::span::Span;
 
 /// A runtime error: where it happened and the call sites that led there.
 ///
