@@ -519,7 +519,7 @@ impl Interpreter {
     /// ```
     pub fn set_limits(&mut self, limits: Limits) {
         self.machine.host.files.set_max_source(limits.max_source);
-        self.machine.limits = limits;
+        self.machine.budget.limits = limits;
     }
 
     /// A handle that stops a run from another thread (see [`InterruptHandle`]).
@@ -535,7 +535,7 @@ impl Interpreter {
 
     /// The limits in force.
     pub fn limits(&self) -> &Limits {
-        &self.machine.limits
+        &self.machine.budget.limits
     }
 
     /// The current picture, up to date with `currentprojection`. Rendering it is bounded by

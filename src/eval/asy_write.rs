@@ -201,7 +201,11 @@ fn write_text(args: &[Value], newline: bool, cap: usize) -> Result<Option<String
 impl Machine {
     /// `write(args)` in the Asymptote dialect, within the output and memory limits.
     pub fn write_asy(&mut self, args: &[Value], newline: bool) -> Result<(), RtError> {
-        let output_room = self.limits.max_output.saturating_sub(self.written);
+        let output_room = self
+            .budget
+            .limits
+            .max_output
+            .saturating_sub(self.budget.written);
         let memory_room = self.guard().memory_room().map_or(usize::MAX, |n| n / 2);
         let cap = output_room.min(memory_room);
         match write_text(args, newline, cap).map_err(RtError::new)? {
@@ -212,10 +216,11 @@ impl Machine {
             None => Err(RtError::new(if output_room <= memory_room {
                 format!(
                     "output limit reached: more than {} bytes written",
-                    self.limits.max_output
+                    self.budget.limits.max_output
                 )
             } else {
-                crate::guard::Stop::MemoryLimit(self.limits.max_memory.unwrap_or(0)).to_string()
+                crate::guard::Stop::MemoryLimit(self.budget.limits.max_memory.unwrap_or(0))
+                    .to_string()
             })),
         }
     }
@@ -236,7 +241,8 @@ impl Machine {
         self.charge(bytes(out.len()))?;
         if !ok {
             return Err(RtError::new(
-                crate::guard::Stop::MemoryLimit(self.limits.max_memory.unwrap_or(0)).to_string(),
+                crate::guard::Stop::MemoryLimit(self.budget.limits.max_memory.unwrap_or(0))
+                    .to_string(),
             ));
         }
         Ok(out)

@@ -22,12 +22,12 @@ impl Machine {
 
     #[inline(always)]
     pub(super) fn enter(&mut self, span: Span) -> Result<(), RtError> {
-        self.depth += 1;
-        if self.depth > self.limits.max_call_depth {
-            self.depth -= 1;
+        self.frames.depth += 1;
+        if self.frames.depth > self.budget.limits.max_call_depth {
+            self.frames.depth -= 1;
             return Err(RtError::new(format!(
                 "recursion too deep: more than {} nested calls",
-                self.limits.max_call_depth
+                self.budget.limits.max_call_depth
             ))
             .at(span));
         }

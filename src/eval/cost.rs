@@ -99,10 +99,10 @@ impl Machine {
     /// Whether an array of `n` elements may be made: within the length limit and the memory
     /// budget; the work of filling it is charged.
     pub fn check_array_len(&mut self, n: usize) -> Result<(), RtError> {
-        if n > self.limits.max_array_len {
+        if n > self.budget.limits.max_array_len {
             return Err(RtError::new(format!(
                 "array of {n} elements exceeds the limit of {}",
-                self.limits.max_array_len
+                self.budget.limits.max_array_len
             )));
         }
         self.reserve(array_bytes(n))?;
@@ -112,11 +112,11 @@ impl Machine {
     /// Before `push` of one element onto an array of `len` elements and `capacity` room: the
     /// length limit, and the memory of the larger buffer when the push must grow it.
     pub(super) fn check_push(&mut self, len: usize, capacity: usize) -> Result<(), RtError> {
-        if len >= self.limits.max_array_len {
+        if len >= self.budget.limits.max_array_len {
             return Err(RtError::new(format!(
                 "array of {} elements exceeds the limit of {}",
                 len.saturating_add(1),
-                self.limits.max_array_len
+                self.budget.limits.max_array_len
             )));
         }
         if len == capacity {
@@ -205,7 +205,10 @@ impl Machine {
     /// budget: the text of a huge array is never built whole.
     pub fn format_values(&mut self, values: &[Value], for_output: bool) -> Result<String, RtError> {
         let output_room = if for_output {
-            self.limits.max_output.saturating_sub(self.written)
+            self.budget
+                .limits
+                .max_output
+                .saturating_sub(self.budget.written)
         } else {
             usize::MAX
         };
@@ -222,10 +225,11 @@ impl Machine {
                 return Err(RtError::new(if output_room <= memory_room {
                     format!(
                         "output limit reached: more than {} bytes written",
-                        self.limits.max_output
+                        self.budget.limits.max_output
                     )
                 } else {
-                    crate::guard::Stop::MemoryLimit(self.limits.max_memory.unwrap_or(0)).to_string()
+                    crate::guard::Stop::MemoryLimit(self.budget.limits.max_memory.unwrap_or(0))
+                        .to_string()
                 }));
             }
         }

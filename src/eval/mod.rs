@@ -8,10 +8,11 @@
 //! values (`ops`) and the value stack (`stack`).
 
 mod asy_write;
+mod budget;
 mod call;
 mod compile;
 mod cost;
-mod limits;
+mod frames;
 mod runtime;
 mod stack;
 
@@ -22,30 +23,23 @@ pub use crate::value::{Cell, Closure};
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use crate::guard::Guard;
 pub use crate::guard::InterruptHandle;
 pub use crate::ops::{binary, convert, field, unary};
 use crate::runtime::{Host, Library};
 pub use crate::runtime::{NativeFn, Output, RtError, RtErrorData};
+pub use budget::Budget;
+pub use budget::{Limits, DEFAULT_MAX_MEMORY};
 pub use compile::census;
-use limits::CHECK_EVERY;
-pub use limits::{Limits, DEFAULT_MAX_MEMORY};
-use stack::Stack;
+use frames::Frames;
 
-/// The running state of an interpreter.
+/// The running state of an interpreter: the globals, the call frames, the budget of the run
+/// and its host parts, and the library it calls.
 pub struct Machine {
     pub globals: Vec<Value>,
-    stack: Stack,
-    base: usize,
-    captures: Rc<[Cell]>,
-    depth: usize,
-    steps: u64,
-    /// The step count at which the guard is asked next (see [`Machine::charge`]).
-    next_check: u64,
-    /// The bounds of the current run: interrupt, deadline, memory (see [`Guard`]).
-    guard: Guard,
-    pub limits: Limits,
-    written: usize,
+    /// The value stack and the current call's frame on it.
+    frames: Frames,
+    /// Steps, the guard and the limits of the run.
+    pub budget: Budget,
     /// The host parts: output, picture, files, host functions, settings, status line.
     pub host: Host,
     /// The table of built-ins, which `CallBuiltin` ids index.
@@ -53,12 +47,6 @@ pub struct Machine {
     arg_pool: Vec<Vec<Value>>,
     /// The value of the `return` unwinding to its call.
     returned: compile::Returned,
-    /// The stack address below which evaluation moves to a fresh stack segment. Comparing
-    /// against it costs a few instructions, where asking `stacker` on every node would cost
-    /// a call; it is recomputed at each entry point and on each new segment.
-    stack_floor: usize,
-    /// Bytes of the stack segments that deep evaluation has added (see [`Machine::grow`]).
-    stack_segments: usize,
 }
 
 impl Machine {
@@ -66,21 +54,12 @@ impl Machine {
     pub fn new(library: &'static Library) -> Self {
         Machine {
             globals: Vec::new(),
-            stack: Stack::new(),
-            base: 0,
-            captures: Rc::from(Vec::new()),
-            depth: 0,
-            steps: 0,
-            next_check: CHECK_EVERY,
-            guard: Guard::default(),
-            limits: Limits::default(),
-            written: 0,
+            frames: Frames::default(),
+            budget: Budget::default(),
             host: Host::default(),
             library,
             arg_pool: Vec::new(),
             returned: Default::default(),
-            stack_floor: usize::MAX,
-            stack_segments: 0,
         }
     }
 
@@ -89,11 +68,11 @@ impl Machine {
         let program = compile::program(program);
         // The limits apply to each run (and each `eval_top`) afresh.
         self.restart_clock();
-        self.written = 0;
-        self.stack.clear();
-        self.base = 0;
-        self.depth = 0;
-        self.stack_floor = stack_floor();
+        self.budget.written = 0;
+        self.frames.stack.clear();
+        self.frames.base = 0;
+        self.frames.depth = 0;
+        self.frames.stack_floor = stack_floor();
         self.host.progress.set_steps(0);
         self.host.progress.set_stage(Stage::Running);
         // The checker allows no `break`, `continue` or `return` outside their constructs.
@@ -106,11 +85,11 @@ impl Machine {
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
         let e = compile::top_expression(e);
         self.restart_clock();
-        self.written = 0;
-        self.stack.clear();
-        self.base = 0;
-        self.depth = 0;
-        self.stack_floor = stack_floor();
+        self.budget.written = 0;
+        self.frames.stack.clear();
+        self.frames.base = 0;
+        self.frames.depth = 0;
+        self.frames.stack_floor = stack_floor();
         self.host.progress.set_steps(0);
         self.host.progress.set_stage(Stage::Running);
         let result = e(self);
@@ -123,7 +102,7 @@ impl Machine {
     /// operator chains grow the stack instead of overflowing it.
     #[inline(always)]
     fn low_on_stack(&self) -> bool {
-        stack_address() < self.stack_floor
+        stack_address() < self.frames.stack_floor
     }
 
     /// Runs `f` on a fresh stack segment (if the current one is nearly used up). The
@@ -132,16 +111,16 @@ impl Machine {
     #[cold]
     #[inline(never)]
     fn grow<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, RtError>) -> Result<T, RtError> {
-        let segments = self.stack_segments.saturating_add(STACK_GROWTH);
+        let segments = self.frames.stack_segments.saturating_add(STACK_GROWTH);
         self.reserve(segments)?;
-        self.stack_segments = segments;
+        self.frames.stack_segments = segments;
         let result = stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || {
-            let saved = std::mem::replace(&mut self.stack_floor, stack_floor());
+            let saved = std::mem::replace(&mut self.frames.stack_floor, stack_floor());
             let result = f(self);
-            self.stack_floor = saved;
+            self.frames.stack_floor = saved;
             result
         });
-        self.stack_segments -= STACK_GROWTH;
+        self.frames.stack_segments -= STACK_GROWTH;
         result
     }
 
@@ -163,11 +142,11 @@ impl Machine {
 
     /// Prints text as `write` does, within the output limit.
     pub fn print(&mut self, text: &str) -> Result<(), RtError> {
-        self.written = self.written.saturating_add(text.len());
-        if self.written > self.limits.max_output {
+        self.budget.written = self.budget.written.saturating_add(text.len());
+        if self.budget.written > self.budget.limits.max_output {
             return Err(RtError::new(format!(
                 "output limit reached: more than {} bytes written",
-                self.limits.max_output
+                self.budget.limits.max_output
             )));
         }
         match &mut self.host.output {
@@ -185,13 +164,21 @@ impl Machine {
     #[inline]
     fn load(&self, place: Place) -> Result<Value, RtError> {
         let v = match place {
-            Place::Local(s) => self.stack.get(self.base + s as usize).cloned(),
+            Place::Local(s) => self
+                .frames
+                .stack
+                .get(self.frames.base + s as usize)
+                .cloned(),
             Place::Global(s) => self.globals.get(s as usize).cloned(),
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => Some(c.borrow().clone()),
                 _ => None,
             },
-            Place::Capture(s) => self.captures.get(s as usize).map(|c| c.borrow().clone()),
+            Place::Capture(s) => self
+                .frames
+                .captures
+                .get(s as usize)
+                .map(|c| c.borrow().clone()),
             Place::GlobalCell(s) => match self.globals.get(s as usize) {
                 Some(Value::Cell(c)) => Some(c.borrow().clone()),
                 _ => None,
@@ -203,16 +190,16 @@ impl Machine {
     #[inline]
     fn store(&mut self, place: Place, v: Value) -> Result<(), RtError> {
         let slot = match place {
-            Place::Local(s) => self.stack.get_mut(self.base + s as usize),
+            Place::Local(s) => self.frames.stack.get_mut(self.frames.base + s as usize),
             Place::Global(s) => self.globals.get_mut(s as usize),
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => {
                     *c.borrow_mut() = v;
                     return Ok(());
                 }
                 _ => None,
             },
-            Place::Capture(s) => match self.captures.get(s as usize) {
+            Place::Capture(s) => match self.frames.captures.get(s as usize) {
                 Some(c) => {
                     *c.borrow_mut() = v;
                     return Ok(());
@@ -239,7 +226,7 @@ impl Machine {
     /// The cell behind a captured place, for building a closure.
     fn cell(&self, place: Place) -> Result<Cell, RtError> {
         match place {
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => Ok(c.clone()),
                 _ => Err(RtError::new(
                     "internal error: captured variable is not a cell",
@@ -252,6 +239,7 @@ impl Machine {
                 )),
             },
             Place::Capture(s) => self
+                .frames
                 .captures
                 .get(s as usize)
                 .cloned()
@@ -264,7 +252,7 @@ impl Machine {
     /// so that closures made in different iterations of a loop hold different variables.
     fn declare(&mut self, place: Place, v: Value) -> Result<(), RtError> {
         let slot = match place {
-            Place::LocalCell(s) => self.stack.get_mut(self.base + s as usize),
+            Place::LocalCell(s) => self.frames.stack.get_mut(self.frames.base + s as usize),
             Place::GlobalCell(s) => self.globals.get_mut(s as usize),
             _ => return self.store(place, v),
         };

@@ -23,7 +23,7 @@ impl Runtime for Machine {
         Machine::guard(self)
     }
     fn limits(&self) -> &Limits {
-        &self.limits
+        &self.budget.limits
     }
     fn print(&mut self, text: &str) -> Result<(), RtError> {
         Machine::print(self, text)

@@ -149,7 +149,7 @@ impl Compiler {
         match &callee.kind {
             ExKind::Load(Place::Local(s)) => {
                 let s = *s as usize;
-                Box::new(move |m| match m.stack.get(m.base + s) {
+                Box::new(move |m| match m.frames.stack.get(m.frames.base + s) {
                     Some(Value::Function(c)) => Ok(c.clone()),
                     _ => Err(no_function()),
                 })
@@ -188,8 +188,8 @@ impl Compiler {
                 return Box::new(move |m| {
                     let closure = callee(m)?;
                     let n = a(m)?;
-                    let base = m.stack.len();
-                    m.stack.push_int(n);
+                    let base = m.frames.stack.len();
+                    m.frames.stack.push_int(n);
                     match &*closure {
                         Closure::User { code, captures } => {
                             invoke(m, code, captures, base, span, T::run)
@@ -262,18 +262,18 @@ impl Compiler {
 /// returns where they start. On an error the stack is as before.
 #[inline(always)]
 fn push_args(m: &mut Machine, args: &[Arg]) -> Result<usize, RtError> {
-    let base = m.stack.len();
+    let base = m.frames.stack.len();
     for a in args {
         let pushed = match a {
-            Arg::Int(f) => f(m).map(|n| m.stack.push_int(n)),
-            Arg::Value(f) => f(m).map(|v| m.stack.push(v)),
+            Arg::Int(f) => f(m).map(|n| m.frames.stack.push_int(n)),
+            Arg::Value(f) => f(m).map(|v| m.frames.stack.push(v)),
             Arg::Missing => {
-                m.stack.push(Value::Void);
+                m.frames.stack.push(Value::Void);
                 Ok(())
             }
         };
         if let Err(err) = pushed {
-            m.stack.truncate(base);
+            m.frames.stack.truncate(base);
             return Err(err);
         }
     }
@@ -295,10 +295,10 @@ fn call_other<T: Returns>(
     };
     for (i, given) in present.iter().enumerate() {
         if *given {
-            vals.push(std::mem::take(&mut m.stack[base + i]));
+            vals.push(std::mem::take(&mut m.frames.stack[base + i]));
         }
     }
-    m.stack.truncate(base);
+    m.frames.stack.truncate(base);
     let result = match closure {
         Closure::Builtin { id, .. } | Closure::Partial { id, .. } => {
             m.call_builtin(*id, &vals).map_err(|e| e.at(span))?
@@ -331,31 +331,31 @@ pub(in crate::eval) fn invoke<R>(
 ) -> Result<R, RtError> {
     // Only this compiler makes function code (see `crate::value::function`).
     let Some(code) = code_as::<Code>(code) else {
-        m.stack.truncate(base);
+        m.frames.stack.truncate(base);
         return Err(RtError::new("internal error: a function of another evaluator").at(span));
     };
     if let Err(err) = m.enter(span) {
-        m.stack.truncate(base);
+        m.frames.stack.truncate(base);
         return Err(err);
     }
     let func = &code.func;
     let frame_end = base + func.frame_size.max(func.arity);
-    m.stack.extend_to(frame_end);
-    let saved_base = std::mem::replace(&mut m.base, base);
+    m.frames.stack.extend_to(frame_end);
+    let saved_base = std::mem::replace(&mut m.frames.base, base);
     // A function that captures nothing reads no captures: it runs with the caller's.
     let saved_captures =
-        (!captures.is_empty()).then(|| std::mem::replace(&mut m.captures, captures.clone()));
+        (!captures.is_empty()).then(|| std::mem::replace(&mut m.frames.captures, captures.clone()));
     let mut result = if m.low_on_stack() {
         m.grow(|m| run_body(m, code, run))
     } else {
         run_body(m, code, run)
     };
-    m.base = saved_base;
+    m.frames.base = saved_base;
     if let Some(c) = saved_captures {
-        m.captures = c;
+        m.frames.captures = c;
     }
-    m.stack.truncate(base);
-    m.depth -= 1;
+    m.frames.stack.truncate(base);
+    m.frames.depth -= 1;
     if let Err(err) = &mut result {
         err.trace.push(span);
     }
@@ -377,15 +377,15 @@ fn run_body<R>(
 /// Fills defaulted parameters and moves captured ones into cells.
 fn prepare_frame(m: &mut Machine, code: &Code) -> Result<(), RtError> {
     for (i, d) in &code.defaults {
-        if matches!(m.stack.get(m.base + i), Some(Value::Void)) {
+        if matches!(m.frames.stack.get(m.frames.base + i), Some(Value::Void)) {
             let v = d(m)?;
-            m.stack[m.base + i] = v;
+            m.frames.stack[m.frames.base + i] = v;
         }
     }
     for &p in &code.func.boxed_params {
-        let slot = m.base + p as usize;
-        let v = std::mem::take(&mut m.stack[slot]);
-        m.stack[slot] = Value::Cell(Rc::new(std::cell::RefCell::new(v)));
+        let slot = m.frames.base + p as usize;
+        let v = std::mem::take(&mut m.frames.stack[slot]);
+        m.frames.stack[slot] = Value::Cell(Rc::new(std::cell::RefCell::new(v)));
     }
     Ok(())
 }
@@ -404,9 +404,9 @@ impl Machine {
         };
         match &**closure {
             Closure::User { code, captures } => {
-                let base = self.stack.len();
+                let base = self.frames.stack.len();
                 for a in args {
-                    self.stack.push(a.clone());
+                    self.frames.stack.push(a.clone());
                 }
                 invoke(self, code, captures, base, span, Value::run)
             }

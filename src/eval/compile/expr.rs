@@ -71,7 +71,7 @@ impl Compiler {
             ExKind::Load(Place::Local(s)) => {
                 made!("boxed Load local");
                 let s = *s as usize;
-                Box::new(move |m| match m.stack.get(m.base + s) {
+                Box::new(move |m| match m.frames.stack.get(m.frames.base + s) {
                     Some(v) => Ok(v.clone()),
                     None => Err(RtError::new("internal error: variable slot out of range")),
                 })

@@ -35,7 +35,7 @@ impl<T: Plain> Leaf<T> {
     fn read(self, m: &Machine, span: Span) -> Result<T, RtError> {
         let v = match self {
             Leaf::Const(x) => return Ok(x),
-            Leaf::Local(s) => m.stack.get(m.base + s as usize),
+            Leaf::Local(s) => m.frames.stack.get(m.frames.base + s as usize),
             Leaf::Global(s) => m.globals.get(s as usize),
         };
         v.and_then(T::from_value)
@@ -162,7 +162,7 @@ impl<const LOCAL: bool> Counter<LOCAL> {
     #[inline(always)]
     fn slot<'m>(&self, m: &'m mut Machine) -> Option<&'m mut Value> {
         if LOCAL {
-            m.stack.get_mut(m.base + self.0 as usize)
+            m.frames.stack.get_mut(m.frames.base + self.0 as usize)
         } else {
             m.globals.get_mut(self.0 as usize)
         }

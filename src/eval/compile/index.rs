@@ -118,7 +118,7 @@ fn slot_of(e: &Ex) -> Option<Place> {
 #[inline(always)]
 fn array_in(m: &Machine, place: Place, span: Span) -> Result<&Array, RtError> {
     let slot = match place {
-        Place::Local(s) => m.stack.get(m.base + s as usize),
+        Place::Local(s) => m.frames.stack.get(m.frames.base + s as usize),
         Place::Global(s) => m.globals.get(s as usize),
         _ => None,
     };
@@ -188,7 +188,7 @@ impl Compiler {
         let v = self.value(value);
         Some(Box::new(move |m| {
             let v = v(m)?;
-            let max = m.limits.max_array_len;
+            let max = m.budget.limits.max_array_len;
             let (len, capacity) = {
                 let mut items = array_in(m, place, array_span)?.borrow_mut();
                 // With room in the buffer and under the length limit, `check_push` has

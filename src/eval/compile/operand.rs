@@ -83,8 +83,9 @@ impl<T: Plain> Src<T> for L {
     #[inline(always)]
     fn get(&self, m: &mut Machine) -> Result<T, RtError> {
         match m
+            .frames
             .stack
-            .get(m.base + self.0 as usize)
+            .get(m.frames.base + self.0 as usize)
             .and_then(T::from_value)
         {
             Some(x) => Ok(x),

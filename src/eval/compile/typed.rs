@@ -343,7 +343,7 @@ fn read<T: Plain>(operand: Operand<T>) -> Compiled<T> {
 #[inline(always)]
 pub(super) fn write_plain<T: Plain>(m: &mut Machine, place: Place, x: T) -> Result<(), RtError> {
     let slot = match place {
-        Place::Local(s) => m.stack.get_mut(m.base + s as usize),
+        Place::Local(s) => m.frames.stack.get_mut(m.frames.base + s as usize),
         Place::Global(s) => m.globals.get_mut(s as usize),
         _ => return m.store(place, x.into_value()),
     };
@@ -369,7 +369,11 @@ fn store<T: Plain>(place: Place, v: Compiled<T>) -> Compiled<T> {
 #[inline(always)]
 fn read_place<T: Plain>(m: &mut Machine, place: Place) -> Result<Option<T>, RtError> {
     Ok(match place {
-        Place::Local(s) => m.stack.get(m.base + s as usize).and_then(T::from_value),
+        Place::Local(s) => m
+            .frames
+            .stack
+            .get(m.frames.base + s as usize)
+            .and_then(T::from_value),
         Place::Global(s) => m.globals.get(s as usize).and_then(T::from_value),
         _ => T::from_value(&m.load(place)?),
     })

@@ -1,5 +1,6 @@
-//! The bounds of a run ([`Limits`]) and how the evaluator keeps to them: steps charged by
-//! cost, and the guard (interrupt, deadline, memory) asked every [`CHECK_EVERY`] steps.
+//! The budget of a run: its bounds ([`Limits`]) and how the evaluator keeps to them, steps
+//! charged by cost, the guard (interrupt, deadline, memory) asked every [`CHECK_EVERY`] steps,
+//! and the bytes `write` printed.
 
 use super::{Machine, RtError};
 use crate::guard::{Guard, InterruptHandle};
@@ -7,6 +8,30 @@ pub use crate::runtime::{Limits, DEFAULT_MAX_MEMORY};
 
 /// How often (in steps) the evaluator asks its [`Guard`].
 pub(super) const CHECK_EVERY: u64 = 1024;
+
+/// What a run may still spend, and what it has.
+pub struct Budget {
+    pub(super) steps: u64,
+    /// The step count at which the guard is asked next (see [`Machine::charge`]).
+    pub(super) next_check: u64,
+    /// The bounds of the current run: interrupt, deadline, memory (see [`Guard`]).
+    pub(super) guard: Guard,
+    pub limits: Limits,
+    /// Bytes printed by `write` in this run (against [`Limits::max_output`]).
+    pub(super) written: usize,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Budget {
+            steps: 0,
+            next_check: CHECK_EVERY,
+            guard: Guard::default(),
+            limits: Limits::default(),
+            written: 0,
+        }
+    }
+}
 
 impl Machine {
     #[inline]
@@ -21,8 +46,8 @@ impl Machine {
     /// [`Machine::restart_clock`]).
     #[inline]
     pub fn charge(&mut self, cost: u64) -> Result<(), RtError> {
-        self.steps = self.steps.saturating_add(cost);
-        if self.steps >= self.next_check {
+        self.budget.steps = self.budget.steps.saturating_add(cost);
+        if self.budget.steps >= self.budget.next_check {
             self.checkpoint()?;
         }
         Ok(())
@@ -30,15 +55,15 @@ impl Machine {
 
     /// Starts counting a run's steps from nothing.
     pub(super) fn restart_clock(&mut self) {
-        self.steps = 0;
-        self.next_check = self.check_after(0);
+        self.budget.steps = 0;
+        self.budget.next_check = self.check_after(0);
     }
 
     /// Where [`Machine::charge`] next leaves its fast path: the next guard check, or the first
     /// step past the step limit if that comes first.
     fn check_after(&self, steps: u64) -> u64 {
         let next = steps.saturating_add(CHECK_EVERY);
-        match self.limits.max_steps {
+        match self.budget.limits.max_steps {
             Some(max) => next.min(max.saturating_add(1)),
             None => next,
         }
@@ -47,16 +72,17 @@ impl Machine {
     #[cold]
     #[inline(never)]
     pub(super) fn checkpoint(&mut self) -> Result<(), RtError> {
-        if let Some(max) = self.limits.max_steps {
-            if self.steps > max {
+        if let Some(max) = self.budget.limits.max_steps {
+            if self.budget.steps > max {
                 return Err(RtError::new(format!(
                     "step limit reached: more than {max} steps"
                 )));
             }
         }
-        self.next_check = self.check_after(self.steps);
-        self.host.progress.set_steps(self.steps);
-        self.guard
+        self.budget.next_check = self.check_after(self.budget.steps);
+        self.host.progress.set_steps(self.budget.steps);
+        self.budget
+            .guard
             .check()
             .map_err(|stop| RtError::new(stop.to_string()))
     }
@@ -65,30 +91,31 @@ impl Machine {
     /// before checking, so that the limits cover checking, running and writing the picture.
     /// A pending interrupt from between runs is not this run's.
     pub fn start_guard(&mut self) -> &Guard {
-        self.guard.interrupt_handle().take();
-        self.guard = Guard::start(
-            self.guard.interrupt_handle().clone(),
-            self.limits.timeout,
-            self.limits.max_memory,
+        self.budget.guard.interrupt_handle().take();
+        self.budget.guard = Guard::start(
+            self.budget.guard.interrupt_handle().clone(),
+            self.budget.limits.timeout,
+            self.budget.limits.max_memory,
         );
-        &self.guard
+        &self.budget.guard
     }
 
     /// The bounds of the current run, for built-ins and stages that work long.
     pub fn guard(&self) -> &Guard {
-        &self.guard
+        &self.budget.guard
     }
 
     /// Whether `bytes` more may be allocated for the script (a string, an array, points):
     /// asked before an allocation whose size the script chose.
     pub fn reserve(&self, bytes: usize) -> Result<(), RtError> {
-        self.guard
+        self.budget
+            .guard
             .reserve(bytes)
             .map_err(|stop| RtError::new(stop.to_string()))
     }
 
     /// A handle that stops the run from another thread.
     pub fn interrupt_handle(&self) -> InterruptHandle {
-        self.guard.interrupt_handle().clone()
+        self.budget.guard.interrupt_handle().clone()
     }
 }
