@@ -46,7 +46,7 @@ impl<'s> Checker<'s> {
             args.iter()
                 .map(|a| (a.name.clone(), self.check_arg(a), a.value.span)),
         );
-        let cands: Vec<(Binding, Rc<crate::stdlib::Signature>)> = methods
+        let cands: Vec<(Binding, Rc<crate::signature::Signature>)> = methods
             .into_iter()
             .map(|(id, sig)| {
                 let binding = Binding {

@@ -3,7 +3,8 @@
 
 use super::scope::{Binding, Meaning, Scope};
 use crate::diagnostic::SourceMap;
-use crate::stdlib::{self, Signature};
+use crate::runtime::Library;
+use crate::signature::Signature;
 use crate::types::Type;
 use crate::value::Value;
 use std::collections::{HashMap, HashSet};
@@ -49,11 +50,13 @@ pub struct Session {
     /// declaration or a lambda), whose code, and so the spans into that source, may outlive
     /// the run.
     pub(crate) function_sources: Vec<crate::syntax::ast::FileId>,
-    /// The files of the talk's library imported so far (bits of [`stdlib::TalkModule`]).
+    /// The files of the talk's library imported so far (bits of [`crate::runtime::TalkModule`]).
     pub(super) talk: u8,
     /// The `as` names of file imports (`import "lib.asy" as lib;`), for the error that says
     /// that `lib.name` is not supported.
     pub(super) import_aliases: Vec<Rc<str>>,
+    /// The built-ins and constants of the prelude, handed over by whoever made the session.
+    pub library: &'static Library,
 }
 
 /// A change to the global scope, as the undo log records it.
@@ -116,17 +119,11 @@ pub mod well_known {
     pub const RENDER: &str = "render";
 }
 
-impl Default for Session {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl Session {
-    /// A session with the prelude: every built-in and constant in scope.
-    pub fn new() -> Self {
+    /// A session with the prelude of `library`: every built-in and constant in scope.
+    pub fn with_library(library: &'static Library) -> Self {
         let mut prelude = Scope::default();
-        for (id, entry) in stdlib::builtins().iter().enumerate() {
+        for (id, entry) in library.entries.iter().enumerate() {
             // A method is found through its receiver's type, not by name.
             if entry.sig.name.starts_with("__")
                 || entry.module.is_some()
@@ -145,7 +142,7 @@ impl Session {
                 });
         }
         let mut global_types = Vec::new();
-        for (c, ty) in stdlib::constants() {
+        for (c, ty) in &library.constants {
             let slot = global_types.len() as u32;
             global_types.push(ty.clone());
             prelude
@@ -178,12 +175,14 @@ impl Session {
             function_sources: Vec::new(),
             talk: 0,
             import_aliases: Vec::new(),
+            library,
         }
     }
 
     /// The values of the prelude's globals, in slot order.
-    pub fn prelude_values() -> Vec<Value> {
-        stdlib::constants()
+    pub fn prelude_values(&self) -> Vec<Value> {
+        self.library
+            .constants
             .iter()
             .map(|(c, _)| c.value.clone())
             .collect()
@@ -196,7 +195,7 @@ impl Session {
 
     /// Registers a host function; returns its built-in id.
     pub fn add_native(&mut self, sig: Signature) -> u32 {
-        let id = stdlib::builtins().len() as u32 + self.native_count;
+        let id = self.library.entries.len() as u32 + self.native_count;
         self.native_count += 1;
         let sig = Rc::new(sig);
         if sig.receiver.is_some() {
@@ -375,7 +374,9 @@ impl Session {
         let fits = |sig: &Signature| {
             sig.receiver.as_ref() == Some(ty) && name.is_none_or(|n| *sig.name == *n)
         };
-        let library = stdlib::builtins()
+        let library = self
+            .library
+            .entries
             .iter()
             .enumerate()
             .filter(|(_, e)| e.module.is_none() && fits(&e.sig))
@@ -391,7 +392,9 @@ impl Session {
     /// Every method of a built-in type (the library's and the host's), for `:help` and
     /// completion.
     pub fn all_methods(&self) -> Vec<(u32, Rc<Signature>)> {
-        let library = stdlib::builtins()
+        let library = self
+            .library
+            .entries
             .iter()
             .enumerate()
             .filter(|(_, e)| e.module.is_none() && e.sig.receiver.is_some())

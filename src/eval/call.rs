@@ -2,16 +2,17 @@
 //! and a step); user functions' calls are compiled (see `compile::call`).
 
 use super::*;
-use crate::syntax::ast::Span;
+use crate::span::Span;
 
 impl Machine {
     pub(super) fn call_builtin(&mut self, id: u32, args: &[Value]) -> Result<Value, RtError> {
-        let table = crate::stdlib::builtins();
+        let table = &self.library.entries;
         if let Some(entry) = table.get(id as usize) {
             self.charge_arguments(args)?;
             return (entry.imp)(self, args);
         }
         let native = self
+            .host
             .natives
             .get(id as usize - table.len())
             .cloned()
@@ -21,12 +22,12 @@ impl Machine {
 
     #[inline(always)]
     pub(super) fn enter(&mut self, span: Span) -> Result<(), RtError> {
-        self.depth += 1;
-        if self.depth > self.limits.max_call_depth {
-            self.depth -= 1;
+        self.frames.depth += 1;
+        if self.frames.depth > self.budget.limits.max_call_depth {
+            self.frames.depth -= 1;
             return Err(RtError::new(format!(
                 "recursion too deep: more than {} nested calls",
-                self.limits.max_call_depth
+                self.budget.limits.max_call_depth
             ))
             .at(span));
         }

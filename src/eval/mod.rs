@@ -8,156 +8,58 @@
 //! values (`ops`) and the value stack (`stack`).
 
 mod asy_write;
+mod budget;
 mod call;
 mod compile;
 mod cost;
-mod error;
-mod limits;
-mod ops;
+mod frames;
+mod runtime;
 mod stack;
 
 use crate::check::ir::{Ex, Place, St};
-use crate::progress::{Progress, Stage};
-use crate::render::Picture;
+use crate::progress::Stage;
 use crate::value::Value;
+pub use crate::value::{Cell, Closure};
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use crate::guard::Guard;
 pub use crate::guard::InterruptHandle;
+pub use crate::ops::{binary, convert, field, unary};
+use crate::runtime::{Host, Library};
+pub use crate::runtime::{NativeFn, Output, RtError, RtErrorData};
+pub use budget::Budget;
+pub use budget::{Limits, DEFAULT_MAX_MEMORY};
 pub use compile::census;
-pub use error::{RtError, RtErrorData};
-use limits::CHECK_EVERY;
-pub use limits::{Limits, DEFAULT_MAX_MEMORY};
-pub use ops::{binary, convert, field, unary};
-use stack::Stack;
+use frames::Frames;
 
-/// A shared variable captured by a closure.
-pub type Cell = Rc<RefCell<Value>>;
-
-/// A function value.
-pub enum Closure {
-    /// A user function, compiled, with the cells it captured.
-    User {
-        code: Rc<compile::Code>,
-        captures: Rc<[Cell]>,
-    },
-    /// An entry of the built-in table (or a host's native function), used as a value.
-    Builtin { id: u32, name: Rc<str> },
-    /// A built-in with its leading arguments already given (`LineSandwichFormula(A, Θ)`
-    /// returns the screw motion of lines about A by Θ as such a value).
-    Partial {
-        id: u32,
-        name: Rc<str>,
-        bound: Rc<[Value]>,
-    },
-}
-
-impl Closure {
-    pub fn name(&self) -> &str {
-        match self {
-            Closure::User { code, .. } => &code.func.name,
-            Closure::Builtin { name, .. } | Closure::Partial { name, .. } => name,
-        }
-    }
-}
-
-impl std::fmt::Debug for Closure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "<function {}>", self.name())
-    }
-}
-
-/// Where `write` goes.
-pub enum Output {
-    Stdout,
-    Buffer(String),
-}
-
-/// A host function registered through the embedding API.
-pub type NativeFn = Rc<dyn Fn(&[Value]) -> Result<Value, String>>;
-
-/// The running state of an interpreter.
+/// The running state of an interpreter: the globals, the call frames, the budget of the run
+/// and its host parts, and the library it calls.
 pub struct Machine {
     pub globals: Vec<Value>,
-    stack: Stack,
-    base: usize,
-    captures: Rc<[Cell]>,
-    depth: usize,
-    steps: u64,
-    /// The step count at which the guard is asked next (see [`Machine::charge`]).
-    next_check: u64,
-    /// The bounds of the current run: interrupt, deadline, memory (see [`Guard`]).
-    guard: Guard,
-    pub limits: Limits,
-    pub output: Output,
-    written: usize,
-    pub picture: Picture,
-    /// Whether `shipout` wrote the picture already (then nothing is written at the end).
-    pub shipped: bool,
-    /// The global slot of `currentprojection`, which the picture uses at output.
-    pub projection_slot: Option<u32>,
-    /// The global slots of `currentpicture` (its `keepAspect`) and of `render`.
-    pub picture_slot: Option<u32>,
-    pub render_slot: Option<u32>,
-    /// Where `shipout()` without a name writes.
-    pub default_output: std::path::PathBuf,
-    /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
-    pub files: crate::files::SessionFiles,
-    /// Host functions, numbered after the static built-ins.
-    pub natives: Vec<NativeFn>,
+    /// The value stack and the current call's frame on it.
+    frames: Frames,
+    /// Steps, the guard and the limits of the run.
+    pub budget: Budget,
+    /// The host parts: output, picture, files, host functions, settings, status line.
+    pub host: Host,
+    /// The table of built-ins, which `CallBuiltin` ids index.
+    pub library: &'static Library,
     arg_pool: Vec<Vec<Value>>,
     /// The value of the `return` unwinding to its call.
     returned: compile::Returned,
-    /// The stack address below which evaluation moves to a fresh stack segment. Comparing
-    /// against it costs a few instructions, where asking `stacker` on every node would cost
-    /// a call; it is recomputed at each entry point and on each new segment.
-    stack_floor: usize,
-    /// Bytes of the stack segments that deep evaluation has added (see [`Machine::grow`]).
-    stack_segments: usize,
-    /// Steps so far and the stage, for a status line (see [`Progress`]).
-    pub progress: Progress,
-    /// The dialect `write` prints in, and what the run's Asymptote settings lines asked for.
-    pub asy: crate::dialect::AsySettings,
-}
-
-impl Default for Machine {
-    fn default() -> Self {
-        Self::new()
-    }
 }
 
 impl Machine {
-    pub fn new() -> Self {
-        let progress = Progress::default();
-        let mut picture = Picture::new();
-        picture.report_to(progress.clone());
+    /// A machine that calls the built-ins of `library`.
+    pub fn new(library: &'static Library) -> Self {
         Machine {
             globals: Vec::new(),
-            stack: Stack::new(),
-            base: 0,
-            captures: Rc::from(Vec::new()),
-            depth: 0,
-            steps: 0,
-            next_check: CHECK_EVERY,
-            guard: Guard::default(),
-            limits: Limits::default(),
-            output: Output::Stdout,
-            written: 0,
-            picture,
-            shipped: false,
-            projection_slot: None,
-            picture_slot: None,
-            render_slot: None,
-            default_output: std::path::PathBuf::from("out.png"),
-            files: crate::files::SessionFiles::default(),
-            natives: Vec::new(),
+            frames: Frames::default(),
+            budget: Budget::default(),
+            host: Host::default(),
+            library,
             arg_pool: Vec::new(),
             returned: Default::default(),
-            stack_floor: usize::MAX,
-            stack_segments: 0,
-            progress,
-            asy: Default::default(),
         }
     }
 
@@ -166,16 +68,16 @@ impl Machine {
         let program = compile::program(program);
         // The limits apply to each run (and each `eval_top`) afresh.
         self.restart_clock();
-        self.written = 0;
-        self.stack.clear();
-        self.base = 0;
-        self.depth = 0;
-        self.stack_floor = stack_floor();
-        self.progress.set_steps(0);
-        self.progress.set_stage(Stage::Running);
+        self.budget.written = 0;
+        self.frames.stack.clear();
+        self.frames.base = 0;
+        self.frames.depth = 0;
+        self.frames.stack_floor = stack_floor();
+        self.host.progress.set_steps(0);
+        self.host.progress.set_stage(Stage::Running);
         // The checker allows no `break`, `continue` or `return` outside their constructs.
         let result = program(self).map(drop);
-        self.progress.set_stage(Stage::Idle);
+        self.host.progress.set_stage(Stage::Idle);
         result
     }
 
@@ -183,15 +85,15 @@ impl Machine {
     pub fn eval_top(&mut self, e: &Ex) -> Result<Value, RtError> {
         let e = compile::top_expression(e);
         self.restart_clock();
-        self.written = 0;
-        self.stack.clear();
-        self.base = 0;
-        self.depth = 0;
-        self.stack_floor = stack_floor();
-        self.progress.set_steps(0);
-        self.progress.set_stage(Stage::Running);
+        self.budget.written = 0;
+        self.frames.stack.clear();
+        self.frames.base = 0;
+        self.frames.depth = 0;
+        self.frames.stack_floor = stack_floor();
+        self.host.progress.set_steps(0);
+        self.host.progress.set_stage(Stage::Running);
         let result = e(self);
-        self.progress.set_stage(Stage::Idle);
+        self.host.progress.set_stage(Stage::Idle);
         result
     }
 
@@ -200,7 +102,7 @@ impl Machine {
     /// operator chains grow the stack instead of overflowing it.
     #[inline(always)]
     fn low_on_stack(&self) -> bool {
-        stack_address() < self.stack_floor
+        stack_address() < self.frames.stack_floor
     }
 
     /// Runs `f` on a fresh stack segment (if the current one is nearly used up). The
@@ -209,16 +111,16 @@ impl Machine {
     #[cold]
     #[inline(never)]
     fn grow<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, RtError>) -> Result<T, RtError> {
-        let segments = self.stack_segments.saturating_add(STACK_GROWTH);
+        let segments = self.frames.stack_segments.saturating_add(STACK_GROWTH);
         self.reserve(segments)?;
-        self.stack_segments = segments;
+        self.frames.stack_segments = segments;
         let result = stacker::maybe_grow(STACK_RED_ZONE, STACK_GROWTH, || {
-            let saved = std::mem::replace(&mut self.stack_floor, stack_floor());
+            let saved = std::mem::replace(&mut self.frames.stack_floor, stack_floor());
             let result = f(self);
-            self.stack_floor = saved;
+            self.frames.stack_floor = saved;
             result
         });
-        self.stack_segments -= STACK_GROWTH;
+        self.frames.stack_segments -= STACK_GROWTH;
         result
     }
 
@@ -226,30 +128,30 @@ impl Machine {
     pub fn sync_picture(&mut self) {
         let globals = &self.globals;
         let global = |slot: Option<u32>| slot.and_then(|s| globals.get(s as usize));
-        if let Some(Value::Projection(p)) = global(self.projection_slot) {
-            self.picture.projection = **p;
+        if let Some(Value::Projection(p)) = global(self.host.projection_slot) {
+            self.host.picture.projection = **p;
         }
-        if let Some(Value::Picture(flags)) = global(self.picture_slot) {
-            self.picture.flags = *flags;
+        if let Some(Value::Picture(flags)) = global(self.host.picture_slot) {
+            self.host.picture.flags = *flags;
         }
         // `render` at its initial -1 is unset: DQ's own view (see `Picture::view`).
-        if let Some(Value::Int(r)) = global(self.render_slot) {
-            self.picture.render = (*r != -1).then_some(*r);
+        if let Some(Value::Int(r)) = global(self.host.render_slot) {
+            self.host.picture.render = (*r != -1).then_some(*r);
         }
     }
 
     /// Prints text as `write` does, within the output limit.
     pub fn print(&mut self, text: &str) -> Result<(), RtError> {
-        self.written = self.written.saturating_add(text.len());
-        if self.written > self.limits.max_output {
+        self.budget.written = self.budget.written.saturating_add(text.len());
+        if self.budget.written > self.budget.limits.max_output {
             return Err(RtError::new(format!(
                 "output limit reached: more than {} bytes written",
-                self.limits.max_output
+                self.budget.limits.max_output
             )));
         }
-        match &mut self.output {
+        match &mut self.host.output {
             Output::Stdout => {
-                self.progress.before_output(text);
+                self.host.progress.before_output(text);
                 // A closed pipe or a full disk stops the run; the `dq` command tells which
                 // (see `crate::stdout`).
                 crate::stdout::write(text).map_err(RtError::new)?;
@@ -262,13 +164,21 @@ impl Machine {
     #[inline]
     fn load(&self, place: Place) -> Result<Value, RtError> {
         let v = match place {
-            Place::Local(s) => self.stack.get(self.base + s as usize).cloned(),
+            Place::Local(s) => self
+                .frames
+                .stack
+                .get(self.frames.base + s as usize)
+                .cloned(),
             Place::Global(s) => self.globals.get(s as usize).cloned(),
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => Some(c.borrow().clone()),
                 _ => None,
             },
-            Place::Capture(s) => self.captures.get(s as usize).map(|c| c.borrow().clone()),
+            Place::Capture(s) => self
+                .frames
+                .captures
+                .get(s as usize)
+                .map(|c| c.borrow().clone()),
             Place::GlobalCell(s) => match self.globals.get(s as usize) {
                 Some(Value::Cell(c)) => Some(c.borrow().clone()),
                 _ => None,
@@ -280,16 +190,16 @@ impl Machine {
     #[inline]
     fn store(&mut self, place: Place, v: Value) -> Result<(), RtError> {
         let slot = match place {
-            Place::Local(s) => self.stack.get_mut(self.base + s as usize),
+            Place::Local(s) => self.frames.stack.get_mut(self.frames.base + s as usize),
             Place::Global(s) => self.globals.get_mut(s as usize),
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => {
                     *c.borrow_mut() = v;
                     return Ok(());
                 }
                 _ => None,
             },
-            Place::Capture(s) => match self.captures.get(s as usize) {
+            Place::Capture(s) => match self.frames.captures.get(s as usize) {
                 Some(c) => {
                     *c.borrow_mut() = v;
                     return Ok(());
@@ -316,7 +226,7 @@ impl Machine {
     /// The cell behind a captured place, for building a closure.
     fn cell(&self, place: Place) -> Result<Cell, RtError> {
         match place {
-            Place::LocalCell(s) => match self.stack.get(self.base + s as usize) {
+            Place::LocalCell(s) => match self.frames.stack.get(self.frames.base + s as usize) {
                 Some(Value::Cell(c)) => Ok(c.clone()),
                 _ => Err(RtError::new(
                     "internal error: captured variable is not a cell",
@@ -329,6 +239,7 @@ impl Machine {
                 )),
             },
             Place::Capture(s) => self
+                .frames
                 .captures
                 .get(s as usize)
                 .cloned()
@@ -341,7 +252,7 @@ impl Machine {
     /// so that closures made in different iterations of a loop hold different variables.
     fn declare(&mut self, place: Place, v: Value) -> Result<(), RtError> {
         let slot = match place {
-            Place::LocalCell(s) => self.stack.get_mut(self.base + s as usize),
+            Place::LocalCell(s) => self.frames.stack.get_mut(self.frames.base + s as usize),
             Place::GlobalCell(s) => self.globals.get_mut(s as usize),
             _ => return self.store(place, v),
         };
@@ -374,10 +285,7 @@ fn stack_floor() -> usize {
     }
 }
 
-/// When less than this much stack is left, recursion continues on a fresh segment…
-pub(crate) const STACK_RED_ZONE: usize = 128 * 1024;
-/// …of this size.
-pub(crate) const STACK_GROWTH: usize = 4 * 1024 * 1024;
+pub(crate) use crate::guard::{STACK_GROWTH, STACK_RED_ZONE};
 
 fn index_error(i: i64, len: usize) -> RtError {
     RtError::new(format!(

@@ -7,7 +7,7 @@
 use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
 use super::Builtin;
-use crate::eval::{Machine, RtError};
+use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -38,7 +38,7 @@ fn span_end(s: &str, from: usize, n: i64) -> usize {
     }
 }
 
-fn text(m: &mut Machine, s: String) -> Result<Value, RtError> {
+fn text(m: &mut dyn Runtime, s: String) -> Result<Value, RtError> {
     m.check_text_len(s.len())?;
     Ok(Value::string(s))
 }
@@ -60,7 +60,7 @@ fn rfind(s: &str, t: &str, pos: i64) -> i64 {
     s[..limit].rfind(t).map_or(-1, |b| char_index(s, b))
 }
 
-fn split(m: &mut Machine, s: &str, delimiter: &str) -> Result<Value, RtError> {
+fn split(m: &mut dyn Runtime, s: &str, delimiter: &str) -> Result<Value, RtError> {
     let parts: Vec<&str> = if delimiter.is_empty() {
         s.split_whitespace().collect()
     } else {

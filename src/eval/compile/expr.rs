@@ -5,9 +5,9 @@
 use super::census::made;
 use super::{not_a, Compiler, Repr, ValFn};
 use crate::check::ir::{Ex, ExKind, Place};
-use crate::eval::ops::{self, convert, field};
 use crate::eval::{index_error, Closure, Machine, RtError};
-use crate::value::{Array, Value};
+use crate::ops::{self, convert, field};
+use crate::value::{Array, FunctionCode, Value};
 use std::rc::Rc;
 
 impl Compiler {
@@ -71,7 +71,7 @@ impl Compiler {
             ExKind::Load(Place::Local(s)) => {
                 made!("boxed Load local");
                 let s = *s as usize;
-                Box::new(move |m| match m.stack.get(m.base + s) {
+                Box::new(move |m| match m.frames.stack.get(m.frames.base + s) {
                     Some(v) => Ok(v.clone()),
                     None => Err(RtError::new("internal error: variable slot out of range")),
                 })
@@ -256,7 +256,7 @@ impl Compiler {
                 Box::new(move |m| {
                     Ok(Value::Function(Rc::new(Closure::Builtin {
                         id,
-                        name: crate::stdlib::builtin_name(id, m.natives.len()),
+                        name: m.library.name(id),
                     })))
                 })
             }
@@ -270,7 +270,7 @@ impl Compiler {
                         .map(|p| m.cell(*p))
                         .collect::<Result<Vec<_>, _>>()?;
                     Ok(Value::Function(Rc::new(Closure::User {
-                        code: code.clone(),
+                        code: code.clone() as Rc<dyn FunctionCode>,
                         captures: cells.into(),
                     })))
                 })

@@ -5,8 +5,8 @@
 use super::{not_a, BoolFn, Compiled, DqFn, IntFn, RealFn};
 use crate::algebra::DualQuat;
 use crate::check::ir::BinOp;
-use crate::eval::ops::{int_arith, real_arith};
 use crate::eval::{Machine, RtError};
+use crate::ops::{int_arith, real_arith};
 use crate::syntax::ast::Span;
 use crate::value::Value;
 
@@ -83,8 +83,9 @@ impl<T: Plain> Src<T> for L {
     #[inline(always)]
     fn get(&self, m: &mut Machine) -> Result<T, RtError> {
         match m
+            .frames
             .stack
-            .get(m.base + self.0 as usize)
+            .get(m.frames.base + self.0 as usize)
             .and_then(T::from_value)
         {
             Some(x) => Ok(x),

@@ -117,7 +117,7 @@ impl Compiler {
                 update(*place, value, *yield_old, move |x, y| {
                     match op_int(op, x, y) {
                         Some(n) => Ok(n),
-                        None => crate::eval::ops::int_arith(op, x, y)
+                        None => crate::ops::int_arith(op, x, y)
                             .map_err(|msg| RtError::new(msg).at(span)),
                     }
                 })
@@ -180,7 +180,7 @@ impl Compiler {
                 let value = self.real(value);
                 let op = *op;
                 update(*place, value, *yield_old, move |x, y| {
-                    crate::eval::ops::real_arith(op, x, y).map_err(|msg| RtError::new(msg).at(span))
+                    crate::ops::real_arith(op, x, y).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
             _ => {
@@ -309,7 +309,7 @@ impl Compiler {
     }
 }
 
-/// The quick int operators, `None` on overflow (then [`crate::eval::ops::int_arith`] says
+/// The quick int operators, `None` on overflow (then [`crate::ops::int_arith`] says
 /// which).
 #[inline(always)]
 fn op_int(op: BinOp, x: i64, y: i64) -> Option<i64> {
@@ -343,7 +343,7 @@ fn read<T: Plain>(operand: Operand<T>) -> Compiled<T> {
 #[inline(always)]
 pub(super) fn write_plain<T: Plain>(m: &mut Machine, place: Place, x: T) -> Result<(), RtError> {
     let slot = match place {
-        Place::Local(s) => m.stack.get_mut(m.base + s as usize),
+        Place::Local(s) => m.frames.stack.get_mut(m.frames.base + s as usize),
         Place::Global(s) => m.globals.get_mut(s as usize),
         _ => return m.store(place, x.into_value()),
     };
@@ -369,7 +369,11 @@ fn store<T: Plain>(place: Place, v: Compiled<T>) -> Compiled<T> {
 #[inline(always)]
 fn read_place<T: Plain>(m: &mut Machine, place: Place) -> Result<Option<T>, RtError> {
     Ok(match place {
-        Place::Local(s) => m.stack.get(m.base + s as usize).and_then(T::from_value),
+        Place::Local(s) => m
+            .frames
+            .stack
+            .get(m.frames.base + s as usize)
+            .and_then(T::from_value),
         Place::Global(s) => m.globals.get(s as usize).and_then(T::from_value),
         _ => T::from_value(&m.load(place)?),
     })
