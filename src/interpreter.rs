@@ -280,6 +280,15 @@ impl Interpreter {
         self.check_only(file, &source)
     }
 
+    /// Checks `source` as the text of the file at `path` (its imports found beside it) without
+    /// reading the file: an editor checks what is typed before it is saved.
+    pub fn check_text_at(&mut self, path: &Path, source: &str) -> Result<(), Diagnostics> {
+        self.machine.start_guard();
+        let file = self.session.sources.add(path.display().to_string(), source);
+        self.session.set_file_path(file, path.to_path_buf());
+        self.check_only(file, source)
+    }
+
     fn check_only(&mut self, file: FileId, source: &str) -> Result<(), Diagnostics> {
         let mark = self.session.mark();
         let result = self.check_file(file, source).map(|_| ());

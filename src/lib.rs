@@ -21,8 +21,8 @@
 //!    the narrow context ([`runtime::Runtime`]) built-ins see of the machine;
 //! 7. [`check`], whose IR ([`check::ir`]) the evaluator runs;
 //! 8. [`eval`] and [`stdlib`], side by side: neither imports the other;
-//! 9. [`interpreter`] and [`repl`], which make the library once ([`stdlib::library`]) and hand
-//!    it to the checker's session and the machine.
+//! 9. [`interpreter`], [`repl`] and [`lsp`], which make the library once
+//!    ([`stdlib::library`]) and hand it to the checker's session and the machine.
 
 pub mod algebra;
 pub mod check;
@@ -33,6 +33,7 @@ pub mod eval;
 pub mod files;
 pub mod guard;
 pub mod interpreter;
+pub mod lsp;
 pub mod metered;
 pub mod operator;
 pub mod ops;

@@ -194,6 +194,9 @@ enum Command {
     },
     /// The interactive REPL.
     Repl,
+    /// A language server over standard input and output, for editors (diagnostics as you
+    /// type, hover, completion, signature help, go to definition, document symbols).
+    Lsp,
 }
 
 impl LimitArgs {
@@ -340,6 +343,13 @@ fn run(cli: Cli) -> ExitCode {
                 Err(d) => report(&interp, &d),
             }
         }
+        (Some(Command::Lsp), _, _) => match dq::lsp::run() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("dq lsp: {e}");
+                ExitCode::from(2)
+            }
+        },
         (Some(Command::Repl), _, _) | (None, None, None) => {
             stop_on_signals(&interp, true);
             dq::repl::run(interp)

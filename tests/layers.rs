@@ -31,7 +31,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("runtime", &["runtime"]),
     ("checker", &["check"]),
     ("evaluator and library", &["eval", "stdlib"]),
-    ("hosts", &["interpreter", "repl", "<root>"]),
+    ("hosts", &["interpreter", "repl", "lsp", "<root>"]),
 ];
 
 fn layer_of(module: &str) -> Option<usize> {
@@ -98,7 +98,12 @@ fn references(text: &str) -> Vec<(String, usize)> {
                 out.push(("<root>".to_string(), n + 1));
             } else if rest.starts_with('{') {
                 // `use crate::{a::X, b::Y}`: each item's first segment.
-                let group = rest[1..].split('}').next().unwrap_or("");
+                let group = rest
+                    .strip_prefix('{')
+                    .unwrap_or(rest)
+                    .split('}')
+                    .next()
+                    .unwrap_or("");
                 for item in group.split(',') {
                     let item = item.trim();
                     let first: String = item

@@ -387,6 +387,31 @@ impl<'s> Checker<'s> {
     }
 }
 
+/// The fields a value of type `t` has, for completion.
+pub fn field_names(t: &Type) -> Vec<&'static str> {
+    const NAMES: [&str; 14] = [
+        "x",
+        "y",
+        "z",
+        "w",
+        "a",
+        "b",
+        "q",
+        "qo",
+        "Q0",
+        "Q1",
+        "Q2",
+        "Q3",
+        "keepAspect",
+        "length",
+    ];
+    let array = matches!(t, Type::Array(_));
+    NAMES
+        .into_iter()
+        .filter(|n| field_of(t, n).is_some() || (array && *n == "length"))
+        .collect()
+}
+
 pub(super) fn field_of(t: &Type, name: &str) -> Option<(Field, Type)> {
     use Type::*;
     Some(match (t, name) {

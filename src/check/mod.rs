@@ -32,6 +32,7 @@ mod session;
 mod statements;
 mod talk;
 
+pub use expressions::field_names;
 pub use session::{well_known, Mark, Session};
 
 use crate::diagnostic::{Diagnostic, Phase};
