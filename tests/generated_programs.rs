@@ -675,6 +675,24 @@ impl<'a> Gen<'a> {
             );
             self.line(1, &format!("write({g}(), {});", p.name));
         }
+        // A local of an int call of one int argument (`int a = fib(n - 1);`).
+        let int_of_int: Vec<Func> = self
+            .funcs
+            .iter()
+            .filter(|f| f.ret == Some(Ty::Int) && f.params == [Ty::Int])
+            .cloned()
+            .collect();
+        if !int_of_int.is_empty() && self.pick(2) == 0 {
+            let f = int_of_int[self.pick(int_of_int.len())].clone();
+            let arg = self.expr(Ty::Int, 1);
+            let v = self.fresh("v");
+            self.line(1, &format!("int {v} = {}({arg});", f.name));
+            self.vars.push(Var {
+                name: v,
+                ty: Ty::Int,
+                array: false,
+            });
+        }
         let n = self.pick(4);
         self.statements(n, 1, 2);
         if self.pick(3) == 0 {

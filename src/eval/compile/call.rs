@@ -165,6 +165,26 @@ impl Compiler {
         }
     }
 
+    /// A call of one `int` argument, to be run inside another closure (see [`CallOneInt`]).
+    pub(super) fn call_one_int(&mut self, e: &Ex) -> Option<CallOneInt> {
+        let ExKind::CallValue { callee, args, .. } = &e.kind else {
+            return None;
+        };
+        let [Some(arg)] = args.as_slice() else {
+            return None;
+        };
+        if Repr::of(arg) != Repr::Int {
+            return None;
+        }
+        let callee = self.callee(callee);
+        let arg = self.int(arg);
+        Some(CallOneInt {
+            callee,
+            arg,
+            span: e.span,
+        })
+    }
+
     /// A call of a function value, its result of type `T` (a user function of that type
     /// returns it plain).
     pub(super) fn call<T: Returns>(
@@ -177,20 +197,10 @@ impl Compiler {
         let args: Vec<Arg> = args.iter().map(|a| self.argument(a)).collect();
         // The common call of one int argument, without the loop.
         let args = match <[Arg; 1]>::try_from(args) {
-            Ok([Arg::Int(a)]) => {
+            Ok([Arg::Int(arg)]) => {
                 made!("call one int");
-                return Box::new(move |m| {
-                    let closure = callee(m)?;
-                    let n = a(m)?;
-                    let base = m.stack.len();
-                    m.stack.push_int(n);
-                    match &*closure {
-                        Closure::User { code, captures } => {
-                            invoke(m, code, captures, base, span, T::run)
-                        }
-                        _ => call_other::<T>(m, &closure, &[true], base, span),
-                    }
-                });
+                let call = CallOneInt { callee, arg, span };
+                return Box::new(move |m| call.run(m));
             }
             Ok([other]) => vec![other],
             Err(args) => args,
@@ -249,6 +259,29 @@ impl Compiler {
             m.arg_pool.push(buf);
             result.map_err(|err| err.at(span))
         }))
+    }
+}
+
+/// A call of one `int` argument (`fib(n - 1)`), its argument written straight into the
+/// callee's slot. Its own closure, or inlined into the closure of a statement that uses it
+/// (`int a = fib(n - 1);`), which saves a closure call a call.
+pub(super) struct CallOneInt {
+    callee: Compiled<Rc<Closure>>,
+    arg: Compiled<i64>,
+    span: Span,
+}
+
+impl CallOneInt {
+    #[inline(always)]
+    pub(super) fn run<T: Returns>(&self, m: &mut Machine) -> Result<T, RtError> {
+        let closure = (self.callee)(m)?;
+        let n = (self.arg)(m)?;
+        let base = m.stack.len();
+        m.stack.push_int(n);
+        match &*closure {
+            Closure::User { code, captures } => invoke(m, code, captures, base, self.span, T::run),
+            _ => call_other::<T>(m, &closure, &[true], base, self.span),
+        }
     }
 }
 

@@ -70,15 +70,15 @@ fn element<T: Element, I: Src<i64>>(place: Place, i: I, spans: (Span, Span, Span
 }
 
 /// `a[i] = v;` with the array in `place`'s slot.
-fn store_element<T: Stored>(
+fn store_element<T: Stored, I: Src<i64>>(
     place: Place,
-    i: Compiled<i64>,
+    i: I,
     v: Compiled<T>,
     array_span: Span,
     index_span: Span,
 ) -> StFn {
     Box::new(move |m| {
-        let i = i(m)?;
+        let i = i.get(m)?;
         let v = v(m)?;
         let mut items = array_in(m, place, array_span)?.borrow_mut();
         let len = items.len();
@@ -163,16 +163,32 @@ impl Compiler {
         if !pure(index, 0) || !pure(value, 0) {
             return None;
         }
-        let (array_span, index_span) = (array.span, index.span);
-        let i = self.int(index);
-        Some(match Repr::of(value) {
+        let spans = (array.span, index.span);
+        // The index read in place when it is a variable (`a[i] = …` in a loop).
+        Some(match self.int_operand(index) {
+            Operand::Local(s, at) => self.store_value(place, L(s, at), value, spans),
+            Operand::Global(s, at) => self.store_value(place, G(s, at), value, spans),
+            Operand::Const(k) => self.store_value(place, K(k), value, spans),
+            Operand::Node(f) => self.store_value(place, N(f), value, spans),
+        })
+    }
+
+    /// `a[i] = v;` by the type of `v`.
+    fn store_value<I: Src<i64>>(
+        &mut self,
+        place: Place,
+        i: I,
+        value: &Ex,
+        (array_span, index_span): (Span, Span),
+    ) -> StFn {
+        match Repr::of(value) {
             Repr::Int => store_element(place, i, self.int(value), array_span, index_span),
             Repr::Real => store_element(place, i, self.real(value), array_span, index_span),
             _ => {
                 let v = self.value(value);
                 store_element(place, i, v, array_span, index_span)
             }
-        })
+        }
     }
 
     /// The statement `a.push(v);` with `a` an array variable and `v` pure.
@@ -185,23 +201,37 @@ impl Compiler {
             return None;
         }
         let (span, array_span) = (e.span, array.span);
-        let v = self.value(value);
-        Some(Box::new(move |m| {
-            let v = v(m)?;
-            let max = m.limits.max_array_len;
-            let (len, capacity) = {
-                let mut items = array_in(m, place, array_span)?.borrow_mut();
-                // With room in the buffer and under the length limit, `check_push` has
-                // nothing to reserve or charge: the element goes straight in.
-                if items.len() < items.capacity() && items.len() < max {
-                    items.push(v);
-                    return Ok(Flow::Normal);
-                }
-                (items.len(), items.capacity())
-            };
-            m.check_push(len, capacity).map_err(|err| err.at(span))?;
-            array_in(m, place, array_span)?.borrow_mut().push(v);
-            Ok(Flow::Normal)
-        }))
+        Some(match Repr::of(value) {
+            // An int computed plain and boxed where it is pushed.
+            Repr::Int => push(place, self.int(value), span, array_span),
+            Repr::Real => push(place, self.real(value), span, array_span),
+            _ => push(place, self.value(value), span, array_span),
+        })
     }
+}
+
+/// `a.push(v);` with the array in `place`'s slot.
+fn push<T: Into<Value> + 'static>(
+    place: Place,
+    v: Compiled<T>,
+    span: Span,
+    array_span: Span,
+) -> StFn {
+    Box::new(move |m| {
+        let v: Value = v(m)?.into();
+        let max = m.limits.max_array_len;
+        let (len, capacity) = {
+            let mut items = array_in(m, place, array_span)?.borrow_mut();
+            // With room in the buffer and under the length limit, `check_push` has
+            // nothing to reserve or charge: the element goes straight in.
+            if items.len() < items.capacity() && items.len() < max {
+                items.push(v);
+                return Ok(Flow::Normal);
+            }
+            (items.len(), items.capacity())
+        };
+        m.check_push(len, capacity).map_err(|err| err.at(span))?;
+        array_in(m, place, array_span)?.borrow_mut().push(v);
+        Ok(Flow::Normal)
+    })
 }

@@ -40,6 +40,9 @@ macro_rules! plain {
             fn write(slot: &mut Value, x: Self) {
                 match slot {
                     Value::$variant(old) => *old = x,
+                    // A fresh frame's slot: `Void` owns nothing, so it is overwritten
+                    // without the general drop's call.
+                    Value::Void => std::mem::forget(std::mem::replace(slot, Value::$variant(x))),
                     _ => *slot = Value::$variant(x),
                 }
             }

@@ -6,8 +6,8 @@
 
 use super::census::made;
 use super::operand::Plain;
-use super::{Compiled, Compiler, Flow, StFn};
-use crate::check::ir::{Ex, St, StKind};
+use super::{Compiled, Compiler, Flow, Repr, StFn};
+use crate::check::ir::{Ex, Place, St, StKind};
 use crate::eval::{Machine, RtError};
 use crate::value::Value;
 
@@ -106,10 +106,53 @@ impl Compiler {
                     return Box::new(move |m| if cond(m)? { then(m) } else { otherwise(m) });
                 }
             }
+            // `int a = …;` then the rest: one closure, without a statement's closure and
+            // the sequence's loop between them (a function's locals cost no more than its
+            // arguments).
+            StKind::Declare(Place::Local(slot), init) => {
+                let repr = Repr::of(init);
+                if repr != Repr::Value {
+                    made!("tail declare plain");
+                }
+                // `int a = f(n - 1);`: the call inside the declaration's closure.
+                if repr == Repr::Int {
+                    if let Some(call) = self.call_one_int(init) {
+                        made!("tail declare call");
+                        let (slot, after) = (*slot as usize, self.tail::<T>(rest));
+                        return Box::new(move |m| {
+                            let x: i64 = call.run(m)?;
+                            write_local(m, slot, x)?;
+                            after(m)
+                        });
+                    }
+                }
+                match repr {
+                    Repr::Int => {
+                        let init = self.int(init);
+                        return then_local(*slot, init, self.tail(rest));
+                    }
+                    Repr::Real => {
+                        let init = self.real(init);
+                        return then_local(*slot, init, self.tail(rest));
+                    }
+                    Repr::DualQuat => {
+                        let init = self.dualquat(init);
+                        return then_local(*slot, init, self.tail(rest));
+                    }
+                    Repr::Bool => {
+                        let init = self.bool(init);
+                        return then_local(*slot, init, self.tail(rest));
+                    }
+                    Repr::Value => {}
+                }
+            }
             _ => {}
         }
         // A run of statements with no `return` in them, then the rest.
-        let plain = sts.iter().take_while(|st| !has_return(st)).count();
+        let plain = sts
+            .iter()
+            .take_while(|st| !has_return(st) && !declares_plain_local(st))
+            .count();
         if plain > 0 {
             made!("tail sequence");
             // They end normally (no `return`, and no `break` or `continue` outside a loop).
@@ -147,6 +190,37 @@ impl Compiler {
             Ok(Flow::Normal)
         })
     }
+}
+
+/// Writes `init`'s value into the local `slot`, then runs `after`.
+fn then_local<P: Plain, T: 'static>(
+    slot: u32,
+    init: Compiled<P>,
+    after: Compiled<T>,
+) -> Compiled<T> {
+    let slot = slot as usize;
+    Box::new(move |m| {
+        let x = init(m)?;
+        write_local(m, slot, x)?;
+        after(m)
+    })
+}
+
+#[inline(always)]
+fn write_local<P: Plain>(m: &mut Machine, slot: usize, x: P) -> Result<(), RtError> {
+    match m.stack.get_mut(m.base + slot) {
+        Some(place) => {
+            P::write(place, x);
+            Ok(())
+        }
+        None => Err(RtError::new("internal error: variable slot out of range")),
+    }
+}
+
+/// Whether `st` declares a local of a plain type, which [`Compiler::tail_node`] runs inside
+/// the closure of what follows it.
+fn declares_plain_local(st: &St) -> bool {
+    matches!(&st.kind, StKind::Declare(Place::Local(_), init) if Repr::of(init) != Repr::Value)
 }
 
 /// Whether every way through `st` ends in a `return`.
