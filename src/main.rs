@@ -318,7 +318,11 @@ fn run(cli: Cli) -> ExitCode {
         Ok(l) => l,
         Err(e) => return usage_error(&e),
     };
-    let mut interp = Interpreter::new();
+    // Never dropped: the process ends when `run` returns, and freeing the session's tables
+    // and the compiled program first took 8% of a one-line script's start-up. (Nothing in
+    // it needs its drop: output is written as it goes, a picture file is committed or
+    // removed by the renderer.)
+    let mut interp = std::mem::ManuallyDrop::new(Interpreter::new());
     interp.set_limits(limits);
     if let Some(k) = cli.render {
         if let Err(e) = interp.picture_mut().set_resolution(k as f64) {
@@ -342,7 +346,7 @@ fn run(cli: Cli) -> ExitCode {
         }
         (Some(Command::Repl), _, _) | (None, None, None) => {
             stop_on_signals(&interp, true);
-            dq::repl::run(interp)
+            dq::repl::run(std::mem::ManuallyDrop::into_inner(interp))
         }
         (None, _, Some(code)) => {
             stop_on_signals(&interp, false);
