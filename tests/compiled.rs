@@ -167,6 +167,41 @@ fn every_way_of_writing_fib_computes_it() {
     assert_eq!(output(source), "6765 6765 6765 6765 6765 6765 6765\n");
 }
 
+/// A body's locals of each plain type, each declaration one closure with what follows it (a
+/// call of one int argument inside it), between other statements; an error in a declared
+/// call keeps its span.
+#[test]
+fn plain_locals_declared_in_a_body_of_every_type() {
+    let source = "int twice(int n) { return 2 * n; }\n\
+        real f(real x) {\n\
+          real y = x * x;\n\
+          write(y);\n\
+          bool big = y > 10;\n\
+          int k = twice(3);\n\
+          dualquat q = point((1, 2, 3)) * point((4, 5, 6));\n\
+          write(q);\n\
+          if (big) return y + k;\n\
+          return -y - k;\n\
+        }\n\
+        write(f(4), f(1));\n\
+        write(point((1, 2, 3)) * point((4, 5, 6)));\n";
+    let out = output(source);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 6, "{out}");
+    assert_eq!(
+        (lines[0], lines[2], lines[4]),
+        ("16", "1", "22 -7"),
+        "{out}"
+    );
+    // The local holds what the same product computes at top level.
+    assert_eq!((lines[1], lines[3]), (lines[5], lines[5]), "{out}");
+    let (msg, at) = failure(
+        "int boom(int n) { return 1 # n; }\nint g(int n) { int a = boom(n); return a + 1; }\nwrite(g(0));",
+    );
+    assert!(msg.contains("division by zero"), "{msg}");
+    assert_eq!(at, "1 # n");
+}
+
 #[test]
 fn early_returns_in_every_position() {
     // Each function is written out in Rust below; both are asked for the same inputs.

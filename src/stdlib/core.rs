@@ -105,20 +105,19 @@ fn sum_values(a: &Array) -> Result<Value, RtError> {
     let items = a.borrow();
     // An array of ints (or of reals) summed plain, in order; anything else, or an int
     // overflow (for its message), by the general loop below.
-    if let Some(total) = items.iter().try_fold(0i64, |acc, v| match v {
+    let ints = items.iter().try_fold(0i64, |acc, v| match v {
         Value::Int(n) => acc.checked_add(*n),
         _ => None,
-    }) {
-        if !items.is_empty() {
-            return Ok(Value::Int(total));
-        }
-    } else if let Some(total) = items.iter().try_fold(None, |acc: Option<f64>, v| match v {
+    });
+    if let (Some(total), false) = (ints, items.is_empty()) {
+        return Ok(Value::Int(total));
+    }
+    let reals = items.iter().try_fold(None, |acc: Option<f64>, v| match v {
         Value::Real(x) => Some(Some(acc.map_or(*x, |a| a + x))),
         _ => None,
-    }) {
-        if let Some(total) = total {
-            return Ok(Value::Real(total));
-        }
+    });
+    if let Some(Some(total)) = reals {
+        return Ok(Value::Real(total));
     }
     let mut acc: Option<Value> = None;
     for v in items.iter() {
