@@ -469,6 +469,35 @@ fn a_long_chain_of_early_returns_runs_on_a_small_thread() {
     assert_eq!(out.unwrap(), "0 9998 -1\n");
 }
 
+/// 5,000 declarations in a body nest 5,000 closures deep (each runs what follows it): they
+/// run, and are freed, on a small thread.
+#[test]
+fn a_long_run_of_declarations_runs_on_a_small_thread() {
+    let body: String = (1..5000)
+        .map(|i| format!("  int v{i} = v{} + {i};\n", i - 1))
+        .collect();
+    let program =
+        format!("int f(int n) {{\n  int v0 = n;\n{body}  return v4999;\n}}\nwrite(f(0), f(7));\n");
+    let out = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || {
+            let mut dq = Interpreter::new();
+            dq.capture_output();
+            dq.set_limits(Limits {
+                max_memory: None,
+                ..Limits::default()
+            });
+            dq.run("decls.dq", &program)
+                .map_err(|d| dq.render(&d, false))?;
+            Ok::<_, String>(dq.take_output())
+        })
+        .unwrap()
+        .join()
+        .expect("the compiled declarations overflowed a 256 KiB stack");
+    // v4999 = n + (1 + 2 + … + 4999).
+    assert_eq!(out.unwrap(), "12497500 12497507\n");
+}
+
 #[test]
 fn sum_adds_ints_and_reals_in_place_and_reports_an_overflow() {
     assert_eq!(
