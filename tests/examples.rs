@@ -18,6 +18,8 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("arrows3", 300, 300),
     ("hidden_lines", 400, 300),
     ("shapes", 460, 230),
+    ("kinematics", 400, 400),
+    ("robot_arm", 500, 500),
 ];
 
 fn examples_dir() -> PathBuf {

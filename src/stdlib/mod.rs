@@ -9,6 +9,7 @@ mod convert;
 mod core;
 mod draw;
 mod geometry;
+mod kinematics;
 mod planar;
 mod talk;
 mod three;
@@ -157,6 +158,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(planar::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
+    out.extend(kinematics::sections());
     out.extend(asy_settings::sections());
     // LIBRARY-SECTIONS
     // The talk's library last: bound only by its import.
