@@ -36,6 +36,7 @@ mod arrowhead;
 pub mod axes;
 pub mod bounds;
 mod bsp;
+mod clip;
 mod depth;
 mod encode;
 mod hidden;
@@ -255,6 +256,8 @@ enum Item2 {
     Fill(Path2, Pen),
     Dot(Vec2, Pen),
     Label(String, Vec2, Vec2, Pen),
+    /// `clip(g)`: what is drawn before it kept only inside the cyclic g (see `clip`).
+    Clip(Path2),
 }
 
 /// A picture: drawing commands collected for output.
@@ -609,10 +612,11 @@ impl Picture {
                 Item2::Label(_, at, _, pen) => {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))
                 }
+                Item2::Clip(path) => ("a clip", bounds::path2(path)),
             };
             checked.map_err(|e| named(k, "2-D", what, e))?;
         }
-        Ok(())
+        self.check_clips()
     }
 }
 

@@ -86,6 +86,10 @@ fn state_name(k: usize) -> String {
 /// The page's drawing operators, in pixels (y down) under a flip to PDF's y up, and the
 /// opacities they use.
 struct PageContent {
+    /// The flip to y down and the line style, before everything.
+    header: Vec<u8>,
+    /// What is drawn up to the last clip (wrapped in it).
+    done: Vec<u8>,
     content: Content,
     /// Opacity in thousandths → its index among the page's graphics states.
     opacities: BTreeMap<u16, usize>,
@@ -93,18 +97,21 @@ struct PageContent {
 
 impl PageContent {
     fn new(height: f64) -> PageContent {
-        let mut content = Content::new();
-        content.transform([1.0, 0.0, 0.0, -1.0, 0.0, height as f32]);
-        content.set_line_cap(LineCapStyle::RoundCap);
-        content.set_line_join(LineJoinStyle::RoundJoin);
+        let mut header = Content::new();
+        header.transform([1.0, 0.0, 0.0, -1.0, 0.0, height as f32]);
+        header.set_line_cap(LineCapStyle::RoundCap);
+        header.set_line_join(LineJoinStyle::RoundJoin);
         PageContent {
-            content,
+            header: header.finish().into_vec(),
+            done: Vec::new(),
+            content: Content::new(),
             opacities: BTreeMap::new(),
         }
     }
 
     fn shape(&mut self, shape: &Shape, (w, h): (u32, u32)) {
         let (color, dashed, excluded) = match shape {
+            Shape::Clip { outline } => return self.clip(outline),
             Shape::Fill { color, .. } | Shape::Dot { color, .. } => (*color, false, &[][..]),
             Shape::Stroke {
                 color,
@@ -162,10 +169,33 @@ impl PageContent {
                 self.circle(*centre, *radius);
                 self.content.fill_nonzero();
             }
+            Shape::Clip { .. } => {}
         }
         if scoped {
             self.content.restore_state();
         }
+    }
+
+    /// `clip(g)`: everything so far inside a saved state clipped to the outline (PDF clips
+    /// only what follows, so what came before is moved after the clip).
+    fn clip(&mut self, outline: &[Seg]) {
+        let before = std::mem::replace(&mut self.content, Content::new()).finish();
+        self.content.save_state();
+        self.outline(outline);
+        self.content.clip_nonzero();
+        self.content.end_path();
+        let mut wrapped = std::mem::replace(&mut self.content, Content::new())
+            .finish()
+            .into_vec();
+        // Operators are separated by white space; a finished stream does not end with it.
+        wrapped.push(b'\n');
+        wrapped.extend_from_slice(&self.done);
+        wrapped.extend_from_slice(&before);
+        wrapped.push(b'\n');
+        self.content.restore_state();
+        wrapped.extend_from_slice(&std::mem::replace(&mut self.content, Content::new()).finish());
+        wrapped.push(b'\n');
+        self.done = wrapped;
     }
 
     /// A polyline as a path (not yet painted).
@@ -245,7 +275,11 @@ impl PageContent {
             .into_iter()
             .map(|(_, a)| a as f32 / 1000.0)
             .collect();
-        (self.content.finish().into_vec(), alphas)
+        let mut bytes = self.header;
+        bytes.push(b'\n');
+        bytes.extend_from_slice(&self.done);
+        bytes.extend_from_slice(&self.content.finish());
+        (bytes, alphas)
     }
 }
 

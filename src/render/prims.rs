@@ -230,6 +230,12 @@ impl Picture {
                     prims2.push(label_prim(s, *at, *align, pen, guard)?);
                 }
             }
+            Item2::Clip(path) => {
+                let pts = flatten2(path, guard)?;
+                if pts.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
+                    prims2.push(Prim::Clip { pts });
+                }
+            }
         }
         Ok(prims2)
     }

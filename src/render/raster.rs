@@ -230,6 +230,26 @@ impl Boxes {
         b.1 = Vec2::new(b.1.x.max(p.x), b.1.y.max(p.y));
     }
 
+    /// Asymptote's `bounds.clip`: what is taken in so far cut to the box lo..hi. A point
+    /// inside keeps its padding (which may reach a little beyond); one outside moves onto
+    /// the box, without its padding.
+    fn clip(&mut self, lo: Vec2, hi: Vec2) {
+        if !(lo.x <= hi.x && lo.y <= hi.y) {
+            return;
+        }
+        let inside = |p: Vec2| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+        let onto = |p: Vec2| Vec2::new(p.x.clamp(lo.x, hi.x), p.y.clamp(lo.y, hi.y));
+        let mut cut = Boxes::default();
+        for (p, pad) in std::mem::take(self).extents() {
+            if inside(p) {
+                cut.add((p, pad));
+            } else {
+                cut.add((onto(p), [0.0; 4]));
+            }
+        }
+        *self = cut;
+    }
+
     fn extents(self) -> Vec<Ext> {
         self.0
             .into_iter()
@@ -246,6 +266,18 @@ fn compact(ext: Vec<Ext>) -> Vec<Ext> {
     let mut boxes = Boxes::default();
     ext.into_iter().for_each(|e| boxes.add(e));
     boxes.extents()
+}
+
+/// The box of a clip's points, their y stretched by `y_scale`.
+fn clip_box(pts: &[Vec2], y_scale: f64) -> (Vec2, Vec2) {
+    let mut lo = Vec2::new(f64::INFINITY, f64::INFINITY);
+    let mut hi = Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in pts {
+        let p = Vec2::new(p.x, p.y * y_scale);
+        lo = Vec2::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Vec2::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    (lo, hi)
 }
 
 /// The picture's size in bp and the map onto it, fitted to `size` (or `unitsize`).
@@ -277,6 +309,11 @@ impl Extents {
         for (i, p) in prims.enumerate() {
             if i % 4096 == 0 {
                 guard.check()?;
+            }
+            if let Prim::Clip { pts } = p {
+                let (lo, hi) = clip_box(pts, y_scale);
+                self.0.clip(lo, hi);
+                continue;
             }
             p.extents(&mut ext);
             ext.drain(..)
@@ -529,6 +566,10 @@ fn draw(pm: &mut Pixmap, prim: &Prim, f: &Fit, guard: &Guard) -> Result<(), Rend
             if ok(c) {
                 draw_label(pm, layout, c, *align, *color, f.k, guard)?;
             }
+        }
+        Prim::Clip { pts } => {
+            let q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
+            super::clip::whiten_outside(pm, &super::clip::to_window(&q));
         }
     }
     Ok(())

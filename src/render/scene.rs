@@ -234,6 +234,9 @@ pub(crate) enum Prim {
         layout: Layout,
         color: Rgba,
     },
+    /// `clip(g)` of a 2-D picture: what is painted before it is kept only inside the
+    /// polygon (nonzero winding); it has no ink of its own (see `clip`).
+    Clip { pts: Vec<Vec2> },
 }
 
 impl Prim {
@@ -242,7 +245,7 @@ impl Prim {
         match &mut self {
             Prim::Face { z, .. } | Prim::Line { z, .. } => z.clear(),
             Prim::Dot { z, .. } => *z = None,
-            Prim::Label { .. } => {}
+            Prim::Label { .. } | Prim::Clip { .. } => {}
         }
         self
     }
@@ -256,6 +259,8 @@ impl Prim {
                 out.extend(pts.iter().map(|&p| (p, [h; 4])))
             }
             Prim::Dot { at, radius, .. } => out.push((*at, [radius + 0.5; 4])),
+            // The bounds it cuts are cut by `Extents::add`.
+            Prim::Clip { .. } => {}
             Prim::Label {
                 at, align, layout, ..
             } => {

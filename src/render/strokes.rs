@@ -84,6 +84,18 @@ fn footprint(p: &Prim, f: &Fit) -> (PxBox, Rgba) {
         ),
         // A label's glyphs may reach beyond its box; it commutes only by colour.
         Prim::Label { color, .. } => (PxBox::ALL, *color),
+        // A clip commutes with nothing (see `movable`); the colour is not used.
+        Prim::Clip { .. } => (
+            PxBox::ALL,
+            Rgba {
+                c: crate::render::Rgb {
+                    r: 0.0,
+                    g: 0.0,
+                    b: 0.0,
+                },
+                a: 0.0,
+            },
+        ),
     }
 }
 
@@ -127,6 +139,7 @@ fn movable(runs: &[Run], slots: &[Slot], r: usize, i: usize, f: &Fit, budget: &m
     *budget -= gap;
     slots[run.slot + 1..i].iter().all(|s| match *s {
         Slot::Empty => true,
+        Slot::Prim(Prim::Clip { .. }) => false,
         Slot::Prim(p) => commute(run.footprint, footprint(p, f)),
         Slot::Run(o) => commute(run.footprint, runs[o].footprint),
     })

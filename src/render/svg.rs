@@ -24,18 +24,34 @@ pub(crate) fn render(
     let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let plan = strokes::plan(prims3, prims2, &f, guard)?;
     let mut clips = 0;
+    // The drawing, apart from the page, so that a clip can put all of it so far in a group.
+    let mut body = String::new();
     for_each_reported(&plan, output, |op| {
         if let Some(s) = vector::op_shape(&plan, op, &f, guard)? {
-            element(&mut out, &s, (w, h), &mut clips);
+            element(&mut body, &s, (w, h), &mut clips);
         }
         Ok(())
     })?;
+    out.push_str(&body);
     out.push_str("</svg>\n");
     Ok(out)
 }
 
 fn element(out: &mut String, shape: &Shape, (w, h): (u32, u32), clips: &mut usize) {
     match shape {
+        Shape::Clip { outline } => {
+            *clips += 1;
+            let before = std::mem::take(out);
+            let _ = writeln!(
+                out,
+                r#"<clipPath id="clip{clips}"><path d="{}"/></clipPath>"#,
+                path_data(outline)
+            );
+            let _ = write!(out, r#"<g clip-path="url(#clip{clips})">"#);
+            out.push('\n');
+            out.push_str(&before);
+            out.push_str("</g>\n");
+        }
         Shape::Fill {
             outline,
             color,

@@ -55,6 +55,8 @@ pub(crate) enum Shape {
         radius: f64,
         color: Rgba,
     },
+    /// `clip(g)`: what is painted before it kept only inside the outline (nonzero winding).
+    Clip { outline: Vec<Seg> },
 }
 
 /// The shape a primitive is drawn as; `None` for one with nothing to draw (a point that is
@@ -100,6 +102,12 @@ pub(crate) fn shape(prim: &Prim, f: &Fit, guard: &Guard) -> Result<Option<Shape>
                 outline,
                 color: *color,
                 seam: false,
+            })
+        }
+        Prim::Clip { pts } => {
+            let q: Vec<Vec2> = pts.iter().map(|&p| f.px(p)).collect();
+            Some(Shape::Clip {
+                outline: polygon(&super::clip::to_window(&q)),
             })
         }
     })

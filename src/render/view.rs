@@ -64,13 +64,16 @@ fn prim_points(p: &Prim) -> Vec<Vec2> {
     match p {
         Prim::Face { pts, .. } | Prim::Line { pts, .. } => pts.clone(),
         Prim::Dot { at, .. } | Prim::Label { at, .. } => vec![*at],
+        Prim::Clip { .. } => Vec::new(),
     }
 }
 
 fn scale_y(p: &mut Prim, k: f64) {
     let s = |v: &mut Vec2| v.y *= k;
     match p {
-        Prim::Face { pts, .. } | Prim::Line { pts, .. } => pts.iter_mut().for_each(s),
+        Prim::Face { pts, .. } | Prim::Line { pts, .. } | Prim::Clip { pts } => {
+            pts.iter_mut().for_each(s)
+        }
         Prim::Dot { at, .. } | Prim::Label { at, .. } => at.y *= k,
     }
 }

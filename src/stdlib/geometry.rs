@@ -1,5 +1,5 @@
 //! Asymptote's 2-D shapes and fills: `unitcircle`, `circle`, `arc`, `ellipse`, `box`,
-//! `unitsquare`, `polygon`; `fill`, `filldraw`, `unfill`. The shapes are
+//! `unitsquare`, `polygon`; `fill`, `filldraw`, `unfill`, `clip`. The shapes are
 //! `render::shapes`'s; this file checks the arguments and adds fills to the picture.
 
 use super::convert::{FromValue, IntoResult};
@@ -117,6 +117,19 @@ fn unfill(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
     fill(m, "unfill", g, &white)
 }
 
+/// `clip(g)`: what is drawn so far kept only inside g, as asy's (a 2-D picture only).
+fn clip(m: &mut Machine, g: &Path2) -> Result<(), RtError> {
+    fillable("clip", g)?;
+    if m.picture.has_3d() {
+        return Err(RtError::new(
+            "clip: the picture has 3-D items, and DQ clips 2-D pictures only",
+        ));
+    }
+    reserve::<(Vec2, Join)>(m, g.nodes.len())?;
+    m.picture.clip2(g);
+    Ok(())
+}
+
 /// `intersectionpoints(p, q)`: a step charged for each pair of segments compared.
 fn intersection_points(m: &mut Machine, p: &Path2, q: &Path2) -> Result<Value, RtError> {
     checked("intersectionpoints", bounds::path2(p).and(bounds::path2(q)))?;
@@ -177,6 +190,7 @@ fn table() -> Vec<Builtin> {
             draw_path2(m, &g, &dp, ArrowSpec::default())
         }),
         builtin!("void unfill(path g)", "Paint the inside of the cyclic path g with the background (white), hiding what is drawn there.", m; |g: Path2| unfill(m, &g)),
+        builtin!("void clip(path g)", "Keep what is drawn so far only inside the cyclic path g (nonzero winding), and cut the picture's bounds to g's box; what is drawn later is not clipped. 2-D pictures only.", m; |g: Path2| clip(m, &g)),
     ]
 }
 
