@@ -70,3 +70,24 @@ fn a_transformed_circle_is_drawn_as_the_circle_it_is() {
     let other = png("size(100); draw((0,0)--(4,0)); fill(circle((1,1), 0.5));");
     assert_ne!(moved, other);
 }
+
+#[test]
+fn a_transforms_fields_are_read_only_and_named_in_the_errors() {
+    let e = outcome("transform t = shift(1, 2); t.x = 5;").unwrap_err();
+    assert!(
+        e.contains("transform has no assignable field `x`") && e.contains("(read only)"),
+        "{e}"
+    );
+    let e = outcome("transform t = shift(1, 2); write(t.q);").unwrap_err();
+    assert!(
+        e.contains("transform has no field `q`") && e.contains(".xx, .xy"),
+        "{e}"
+    );
+    // A field of a transform3 is not a transform's.
+    let e = outcome("import three; transform3 t = shift(X); write(t.x);").unwrap_err();
+    assert!(e.contains("transform3 has no field `x`"), "{e}");
+    assert_eq!(
+        outcome("write(shift(1, 2).y, rotate(90).xy);").unwrap(),
+        "2 -1\n"
+    );
+}

@@ -130,10 +130,17 @@ impl<'s> Checker<'s> {
                 let Some((f, ft)) = field_of(&ty, &field.name)
                     .filter(|(f, _)| !matches!(f, Field::DualComponent(_) | Field::DualParameter))
                 else {
-                    self.diags.push(err(
+                    let e = err(
                         field.span,
                         format!("{ty} has no assignable field `{}`", field.name),
-                    ));
+                    );
+                    // asy: "virtual field is read-only".
+                    let e = if ty == Type::Transform {
+                        e.with_note(super::expressions::fields_note(&ty))
+                    } else {
+                        e
+                    };
+                    self.diags.push(e);
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 };
                 if op.is_some() {

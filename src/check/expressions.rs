@@ -289,6 +289,11 @@ impl<'s> Checker<'s> {
                         return (k(ExKind::ArrayLength(Box::new(x))), Type::Int);
                     }
                 }
+                if t == Type::Transform {
+                    if let Some(call) = Self::transform_field(x.clone(), &field.name, span) {
+                        return (call, Type::Real);
+                    }
+                }
                 match field_of(&t, &field.name).or_else(|| self.talk_field(&t, &field.name)) {
                     Some((f, ft)) => {
                         if let ExKind::Const(v) = &x.kind {
@@ -412,7 +417,7 @@ pub(super) fn field_of(t: &Type, name: &str) -> Option<(Field, Type)> {
     })
 }
 
-fn fields_note(t: &Type) -> String {
+pub(super) fn fields_note(t: &Type) -> String {
     match t {
         Type::Pair => "a pair has .x and .y".into(),
         Type::Triple => "a triple has .x, .y and .z".into(),
@@ -421,6 +426,7 @@ fn fields_note(t: &Type) -> String {
         Type::DualQuat => "a dualquat has .q, .qo (quats) and .Q0 … .Q3 (duals)".into(),
         Type::Array(_) => "an array has .length, .push(x), .pop() and .append(b)".into(),
         Type::Picture => "a picture has .keepAspect".into(),
+        Type::Transform => "a transform has .x, .y, .xx, .xy, .yx and .yy (read only)".into(),
         other => format!("{other} has no fields"),
     }
 }

@@ -1,7 +1,8 @@
 //! Asymptote's 2-D `transform` in expressions: `t * u`, `t * z` and `t * g` become calls of
 //! the library's hidden `__transform_mul` overloads, and a `transform` written by `write` is
 //! first turned into asy's text `(x,y,xx,xy,yx,yy)` by `__transform_text` (a transform is
-//! held as a `transform3` at run time, see `render::planar`, so its type decides the text).
+//! held as a `transform3` at run time, see `render::planar`, so its type decides the text);
+//! its fields `t.x` … `t.yy` are read by `__transform_field`.
 
 use super::calls::ArgVal;
 use super::ir::ExKind;
@@ -34,6 +35,27 @@ impl<'s> Checker<'s> {
             return None;
         }
         hidden("__transform_mul", &[lt, rt]).map(|id| (id, rt.clone()))
+    }
+
+    /// `t.x`, `t.y`, `t.xx`, `t.xy`, `t.yx`, `t.yy` of a transform t (asy's read-only
+    /// fields: the map is (x + xx·u + xy·v, y + yx·u + yy·v)); `None` for another name.
+    pub(super) fn transform_field(
+        t: super::ir::Ex,
+        name: &str,
+        span: ast::Span,
+    ) -> Option<super::ir::Ex> {
+        let index = ["x", "y", "xx", "xy", "yx", "yy"]
+            .iter()
+            .position(|&f| f == name)?;
+        let id = hidden("__transform_field", &[&Type::Transform, &Type::Int])?;
+        let i = ex(ExKind::Const(crate::value::Value::Int(index as i64)), span);
+        Some(ex(
+            ExKind::CallBuiltin {
+                id,
+                args: vec![t, i],
+            },
+            span,
+        ))
     }
 
     /// The arguments of the library's `write` with each `transform` in asy's text.

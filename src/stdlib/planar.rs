@@ -189,5 +189,11 @@ fn table() -> Vec<Builtin> {
             |t: Transform2, g: Path2| Value::Path(Rc::new(t.apply_path(&g)))
         ),
         builtin!("string __transform_text(transform t)", "", m; |t: Transform2| text(m, t)),
+        builtin!("real __transform_field(transform t, int i)", "", |t: Transform2, i: i64| {
+            usize::try_from(i)
+                .ok()
+                .and_then(|i| t.numbers().get(i).copied())
+                .ok_or_else(|| RtError::new("internal error: no such field of a transform"))
+        }),
     ]
 }

@@ -31,3 +31,9 @@ write(point(h, 1));
 write(length(h));
 transform[] ts = {shift(1,0), rotate(90)};
 write(ts[1] * ts[0] * (0,0));
+// The six fields, read only: t * (u, v) = (x + xx u + xy v, y + yx u + yy v).
+transform f = shift(1,2) * rotate(30) * slant(0.5) * scale(2, 3);
+write(f.x, f.y, f.xx, f.xy, f.yx, f.yy);
+pair z = (0.3, -1.7);
+write(f * z - (f.x + f.xx * z.x + f.xy * z.y, f.y + f.yx * z.x + f.yy * z.y));
+write(reflect((0,0), (1,1)).xy, identity().yy, inverse(scale(4)).xx);
