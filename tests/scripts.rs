@@ -78,4 +78,6 @@ scripts!(
     redeclaration,
     paths2d,
     transforms2d,
+    methods,
+    strings,
 );

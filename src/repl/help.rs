@@ -57,10 +57,29 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
         }
     }
     let mut out = String::new();
+    let session = interp.session();
     if Type::NAMES.contains(&name) {
         let _ = writeln!(out, "`{name}` is a built-in type.");
+        if let Some(ty) = Type::from_name(name) {
+            let methods = session.methods(&ty, None);
+            if !methods.is_empty() {
+                let _ = writeln!(out, "Its methods:");
+            }
+            for (sig, doc) in methods.iter().map(|(id, sig)| (sig, method_doc(*id))) {
+                let _ = writeln!(out, "{sig}\n    {doc}");
+            }
+        }
     }
-    let session = interp.session();
+    // Methods by their name (`add`) or with their type (`animation.add`).
+    for (id, sig) in session.all_methods() {
+        let qualified = sig
+            .receiver
+            .as_ref()
+            .is_some_and(|r| name.strip_prefix(&r.to_string()) == Some(&format!(".{}", sig.name)));
+        if *sig.name == *name || qualified {
+            let _ = writeln!(out, "{sig}\n    {}", method_doc(id));
+        }
+    }
     let sigs = session.signatures(name);
     for (sig, id) in session.signatures_with_ids(name) {
         let _ = writeln!(out, "{sig}");
@@ -122,34 +141,18 @@ pub fn about(interp: &Interpreter, name: &str) -> String {
     out
 }
 
-/// The closest visible name, if it is close enough to be a likely misspelling.
-fn suggest(interp: &Interpreter, name: &str) -> Option<String> {
-    let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-    interp
-        .session()
-        .visible_names()
-        .iter()
-        .filter(|n| !n.starts_with("__"))
-        .map(|n| (edit_distance(n, name), n))
-        .filter(|(d, _)| *d <= limit)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, n)| n.to_string())
+/// The doc of a method: the table's, or the host's.
+fn method_doc(id: u32) -> &'static str {
+    stdlib::builtins()
+        .get(id as usize)
+        .map_or("a method the host defined", |e| e.doc)
 }
 
-/// Levenshtein distance over characters.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
+/// The closest visible name, if it is close enough to be a likely misspelling.
+fn suggest(interp: &Interpreter, name: &str) -> Option<String> {
+    let names = interp.session().visible_names();
+    let shown = names.iter().map(|n| &**n).filter(|n| !n.starts_with("__"));
+    crate::suggest::closest(name, shown).map(str::to_string)
 }
 
 /// Long values are cut so a listing stays readable.
@@ -246,6 +249,19 @@ mod tests {
     }
 
     #[test]
+    fn help_lists_the_methods_of_a_type_and_finds_a_method_by_name() {
+        let interp = Interpreter::new();
+        let ty = about(&interp, "picture");
+        assert!(ty.contains("Its methods:\nvoid picture.erase()\n"), "{ty}");
+        assert!(ty.contains("bool picture.empty()\n"), "{ty}");
+        for name in ["empty", "picture.empty"] {
+            let h = about(&interp, name);
+            assert!(h.starts_with("bool picture.empty()\n    Whether"), "{h}");
+        }
+        assert!(about(&interp, "pair.empty").starts_with("nothing is called"));
+    }
+
+    #[test]
     fn the_session_s_own_names_are_described() {
         let mut interp = Interpreter::new();
         interp
@@ -268,10 +284,7 @@ mod tests {
     }
 
     #[test]
-    fn distances_and_cuts() {
-        assert_eq!(edit_distance("motor", "motr"), 1);
-        assert_eq!(edit_distance("Θ", "Λ"), 1);
-        assert_eq!(edit_distance("", "abc"), 3);
+    fn long_values_are_cut() {
         assert_eq!(short("abc"), "abc");
         assert_eq!(short(&"é".repeat(300)).chars().count(), 201);
     }
