@@ -457,6 +457,7 @@ fn degenerate_input_is_an_error_naming_the_item_not_a_panic() {
                     nu: 3,
                     nv: 3,
                     points: vec![Vec3::ZERO; 5],
+                    ..Surface::default()
                 },
                 &Pen::default(),
                 None,

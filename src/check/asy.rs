@@ -14,6 +14,8 @@ use crate::value::Value;
 /// which DQ does not use, for text DQ handles anyway.
 const BUILT_IN_MODULES: &[&str] = &[
     "three", "graph3", "graph", "math", "plain", "settings", "unicode", "fontsize", "dq",
+    // The palettes, palette(f, …) and the surface colouring (see stdlib::palette).
+    "palette",
 ];
 
 /// `import sizeNN;`: Asymptote's LaTeX base sizes.
@@ -50,7 +52,6 @@ const ASY_MODULES: &[&str] = &[
     "metapost",
     "obj",
     "ode",
-    "palette",
     "patterns",
     "rational",
     "rationalSimplex",

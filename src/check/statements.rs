@@ -303,6 +303,7 @@ impl<'s> Checker<'s> {
                 nu: 0,
                 nv: 0,
                 points: vec![],
+                colors: Default::default(),
             })),
             _ => Value::Void,
         };

@@ -344,6 +344,7 @@ pub(super) fn cone(line: &Polyline, h: &Placed, angle_deg: f64) -> Option<Surfac
         nu: rings + 1,
         nv: CONE_AROUND,
         points,
+        colors: Default::default(),
     })
 }
 

@@ -55,6 +55,7 @@ mod resolution;
 mod scene;
 mod screen;
 mod seams;
+mod shading;
 pub mod shapes;
 mod strokes;
 mod svg;
@@ -896,6 +897,9 @@ fn surface_prims(
         .collect();
     let seen = proj.iter().any(Option::is_some);
     let idx = |i: usize, j: usize| i * (s.nv + 1) + j;
+    let colors = s.colors.borrow();
+    let colored = !colors.is_empty() && colors.len() == s.nu * s.nv;
+    let split = shading::split_for(s.nu * s.nv);
     if pen.visible() {
         for i in 0..s.nu {
             guard.check()?;
@@ -906,16 +910,23 @@ fn surface_prims(
                     continue;
                 };
                 let w: Vec<Vec3> = ids.iter().map(|&k| s.points[k]).collect();
-                let c = if style.lit {
+                let shade = if style.lit {
                     let n = (w[2] - w[0]).cross(w[3] - w[1]);
                     let k = match n.try_unit() {
                         Some(n) => n.dot(light).abs(),
                         None => 1.0,
                     };
-                    base.scaled(0.2 + 0.8 * k)
+                    0.2 + 0.8 * k
                 } else {
-                    base
+                    1.0
                 };
+                if colored {
+                    let corners = [q[0], q[1], q[2], q[3]];
+                    let c = colors[i * s.nv + j].map(Rgb::clamped);
+                    shading::blended_face(&corners, c, shade, alpha, split, out);
+                    continue;
+                }
+                let c = if style.lit { base.scaled(shade) } else { base };
                 let depth = q.iter().map(|p| p.1).sum::<f64>() / 4.0;
                 out.push((
                     depth,

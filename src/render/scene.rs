@@ -128,6 +128,11 @@ pub struct Surface {
     pub nu: usize,
     pub nv: usize,
     pub points: Vec<Vec3>,
+    /// The colours of each face's corners (`s.colors(…)`, Asymptote's per-patch `colors`),
+    /// face (i, j) at `i * nv + j`, corners (i, j), (i+1, j), (i+1, j+1), (i, j+1); empty
+    /// for faces in the pen's colour. Shared as asy's surface is (a reference): colouring a
+    /// surface colours it wherever it is held, but not where it was drawn already.
+    pub colors: std::cell::RefCell<Vec<[Rgb; 4]>>,
 }
 
 impl Surface {
@@ -149,7 +154,12 @@ impl Surface {
                 points.push(f(Vec2::new(u, v))?);
             }
         }
-        Ok(Surface { nu, nv, points })
+        Ok(Surface {
+            nu,
+            nv,
+            points,
+            colors: Default::default(),
+        })
     }
     /// The grid point (i, j), if present.
     pub fn at(&self, i: usize, j: usize) -> Option<Vec3> {

@@ -447,6 +447,9 @@ fn table() -> Vec<Builtin> {
         ),
         builtin!("real xpart(pair z)", "The x coordinate.", |z: Vec2| z.x),
         builtin!("real ypart(pair z)", "The y coordinate.", |z: Vec2| z.y),
+        builtin!("real xpart(triple v)", "The x coordinate.", |v: Vec3| v.x),
+        builtin!("real ypart(triple v)", "The y coordinate.", |v: Vec3| v.y),
+        builtin!("real zpart(triple v)", "The z coordinate.", |v: Vec3| v.z),
         // ----- calculus -----
         builtin!("real diff(dual f(dual), real x)", "The derivative f′(x): the dual part of f(x + ε).", m; |f: Value, x: f64| {
             match m.call_value(&f, &[Value::Dual(Dual::new(x, 1.0))], Span::default())? {

@@ -10,6 +10,7 @@ mod core;
 mod draw;
 mod geometry;
 mod kinematics;
+mod palette;
 mod planar;
 mod strings;
 mod talk;
@@ -170,6 +171,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(arrows::sections());
     out.extend(three::sections());
     out.extend(kinematics::sections());
+    out.extend(palette::sections());
     out.extend(strings::sections());
     out.extend(asy_settings::sections());
     // LIBRARY-SECTIONS

@@ -346,6 +346,7 @@ fn planar_surface(m: &Machine, g: &Path3) -> Result<Value, RtError> {
         nu: outline.len(),
         nv: 1,
         points,
+        colors: Default::default(),
     })))
 }
 
