@@ -8,6 +8,7 @@ use std::process::Command;
 const FIGURES: &[(&str, u32, u32)] = &[
     ("helicoid", 500, 500),
     ("plucker_conoid", 500, 500),
+    ("plucker_conoid_colored", 500, 500),
     ("line_screw", 500, 500),
     ("nontrivial_line", 500, 500),
     ("dual_angle", 500, 500),

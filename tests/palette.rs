@@ -207,3 +207,61 @@ fn bad_palettes_and_colourings_are_errors_with_their_reason() {
     let e = error_of("import palette; Rainbow(1000000000000);");
     assert!(e.contains("exceeds the limit"), "{e}");
 }
+
+#[test]
+fn a_palette_bar_runs_from_min_to_max_along_its_longer_side() {
+    // A vertical bar from black (bottom) to white (top), no labels: the grey at height t of
+    // the bar is t (to the 256 strips it is painted as).
+    let mut it = run(
+        "import palette; size(100, 400);
+         palette(0, 1, (0, 0), (1, 10), Gradient(black, white), nullpen, labels=0);",
+    );
+    let pm = it.picture().render().unwrap();
+    let (w, h) = (pm.width(), pm.height());
+    for k in 1..10 {
+        let y = h - h * k / 10;
+        let want = k as f64 / 10.0;
+        let got = level(&pm, w / 2, y);
+        assert!((got - want).abs() < 0.03, "at {k}/10: {got}");
+    }
+    // Horizontal when wider than tall: the grey grows to the right.
+    let mut it = run(
+        "import palette; size(400, 100);
+         palette(0, 1, (0, 0), (10, 1), Gradient(black, white), nullpen, labels=0);",
+    );
+    let pm = it.picture().render().unwrap();
+    let (w, h) = (pm.width(), pm.height());
+    assert!(level(&pm, w / 10, h / 2) < 0.15 && level(&pm, w * 9 / 10, h / 2) > 0.85);
+    // With labels and a title it runs, and bad ranges and boxes are errors.
+    run("import palette; palette(\"$z$\", -1, 1, (0, 0), (0.1, 2), Rainbow());");
+    let e = error_of("import palette; palette(1, 1, (0, 0), (1, 1), Rainbow());");
+    assert!(e.contains("the first below the second"), "{e}");
+    let e = error_of("import palette; palette(0, 1, (0, 0), (0, 1), Rainbow());");
+    assert!(e.contains("must differ in x and in y"), "{e}");
+    let e = error_of("import palette; palette(0, 1, (0, 0), (1, 1), new pen[]);");
+    assert!(e.contains("has no pens"), "{e}");
+}
+
+#[test]
+fn a_surface_is_coloured_wherever_it_is_held_but_not_where_it_was_drawn() {
+    let src = |draws: &str| {
+        format!(
+            "import three; import palette; size(100, 100);
+             currentprojection = orthographic((0, 0, 10), up=Y);
+             surface s = surface(new triple(pair uv) {{ return (uv.x, uv.y, 0); }}, (0, 0), (1, 1), 1, 1);
+             surface t = s;
+             {draws}"
+        )
+    };
+    let red_at_centre = |code: &str| {
+        let mut it = run(code);
+        let pm = it.picture().render().unwrap();
+        let c = pm.pixel(pm.width() / 2, pm.height() / 2).unwrap().demultiply();
+        c.red() > 200 && c.green() < 60 && c.blue() < 60
+    };
+    let colour = "s.colors(palette(s.map(xpart), new pen[] {red, red}));";
+    // Coloured through s, drawn through t: red.
+    assert!(red_at_centre(&src(&format!("{colour} draw(t, nolight);"))));
+    // Drawn before it was coloured: the surface pen's grey.
+    assert!(!red_at_centre(&src(&format!("draw(t, nolight); {colour}"))));
+}

@@ -141,7 +141,7 @@ fn align(v: Vec2) -> Result<(), String> {
     }
 }
 
-fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
+pub(super) fn label2(m: &mut Machine, s: &str, z: Vec2, al: Vec2, p: &Pen) -> Result<(), RtError> {
     checked(
         "label",
         bounds::point2(z).and(align(al)).and(bounds::pen(p)),

@@ -122,7 +122,7 @@ fn draw_frame(
 }
 
 /// A number for a label: three significant digits, no trailing zeros.
-fn short(x: f64) -> String {
+pub(super) fn short(x: f64) -> String {
     if x == 0.0 {
         return "0".into();
     }

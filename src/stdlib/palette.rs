@@ -7,7 +7,9 @@ use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
 use super::Builtin;
 use crate::eval::{Machine, RtError};
-use crate::render::{Pen, Rgb, Surface};
+use super::draw::checked;
+use crate::algebra::Vec2;
+use crate::render::{bounds, shapes, ArrowSpec, LabelSpec, Pen, Rgb, Surface};
 use crate::syntax::ast::Span;
 use crate::value::{Array, Value};
 use std::rc::Rc;
@@ -278,6 +280,94 @@ fn colors(m: &mut Machine, s: &Surface, c: &Array) -> Result<(), RtError> {
     Ok(())
 }
 
+/// The most strips a palette bar is painted as (a palette of more colours is sampled).
+const MAX_STRIPS: usize = 256;
+
+/// `palette(L, min, max, initial, final, palette, p, labels)`: the bar in the box from
+/// `initial` to `final`, along its longer side (min at the initial end), outlined with p,
+/// with `labels` values from min to max beside it and L beyond its max end.
+#[allow(clippy::too_many_arguments)]
+fn palette_bar(
+    m: &mut Machine,
+    label: &LabelSpec,
+    (lo, hi): (f64, f64),
+    (a, b): (Vec2, Vec2),
+    palette: &Array,
+    p: &Pen,
+    labels: i64,
+) -> Result<(), RtError> {
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(RtError::new(format!(
+            "palette: the range {} to {} is not two finite values, the first below the second",
+            Value::Real(lo),
+            Value::Real(hi)
+        )));
+    }
+    checked("palette", bounds::point2(a).and(bounds::point2(b)).and(bounds::pen(p)))?;
+    if a.x == b.x || a.y == b.y {
+        return Err(RtError::new(
+            "palette: initial and final are the corners of the bar, so they must differ in x and in y",
+        ));
+    }
+    if !(0..=100).contains(&labels) {
+        return Err(RtError::new(format!(
+            "palette: {labels} labels; give between 0 and 100"
+        )));
+    }
+    let pal = pen_list(palette);
+    if pal.is_empty() {
+        return Err(RtError::new("palette: the palette has no pens"));
+    }
+    let vertical = (b.y - a.y).abs() >= (b.x - a.x).abs();
+    // The point at fraction t from the min end, on the side from c0 to c1 across.
+    let at = |t: f64, across: f64| {
+        if vertical {
+            Vec2::new(a.x + (b.x - a.x) * across, a.y + (b.y - a.y) * t)
+        } else {
+            Vec2::new(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * across)
+        }
+    };
+    let strips = pal.len().min(MAX_STRIPS);
+    super::draw::reserve::<(Vec2, crate::render::Join)>(m, strips * 5)?;
+    for k in 0..strips {
+        let (t0, t1) = (k as f64 / strips as f64, (k + 1) as f64 / strips as f64);
+        let pick = if strips == 1 {
+            0
+        } else {
+            (k as f64 * (pal.len() - 1) as f64 / (strips - 1) as f64).round() as usize
+        };
+        let colour = Pen::from_value(&pal[pick.min(pal.len() - 1)])?;
+        let strip = shapes::box_path(at(t0, 0.0), at(t1, 1.0));
+        m.picture.fill_path2(&strip, &colour.combine(&Pen::opacity(1.0)));
+    }
+    let outline = shapes::box_path(a, b);
+    super::draw::draw_path2(m, &outline, p, ArrowSpec::NONE)?;
+    // The labels on the side of larger x (vertical) or smaller y (horizontal).
+    let (side, align) = if vertical {
+        (if b.x > a.x { 1.0 } else { 0.0 }, Vec2::new(1.0, 0.0))
+    } else {
+        (if b.y < a.y { 1.0 } else { 0.0 }, Vec2::new(0.0, -1.0))
+    };
+    let n = labels as usize;
+    for i in 0..n {
+        let t = if n == 1 { 0.5 } else { i as f64 / (n - 1) as f64 };
+        let v = lo + (hi - lo) * t;
+        let tick = at(t, side);
+        let text = super::kinematics::short(if v.abs() < (hi - lo) * 1e-12 { 0.0 } else { v });
+        super::draw::label2(m, &format!("${text}$"), tick, align, p)?;
+    }
+    if !label.text.is_empty() {
+        let (end, away) = if vertical {
+            (at(1.0, 0.5), Vec2::new(0.0, if b.y > a.y { 1.0 } else { -1.0 }))
+        } else {
+            (at(1.0, 0.5), Vec2::new(if b.x > a.x { 1.0 } else { -1.0 }, 0.0))
+        };
+        let align = label.align.unwrap_or(away);
+        super::draw::label2(m, &label.text, end, align, &label.pen_or(p))?;
+    }
+    Ok(())
+}
+
 pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     vec![("Palettes", table())]
 }
@@ -306,6 +396,7 @@ fn table() -> Vec<Builtin> {
         },
         builtin!("pen[] palette(real[] f, pen[] palette)", "The pen of each value: palette[round((f[i] − min f)·(n − 1)/(max f − min f))] (all the first when the values are equal), as palette.asy's.", m; |f: Vec<f64>, p: Array| palette1(m, &f, &p)),
         builtin!("pen[][] palette(real[][] f, pen[] palette)", "palette of each value of f, min and max over all of f: with s.map(f), the colours of s.colors.", m; |f: Vec<Vec<f64>>, p: Array| palette2(m, &f, &p)),
+        builtin!("void palette(Label L = \"\", real min, real max, pair initial, pair final, pen[] palette, pen p = currentpen, int labels = 5)", "A palette bar in the box from initial to final (its corners), along its longer side from min to max, outlined with p, with `labels` values beside it and L beyond its max end (asy's palette with bounds(min, max), in the picture's 2-D coordinates).", m; |l: LabelSpec, lo: f64, hi: f64, a: Vec2, b: Vec2, pal: Array, p: Pen, n: i64| palette_bar(m, &l, (lo, hi), (a, b), &pal, &p, n)),
         builtin!("real[][] surface.map(real f(triple))", "f at the four corners of each face (face (i, j) of the grid at i·nv + j; corners (i,j), (i+1,j), (i+1,j+1), (i,j+1)), as three_surface.asy's.", m; |s: Value, f: Value| {
             let s = surface_of(&s)?.clone();
             map(m, &s, &f)
