@@ -212,10 +212,8 @@ fn bad_palettes_and_colourings_are_errors_with_their_reason() {
 fn a_palette_bar_runs_from_min_to_max_along_its_longer_side() {
     // A vertical bar from black (bottom) to white (top), no labels: the grey at height t of
     // the bar is t (to the 256 strips it is painted as).
-    let mut it = run(
-        "import palette; size(100, 400);
-         palette(0, 1, (0, 0), (1, 10), Gradient(black, white), nullpen, labels=0);",
-    );
+    let mut it = run("import palette; size(100, 400);
+         palette(0, 1, (0, 0), (1, 10), Gradient(black, white), nullpen, labels=0);");
     let pm = it.picture().render().unwrap();
     let (w, h) = (pm.width(), pm.height());
     for k in 1..10 {
@@ -225,10 +223,8 @@ fn a_palette_bar_runs_from_min_to_max_along_its_longer_side() {
         assert!((got - want).abs() < 0.03, "at {k}/10: {got}");
     }
     // Horizontal when wider than tall: the grey grows to the right.
-    let mut it = run(
-        "import palette; size(400, 100);
-         palette(0, 1, (0, 0), (10, 1), Gradient(black, white), nullpen, labels=0);",
-    );
+    let mut it = run("import palette; size(400, 100);
+         palette(0, 1, (0, 0), (10, 1), Gradient(black, white), nullpen, labels=0);");
     let pm = it.picture().render().unwrap();
     let (w, h) = (pm.width(), pm.height());
     assert!(level(&pm, w / 10, h / 2) < 0.15 && level(&pm, w * 9 / 10, h / 2) > 0.85);
@@ -256,7 +252,10 @@ fn a_surface_is_coloured_wherever_it_is_held_but_not_where_it_was_drawn() {
     let red_at_centre = |code: &str| {
         let mut it = run(code);
         let pm = it.picture().render().unwrap();
-        let c = pm.pixel(pm.width() / 2, pm.height() / 2).unwrap().demultiply();
+        let c = pm
+            .pixel(pm.width() / 2, pm.height() / 2)
+            .unwrap()
+            .demultiply();
         c.red() > 200 && c.green() < 60 && c.blue() < 60
     };
     let colour = "s.colors(palette(s.map(xpart), new pen[] {red, red}));";

@@ -5,10 +5,10 @@
 
 use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
-use super::Builtin;
-use crate::eval::{Machine, RtError};
 use super::draw::checked;
+use super::Builtin;
 use crate::algebra::Vec2;
+use crate::eval::{Machine, RtError};
 use crate::render::{bounds, shapes, ArrowSpec, LabelSpec, Pen, Rgb, Surface};
 use crate::syntax::ast::Span;
 use crate::value::{Array, Value};
@@ -262,6 +262,10 @@ fn colors(m: &mut Machine, s: &Surface, c: &Array) -> Result<(), RtError> {
     super::draw::reserve::<[Rgb; 4]>(m, faces)?;
     let mut out = Vec::with_capacity(faces);
     for (k, face) in c.iter().enumerate() {
+        // A step for each few faces, as arrays are charged by their elements.
+        if k % 16 == 0 {
+            m.charge(1)?;
+        }
         let face = Array::from_value(face)?;
         let face = face.borrow();
         if face.len() != 4 {
@@ -303,7 +307,10 @@ fn palette_bar(
             Value::Real(hi)
         )));
     }
-    checked("palette", bounds::point2(a).and(bounds::point2(b)).and(bounds::pen(p)))?;
+    checked(
+        "palette",
+        bounds::point2(a).and(bounds::point2(b)).and(bounds::pen(p)),
+    )?;
     if a.x == b.x || a.y == b.y {
         return Err(RtError::new(
             "palette: initial and final are the corners of the bar, so they must differ in x and in y",
@@ -338,7 +345,8 @@ fn palette_bar(
         };
         let colour = Pen::from_value(&pal[pick.min(pal.len() - 1)])?;
         let strip = shapes::box_path(at(t0, 0.0), at(t1, 1.0));
-        m.picture.fill_path2(&strip, &colour.combine(&Pen::opacity(1.0)));
+        m.picture
+            .fill_path2(&strip, &colour.combine(&Pen::opacity(1.0)));
     }
     let outline = shapes::box_path(a, b);
     super::draw::draw_path2(m, &outline, p, ArrowSpec::NONE)?;
@@ -350,7 +358,11 @@ fn palette_bar(
     };
     let n = labels as usize;
     for i in 0..n {
-        let t = if n == 1 { 0.5 } else { i as f64 / (n - 1) as f64 };
+        let t = if n == 1 {
+            0.5
+        } else {
+            i as f64 / (n - 1) as f64
+        };
         let v = lo + (hi - lo) * t;
         let tick = at(t, side);
         let text = super::kinematics::short(if v.abs() < (hi - lo) * 1e-12 { 0.0 } else { v });
@@ -358,9 +370,15 @@ fn palette_bar(
     }
     if !label.text.is_empty() {
         let (end, away) = if vertical {
-            (at(1.0, 0.5), Vec2::new(0.0, if b.y > a.y { 1.0 } else { -1.0 }))
+            (
+                at(1.0, 0.5),
+                Vec2::new(0.0, if b.y > a.y { 1.0 } else { -1.0 }),
+            )
         } else {
-            (at(1.0, 0.5), Vec2::new(if b.x > a.x { 1.0 } else { -1.0 }, 0.0))
+            (
+                at(1.0, 0.5),
+                Vec2::new(if b.x > a.x { 1.0 } else { -1.0 }, 0.0),
+            )
         };
         let align = label.align.unwrap_or(away);
         super::draw::label2(m, &label.text, end, align, &label.pen_or(p))?;
@@ -396,7 +414,8 @@ fn table() -> Vec<Builtin> {
         },
         builtin!("pen[] palette(real[] f, pen[] palette)", "The pen of each value: palette[round((f[i] − min f)·(n − 1)/(max f − min f))] (all the first when the values are equal), as palette.asy's.", m; |f: Vec<f64>, p: Array| palette1(m, &f, &p)),
         builtin!("pen[][] palette(real[][] f, pen[] palette)", "palette of each value of f, min and max over all of f: with s.map(f), the colours of s.colors.", m; |f: Vec<Vec<f64>>, p: Array| palette2(m, &f, &p)),
-        builtin!("void palette(Label L = \"\", real min, real max, pair initial, pair final, pen[] palette, pen p = currentpen, int labels = 5)", "A palette bar in the box from initial to final (its corners), along its longer side from min to max, outlined with p, with `labels` values beside it and L beyond its max end (asy's palette with bounds(min, max), in the picture's 2-D coordinates).", m; |l: LabelSpec, lo: f64, hi: f64, a: Vec2, b: Vec2, pal: Array, p: Pen, n: i64| palette_bar(m, &l, (lo, hi), (a, b), &pal, &p, n)),
+        builtin!("void palette(Label L, real min, real max, pair initial, pair final, pen[] palette, pen p = currentpen, int labels = 5)", "A palette bar in the box from initial to final (its corners), along its longer side from min to max, outlined with p, with `labels` values beside it and L beyond its max end (asy's palette with bounds(min, max), in the picture's 2-D coordinates).", m; |l: LabelSpec, lo: f64, hi: f64, a: Vec2, b: Vec2, pal: Array, p: Pen, n: i64| palette_bar(m, &l, (lo, hi), (a, b), &pal, &p, n)),
+        builtin!("void palette(real min, real max, pair initial, pair final, pen[] palette, pen p = currentpen, int labels = 5)", "The palette bar without a title.", m; |lo: f64, hi: f64, a: Vec2, b: Vec2, pal: Array, p: Pen, n: i64| palette_bar(m, &LabelSpec::default(), (lo, hi), (a, b), &pal, &p, n)),
         builtin!("real[][] surface.map(real f(triple))", "f at the four corners of each face (face (i, j) of the grid at i·nv + j; corners (i,j), (i+1,j), (i+1,j+1), (i,j+1)), as three_surface.asy's.", m; |s: Value, f: Value| {
             let s = surface_of(&s)?.clone();
             map(m, &s, &f)
