@@ -222,3 +222,9 @@ fn the_identity_has_its_axis_drawn_as_oz_labelled_identity() {
     by_hand.label3_aligned("identity", b, LabelAlign::Toward(Vec3::Z), &Pen::default());
     assert_eq!(it.picture().to_png().unwrap(), by_hand.to_png().unwrap());
 }
+
+#[test]
+fn frame_is_a_function_not_asymptotes_frame_type() {
+    let e = error_of("import three; frame f;");
+    assert!(e.contains("unknown type `frame`"), "{e}");
+}

@@ -264,3 +264,27 @@ fn a_surface_is_coloured_wherever_it_is_held_but_not_where_it_was_drawn() {
     // Drawn before it was coloured: the surface pen's grey.
     assert!(!red_at_centre(&src(&format!("draw(t, nolight); {colour}"))));
 }
+
+#[test]
+fn a_coloured_surface_keeps_its_pens_opacity_and_its_light() {
+    let centre = |draw: &str| {
+        let mut it = run(&format!(
+            "import three; import palette; size(100, 100);
+             currentprojection = orthographic((1, 0.5, 10), up=Y);
+             surface s = surface(new triple(pair uv) {{ return (uv.x, uv.y, 0.3uv.x); }}, (0, 0), (1, 1), 1, 1);
+             s.colors(palette(s.map(xpart), new pen[] {{red, red}}));
+             {draw}"
+        ));
+        let pm = it.picture().render().unwrap();
+        let c = pm.pixel(pm.width() / 2, pm.height() / 2).unwrap().demultiply();
+        (c.red(), c.green(), c.blue())
+    };
+    let flat = centre("draw(s, nolight);");
+    assert_eq!(flat, (255, 0, 0));
+    // Half transparent over the white page: pink.
+    let (r, g, b) = centre("draw(s, opacity(0.5), nolight);");
+    assert!(r > 250 && (120..=135).contains(&g) && g == b, "{r} {g} {b}");
+    // Lit: a darker red, as the uncoloured faces are shaded.
+    let (r, g, b) = centre("draw(s);");
+    assert!(r < 250 && r > 50 && g == 0 && b == 0, "{r} {g} {b}");
+}
