@@ -276,7 +276,10 @@ fn a_coloured_surface_keeps_its_pens_opacity_and_its_light() {
              {draw}"
         ));
         let pm = it.picture().render().unwrap();
-        let c = pm.pixel(pm.width() / 2, pm.height() / 2).unwrap().demultiply();
+        let c = pm
+            .pixel(pm.width() / 2, pm.height() / 2)
+            .unwrap()
+            .demultiply();
         (c.red(), c.green(), c.blue())
     };
     let flat = centre("draw(s, nolight);");
