@@ -676,54 +676,7 @@ pub fn runtime_diagnostic(e: RtError) -> Diagnostic {
     d
 }
 
-/// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
-/// functions, and arrays that are empty or whose elements differ in type.
-///
-/// ```
-/// use dq::{interpreter::value_type, Type, Value};
-/// assert_eq!(value_type(&Value::Real(1.0)), Some(Type::Real));
-/// assert_eq!(value_type(&vec![1i64].into()).unwrap().to_string(), "int[]");
-/// assert_eq!(value_type(&Value::array(vec![])), None);
-/// ```
-pub fn value_type(value: &Value) -> Option<Type> {
-    Some(match value {
-        Value::Void | Value::Function(_) => return None,
-        Value::Bool(_) => Type::Bool,
-        Value::Int(_) => Type::Int,
-        Value::Real(_) => Type::Real,
-        Value::Pair(_) => Type::Pair,
-        Value::Triple(_) => Type::Triple,
-        Value::Dual(_) => Type::Dual,
-        Value::Quat(_) => Type::Quat,
-        Value::DualQuat(_) => Type::DualQuat,
-        Value::Str(_) => Type::String,
-        Value::Pen(_) => Type::Pen,
-        Value::Path(_) => Type::Path,
-        Value::Path3(_) => Type::Path3,
-        Value::Surface(_) => Type::Surface,
-        Value::Projection(_) => Type::Projection,
-        Value::Light(_) => Type::Light,
-        Value::Arrow(_) => Type::Arrow,
-        Value::Cycle => Type::Cycle,
-        Value::Label(_) => Type::Label,
-        Value::Position(_) => Type::Position,
-        Value::Picture(_) => Type::Picture,
-        Value::Transform3(_) => Type::Transform3,
-        Value::Axis(_) => Type::AxisPlacement,
-        Value::Ticks3(_) => Type::Ticks3,
-        Value::Array(a) => {
-            let items = a.borrow();
-            let first = value_type(items.first()?)?;
-            for v in items.iter().skip(1) {
-                if value_type(v)? != first {
-                    return None;
-                }
-            }
-            Type::Array(Rc::new(first))
-        }
-        Value::Cell(c) => return value_type(&c.borrow()),
-    })
-}
+pub use crate::value::value_type;
 
 /// The code in `docs/embedding.md`, run as doc tests so that the guide stays right.
 #[cfg(doctest)]

@@ -392,6 +392,55 @@ impl fmt::Display for Value {
     }
 }
 
+/// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
+/// functions, and arrays that are empty or whose elements differ in type.
+///
+/// ```
+/// use dq::{interpreter::value_type, Type, Value};
+/// assert_eq!(value_type(&Value::Real(1.0)), Some(Type::Real));
+/// assert_eq!(value_type(&vec![1i64].into()).unwrap().to_string(), "int[]");
+/// assert_eq!(value_type(&Value::array(vec![])), None);
+/// ```
+pub fn value_type(value: &Value) -> Option<crate::types::Type> {
+    Some(match value {
+        Value::Void | Value::Function(_) => return None,
+        Value::Bool(_) => crate::types::Type::Bool,
+        Value::Int(_) => crate::types::Type::Int,
+        Value::Real(_) => crate::types::Type::Real,
+        Value::Pair(_) => crate::types::Type::Pair,
+        Value::Triple(_) => crate::types::Type::Triple,
+        Value::Dual(_) => crate::types::Type::Dual,
+        Value::Quat(_) => crate::types::Type::Quat,
+        Value::DualQuat(_) => crate::types::Type::DualQuat,
+        Value::Str(_) => crate::types::Type::String,
+        Value::Pen(_) => crate::types::Type::Pen,
+        Value::Path(_) => crate::types::Type::Path,
+        Value::Path3(_) => crate::types::Type::Path3,
+        Value::Surface(_) => crate::types::Type::Surface,
+        Value::Projection(_) => crate::types::Type::Projection,
+        Value::Light(_) => crate::types::Type::Light,
+        Value::Arrow(_) => crate::types::Type::Arrow,
+        Value::Cycle => crate::types::Type::Cycle,
+        Value::Label(_) => crate::types::Type::Label,
+        Value::Position(_) => crate::types::Type::Position,
+        Value::Picture(_) => crate::types::Type::Picture,
+        Value::Transform3(_) => crate::types::Type::Transform3,
+        Value::Axis(_) => crate::types::Type::AxisPlacement,
+        Value::Ticks3(_) => crate::types::Type::Ticks3,
+        Value::Array(a) => {
+            let items = a.borrow();
+            let first = value_type(items.first()?)?;
+            for v in items.iter().skip(1) {
+                if value_type(v)? != first {
+                    return None;
+                }
+            }
+            crate::types::Type::Array(Rc::new(first))
+        }
+        Value::Cell(c) => return value_type(&c.borrow()),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

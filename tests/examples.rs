@@ -8,6 +8,7 @@ use std::process::Command;
 const FIGURES: &[(&str, u32, u32)] = &[
     ("helicoid", 500, 500),
     ("plucker_conoid", 500, 500),
+    ("plucker_conoid_colored", 500, 500),
     ("line_screw", 500, 500),
     ("nontrivial_line", 500, 500),
     ("dual_angle", 500, 500),
@@ -18,6 +19,8 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("arrows3", 300, 300),
     ("hidden_lines", 400, 300),
     ("shapes", 460, 230),
+    ("kinematics", 400, 400),
+    ("robot_arm", 500, 500),
 ];
 
 fn examples_dir() -> PathBuf {

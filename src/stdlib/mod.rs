@@ -9,6 +9,8 @@ mod convert;
 mod core;
 mod draw;
 mod geometry;
+mod kinematics;
+mod palette;
 mod planar;
 mod strings;
 mod talk;
@@ -50,6 +52,8 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(planar::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
+    out.extend(kinematics::sections());
+    out.extend(palette::sections());
     out.extend(strings::sections());
     out.extend(asy_settings::sections());
     // LIBRARY-SECTIONS
