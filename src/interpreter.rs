@@ -684,6 +684,10 @@ pub fn value_type(value: &Value) -> Option<Type> {
         Value::Transform3(_) => Type::Transform3,
         Value::Axis(_) => Type::AxisPlacement,
         Value::Ticks3(_) => Type::Ticks3,
+        Value::Ticks(_) => Type::Ticks,
+        Value::TickModifier(_) => Type::TickModifier,
+        Value::Interpolate(_) => Type::Interpolate,
+        Value::ScaleT(_) => Type::ScaleT,
         Value::Array(a) => {
             let items = a.borrow();
             let first = value_type(items.first()?)?;

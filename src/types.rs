@@ -41,6 +41,14 @@ pub enum Type {
     AxisPlacement,
     /// Asymptote's `ticks3` (`NoTicks3`, …).
     Ticks3,
+    /// graph's 2-D `ticks` (`NoTicks`, `Ticks`, `LeftTicks(Step=1)`, …).
+    Ticks,
+    /// graph's `tickmodifier` (`NoZero`).
+    TickModifier,
+    /// graph's `interpolate`: how `graph` joins its points (`operator --`, `operator ..`).
+    Interpolate,
+    /// graph's `scaleT` of an axis (`Linear`, `Log`).
+    ScaleT,
     Array(Rc<Type>),
     Function(Rc<FunctionType>),
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
@@ -105,6 +113,10 @@ impl Type {
             "transform" => Type::Transform,
             "axis" => Type::AxisPlacement,
             "ticks3" => Type::Ticks3,
+            "ticks" => Type::Ticks,
+            "tickmodifier" => Type::TickModifier,
+            "interpolate" => Type::Interpolate,
+            "scaleT" => Type::ScaleT,
             "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
             _ => return None,
         })
@@ -137,6 +149,10 @@ impl Type {
         "transform",
         "axis",
         "ticks3",
+        "ticks",
+        "tickmodifier",
+        "interpolate",
+        "scaleT",
         "ScrewMotion",
     ];
 
@@ -221,6 +237,10 @@ impl fmt::Display for Type {
             Type::Transform => f.write_str("transform"),
             Type::AxisPlacement => f.write_str("axis"),
             Type::Ticks3 => f.write_str("ticks3"),
+            Type::Ticks => f.write_str("ticks"),
+            Type::TickModifier => f.write_str("tickmodifier"),
+            Type::Interpolate => f.write_str("interpolate"),
+            Type::ScaleT => f.write_str("scaleT"),
             Type::Array(e) => write!(f, "{e}[]"),
             Type::Function(ft) => {
                 write!(f, "{}(", ft.ret)?;

@@ -6,6 +6,8 @@ use crate::render::{
     ArrowSpec, AxisPlacement, LabelSpec, Path2, Path3, Pen, PictureFlags, Position, Projection,
     Surface, Ticks3, Transform3,
 };
+use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::Join;
 use std::cell::RefCell;
 use std::fmt::{self, Write as _};
 use std::rc::Rc;
@@ -43,6 +45,12 @@ pub enum Value {
     Transform3(Rc<Transform3>),
     Axis(AxisPlacement),
     Ticks3(Ticks3),
+    /// graph's 2-D ticks.
+    Ticks(Rc<TicksSpec>),
+    TickModifier(TickModifier),
+    /// graph's `interpolate`: `operator --` (straight) or `operator ..` (smooth).
+    Interpolate(Join),
+    ScaleT(ScaleKind),
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -258,6 +266,10 @@ impl PartialEq for Value {
             (Transform3(a), Transform3(b)) => a == b,
             (Axis(a), Axis(b)) => a == b,
             (Ticks3(a), Ticks3(b)) => a == b,
+            (Ticks(a), Ticks(b)) => a == b,
+            (TickModifier(a), TickModifier(b)) => a == b,
+            (Interpolate(a), Interpolate(b)) => a == b,
+            (ScaleT(a), ScaleT(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
             _ => false,
         }
@@ -375,6 +387,17 @@ impl Value {
             }
             Value::Ticks3(t) => {
                 let _ = write!(out, "{t}");
+            }
+            Value::Ticks(_) => out.push_str("<ticks>"),
+            Value::TickModifier(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Interpolate(j) => out.push_str(match j {
+                Join::Straight => "operator --",
+                Join::Smooth => "operator ..",
+            }),
+            Value::ScaleT(s) => {
+                let _ = write!(out, "{s}");
             }
             Value::Cell(c) => c.borrow().format_into(out),
         }

@@ -295,6 +295,10 @@ impl<'s> Checker<'s> {
                 values: (0.0, 0.0),
             }),
             Type::Ticks3 => Value::Ticks3(crate::render::Ticks3::None),
+            Type::Ticks => Value::Ticks(Rc::new(crate::render::graph::TicksSpec::none())),
+            Type::TickModifier => Value::TickModifier(crate::render::graph::TickModifier::None),
+            Type::Interpolate => Value::Interpolate(crate::render::Join::Straight),
+            Type::ScaleT => Value::ScaleT(crate::render::graph::ScaleKind::Linear),
             Type::Arrow => Value::Arrow(crate::render::ArrowSpec::NONE),
             Type::Projection => {
                 Value::Projection(Rc::new(crate::render::Picture::new().projection))

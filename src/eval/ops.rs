@@ -40,6 +40,10 @@ fn kind(v: &Value) -> &'static str {
         Value::Transform3(_) => "transform3",
         Value::Axis(_) => "axis",
         Value::Ticks3(_) => "ticks3",
+        Value::Ticks(_) => "ticks",
+        Value::TickModifier(_) => "tickmodifier",
+        Value::Interpolate(_) => "interpolate",
+        Value::ScaleT(_) => "scaleT",
         Value::Cell(_) => "cell",
     }
 }

@@ -38,6 +38,8 @@ pub mod bounds;
 mod bsp;
 mod depth;
 mod encode;
+pub mod graph;
+mod graph_axis;
 mod hidden;
 pub mod intersect;
 pub mod label;
@@ -63,6 +65,7 @@ mod vector;
 mod view;
 
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
+pub use graph_axis::{AxisAt, AxisItem};
 pub use label::{LabelAlign, LabelSpec, Position};
 pub use output::exit_removing_partial_files;
 pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
@@ -255,6 +258,8 @@ enum Item2 {
     Fill(Path2, Pen),
     Dot(Vec2, Pen),
     Label(String, Vec2, Vec2, Pen),
+    /// graph's `xaxis`/`yaxis`, drawn once the picture's bounds and scale are known.
+    Axis(Box<AxisItem>),
 }
 
 /// A picture: drawing commands collected for output.
@@ -280,6 +285,8 @@ pub struct Picture {
     guard: Guard,
     /// The TeX commands met in labels that are not typeset, each once, not yet taken.
     unsupported_tex: Vec<String>,
+    /// graph's `scale(x, y)` and `xlimits`/`ylimits`.
+    pub graph: graph::GraphState,
 }
 
 impl Default for Picture {
@@ -306,6 +313,7 @@ impl Picture {
             progress: Progress::default(),
             guard: Guard::default(),
             unsupported_tex: Vec::new(),
+            graph: Default::default(),
         }
     }
     /// The TeX commands met in labels since the last call that labels do not typeset (they
@@ -381,6 +389,19 @@ impl Picture {
             let pen = self.resolved(pen);
             self.items2.push(Item2::Path(path.clone(), pen, arrow));
         }
+    }
+    /// graph's `xaxis`/`yaxis` (its pens resolved now, as those of what is drawn).
+    pub fn axis2(&mut self, mut axis: AxisItem) {
+        axis.pen = self.resolved(&axis.pen);
+        if let Some(p) = &axis.label.pen {
+            axis.label.pen = Some(self.resolved(p));
+        }
+        for p in [&mut axis.ticks.big_pen, &mut axis.ticks.small_pen] {
+            if let Some(q) = p.as_ref() {
+                *p = Some(self.resolved(q));
+            }
+        }
+        self.items2.push(Item2::Axis(Box::new(axis)));
     }
     /// `fill(g, p)` of a cyclic path (the caller has checked that it is one).
     pub fn fill_path2(&mut self, path: &Path2, pen: &Pen) {
@@ -609,6 +630,7 @@ impl Picture {
                 Item2::Label(_, at, _, pen) => {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))
                 }
+                Item2::Axis(a) => ("an axis", bounds::pen(&a.pen)),
             };
             checked.map_err(|e| named(k, "2-D", what, e))?;
         }

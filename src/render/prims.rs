@@ -20,6 +20,9 @@ impl Picture {
         output: hidden::Output,
     ) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
         self.check_items()?;
+        if let Some(resolved) = self.resolve_axes()? {
+            return resolved.primitives(output);
+        }
         let guard = &self.guard;
         let frame = self.view().frame();
         let diag = scene_diagonal(&self.items3);
@@ -230,6 +233,8 @@ impl Picture {
                     prims2.push(label_prim(s, *at, *align, pen, guard)?);
                 }
             }
+            // Replaced by what it draws before the items are built (`resolve_axes`).
+            Item2::Axis(_) => {}
         }
         Ok(prims2)
     }

@@ -272,23 +272,6 @@ fn graph(m: &Machine, points: &Array) -> Result<Value, RtError> {
     Ok(Value::Path3(Rc::new(path)))
 }
 
-fn graph2(m: &Machine, points: &Array) -> Result<Value, RtError> {
-    reserve::<(Vec2, Join)>(m, points.borrow().len())?;
-    let pts: Vec<Vec2> = points
-        .borrow()
-        .iter()
-        .map(Vec2::from_value)
-        .collect::<Result<_, _>>()?;
-    let mut it = pts.into_iter();
-    let Some(first) = it.next() else {
-        return Ok(Value::Path(Rc::new(Path2::default())));
-    };
-    let path = it.fold(Path2::point(first), |p, q| {
-        p.concat_join(Path2::point(q), Join::Straight)
-    });
-    Ok(Value::Path(Rc::new(path)))
-}
-
 fn shipout(m: &mut Machine, name: &str) -> Result<(), RtError> {
     m.sync_picture();
     let path = if name.is_empty() {
@@ -376,11 +359,6 @@ fn table() -> Vec<Builtin> {
             "path3 graph(triple[] points)",
             "The points joined by straight segments.",
             m; |p: Array| graph(m, &p)
-        ),
-        builtin!(
-            "path graph(pair[] points)",
-            "The points joined by straight segments.",
-            m; |p: Array| graph2(m, &p)
         ),
         builtin!("surface surface(triple f(pair), pair a, pair b, int nu = 20, int nv = nu)", "The surface f(u, v) over the rectangle a..b, sampled nu × nv times.", m; |f: Value, a: Vec2, b: Vec2, nu: i64, nv: i64| sample_surface(m, &f, a, b, nu, nv)),
         builtin!("void xaxis3(string label = \"\", real min = 0, real max = 1, pen p = currentpen, arrowbar arrow = None)", "Draw the x axis from min to max, labelled at its end.", m; |l: Rc<str>, a: f64, b: f64, p: Pen, ar: ArrowSpec| axis3(m, Axis::X, &l, (a, b), &p, ar)),

@@ -9,6 +9,7 @@ mod convert;
 mod core;
 mod draw;
 mod geometry;
+mod graph;
 mod planar;
 mod talk;
 mod three;
@@ -120,6 +121,7 @@ impl std::fmt::Display for DisplayLiteral<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self.0 {
             Value::Str(s) => write!(f, "\"{s}\""),
+            Value::Real(x) if *x == f64::NEG_INFINITY => f.write_str("-infinity"),
             v => write!(f, "{v}"),
         }
     }
@@ -155,6 +157,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(draw::sections());
     out.extend(geometry::sections());
     out.extend(planar::sections());
+    out.extend(graph::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
     out.extend(asy_settings::sections());
@@ -245,6 +248,7 @@ fn build_constants() -> Vec<(Constant, Type)> {
         all.extend(geometry::constants());
         all.extend(arrows::constants());
         all.extend(three::constants());
+        all.extend(graph::constants());
         // LIBRARY-CONSTANTS
         all.into_iter()
             .map(|c| {
@@ -330,7 +334,13 @@ impl<'a> Tokens<'a> {
         self.rest = self.rest.trim_start();
         let s = self.rest;
         let first = s.chars().next()?;
-        let len = if first == '"' {
+        // graph's defaults `-infinity` and `operator --` are one token each.
+        let whole = ["-infinity", "operator --", "operator .."]
+            .into_iter()
+            .find(|w| s.starts_with(w));
+        let len = if let Some(w) = whole {
+            w.len()
+        } else if first == '"' {
             s[1..].find('"').map_or(s.len(), |i| i + 2)
         } else if first.is_ascii_digit() || first == '-' || first == '.' {
             number_len(s)
@@ -464,6 +474,9 @@ fn parse_default(tok: &str) -> Result<DefaultArg, String> {
     }
     if tok == "true" || tok == "false" {
         return Ok(DefaultArg::Value(Value::Bool(tok == "true")));
+    }
+    if tok == "-infinity" {
+        return Ok(DefaultArg::Value(Value::Real(f64::NEG_INFINITY)));
     }
     if tok.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.') {
         if let Ok(n) = tok.parse::<i64>() {

@@ -480,5 +480,31 @@ pub fn lex(src: &str, file: FileId) -> (Vec<(Token, Span)>, Vec<Diagnostic>) {
         }
     }
     flush(&mut bad_run, &mut diags);
+    join_operator_values(&mut tokens);
     (tokens, diags)
+}
+
+/// Asymptote's `operator --` and `operator ..` as values (graph's `join` argument,
+/// `graph(f, a, b, operator ..)`): the two tokens before a `,` or `)` become one identifier,
+/// `operator --`, which no source can spell otherwise, bound by the library.
+fn join_operator_values(tokens: &mut Vec<(Token, Span)>) {
+    let mut i = 0;
+    while i + 2 < tokens.len() {
+        let is_operator = matches!(&tokens[i].0, Token::Ident(n) if &**n == "operator");
+        let op = match tokens[i + 1].0 {
+            Token::DotDot => Some("operator .."),
+            Token::MinusMinus => Some("operator --"),
+            _ => None,
+        };
+        let closes = matches!(tokens[i + 2].0, Token::Comma | Token::RParen);
+        if let (true, Some(name), true) = (is_operator, op, closes) {
+            let span = Span {
+                end: tokens[i + 1].1.end,
+                ..tokens[i].1
+            };
+            tokens[i] = (Token::Ident(name.into()), span);
+            tokens.remove(i + 1);
+        }
+        i += 1;
+    }
 }

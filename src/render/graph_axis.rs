@@ -1,0 +1,467 @@
+//! graph's 2-D `xaxis` and `yaxis`, resolved when the picture is output: an axis without
+//! limits spans the bounds of what the picture draws (in user coordinates), and its ticks,
+//! sized in bp, are placed once the picture's scale is known, as Asymptote's deferred axis
+//! drawers do. The numbers (tick spacing, label format) are `graph.rs`'s.
+
+use super::graph::{
+    autoformat, autoscale, format_number, label_value, linear_ticks, log_ticks, log_label,
+    ScaleKind, TickRange, TickValues, TicksSpec, AXIS_COVERAGE, BIG_TICK, SMALL_TICK,
+};
+use super::label::LabelSpec;
+use super::scene::{label_box, LABEL_MARGIN};
+use super::{flatten2, hidden, raster, tex, view, ArrowSpec, Item2, Path2, Pen, Picture};
+use super::{Join, RenderError};
+use crate::algebra::Vec2;
+
+/// Where an axis runs across the other coordinate: at a value (picture coordinates), or
+/// at the lower or upper bound of what is drawn, or both (`BottomTop`, `LeftRight`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AxisAt {
+    Value(f64),
+    Min,
+    Max,
+    Both,
+}
+
+/// An `xaxis` (or, `vertical`, a `yaxis`) as the script asked for it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisItem {
+    pub vertical: bool,
+    pub label: LabelSpec,
+    pub at: AxisAt,
+    /// The ends along the axis in picture coordinates; infinite for the picture's bound.
+    pub range: (f64, f64),
+    pub pen: Pen,
+    pub ticks: TicksSpec,
+    pub arrow: ArrowSpec,
+    /// The scale of the axis' own coordinate (what its tick labels show).
+    pub scale: ScaleKind,
+    /// graph.asy's axisT: the tick labels' side (1 right of the axis' direction, −1 left),
+    /// the label's default position along the axis (0 to 1) and its default alignment.
+    pub side: f64,
+    pub label_at: f64,
+    pub label_align: Vec2,
+}
+
+/// The box of what a picture draws in 2-D, in user coordinates.
+#[derive(Clone, Copy, Debug)]
+struct UserBox {
+    lo: Vec2,
+    hi: Vec2,
+}
+
+impl UserBox {
+    fn empty() -> Self {
+        UserBox {
+            lo: Vec2::new(f64::INFINITY, f64::INFINITY),
+            hi: Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+        }
+    }
+    fn add(&mut self, p: Vec2) {
+        if p.x.is_finite() && p.y.is_finite() {
+            self.lo = Vec2::new(self.lo.x.min(p.x), self.lo.y.min(p.y));
+            self.hi = Vec2::new(self.hi.x.max(p.x), self.hi.y.max(p.y));
+        }
+    }
+    fn add_x(&mut self, x: f64) {
+        if x.is_finite() {
+            self.lo.x = self.lo.x.min(x);
+            self.hi.x = self.hi.x.max(x);
+        }
+    }
+    fn add_y(&mut self, y: f64) {
+        if y.is_finite() {
+            self.lo.y = self.lo.y.min(y);
+            self.hi.y = self.hi.y.max(y);
+        }
+    }
+}
+
+/// The scale a picture is drawn at: bp per user unit along x, and the stretch of y
+/// (`keepAspect = false`), so that a bp offset (dx, dy) is (dx / s, dy / (s·k)) in user units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Scale {
+    s: f64,
+    k: f64,
+}
+
+impl Scale {
+    fn user(&self, bp: Vec2) -> Vec2 {
+        Vec2::new(bp.x / self.s, bp.y / (self.s * self.k))
+    }
+}
+
+/// Asymptote's `labelmargin(p)`.
+fn label_margin(p: &Pen) -> f64 {
+    LABEL_MARGIN * p.size()
+}
+
+impl Picture {
+    /// The picture with its axes replaced by what they draw (lines, ticks, labels), or `None`
+    /// when it has none.
+    pub(super) fn resolve_axes(&self) -> Result<Option<Picture>, RenderError> {
+        if !self.items2.iter().any(|i| matches!(i, Item2::Axis(_))) {
+            return Ok(None);
+        }
+        let axes: Vec<AxisItem> = self
+            .items2
+            .iter()
+            .filter_map(|i| match i {
+                Item2::Axis(a) => Some((**a).clone()),
+                _ => None,
+            })
+            .collect();
+        let mut base = self.clone();
+        base.items2.retain(|i| !matches!(i, Item2::Axis(_)));
+        let bounds = self.user_box(&base.items2, &axes)?;
+        // The ends of each axis, then the picture fitted with the bare axis lines, then with
+        // their ticks at that scale, and again if the ticks changed the scale by over 1%.
+        let mut placed: Vec<(AxisItem, (Vec2, Vec2), bool)> = Vec::new();
+        for a in &axes {
+            if let Some(e) = ends(a, a.at, &bounds) {
+                placed.push((a.clone(), e, false));
+            }
+            if a.at == AxisAt::Both {
+                if let Some(e) = ends(a, AxisAt::Max, &bounds) {
+                    placed.push((a.clone(), e, true));
+                }
+            }
+        }
+        let mut lines = base.clone();
+        for (a, (p, q), _) in &placed {
+            lines.items2.push(axis_line(a, *p, *q));
+        }
+        let mut scale = lines.fitted_scale()?;
+        let mut out = base.clone();
+        for round in 0..2 {
+            out = base.clone();
+            for (a, e, opposite) in &placed {
+                out.items2.extend(axis_items(a, *e, *opposite, scale));
+            }
+            let found = out.fitted_scale()?;
+            let close = |x: f64, y: f64| (x / y - 1.0).abs() <= 0.01;
+            if round == 1 || (close(found.s, scale.s) && close(found.k, scale.k)) {
+                break;
+            }
+            scale = found;
+        }
+        Ok(Some(out))
+    }
+
+    /// What the 2-D items and the axes' finite ends cover.
+    fn user_box(&self, items: &[Item2], axes: &[AxisItem]) -> Result<UserBox, RenderError> {
+        let mut b = UserBox::empty();
+        for item in items {
+            match item {
+                Item2::Path(g, _, _) | Item2::Fill(g, _) => {
+                    flatten2(g, &self.guard)?.into_iter().for_each(|p| b.add(p))
+                }
+                Item2::Dot(p, _) | Item2::Label(_, p, _, _) => b.add(*p),
+                Item2::Axis(_) => {}
+            }
+        }
+        // xlimits/ylimits: the given ends replace what is drawn.
+        let limit = |l: &Option<(Option<f64>, Option<f64>)>, lo: &mut f64, hi: &mut f64| {
+            if let Some((a, b)) = l {
+                if let Some(a) = a {
+                    *lo = *a;
+                }
+                if let Some(b) = b {
+                    *hi = *b;
+                }
+            }
+        };
+        limit(&self.graph.xlimits, &mut b.lo.x, &mut b.hi.x);
+        limit(&self.graph.ylimits, &mut b.lo.y, &mut b.hi.y);
+        for a in axes {
+            let (along, across): (fn(&mut UserBox, f64), fn(&mut UserBox, f64)) = if a.vertical {
+                (UserBox::add_y, UserBox::add_x)
+            } else {
+                (UserBox::add_x, UserBox::add_y)
+            };
+            along(&mut b, a.range.0);
+            along(&mut b, a.range.1);
+            if let AxisAt::Value(v) = a.at {
+                across(&mut b, v);
+            }
+        }
+        Ok(b)
+    }
+
+    /// The scale this picture (without axes) is drawn at.
+    fn fitted_scale(&self) -> Result<Scale, RenderError> {
+        let mut flat = self.clone();
+        flat.flags.keep_aspect = true;
+        let (mut p3, mut p2) = flat.primitives(hidden::Output::Raster)?;
+        let k = self.stretch_factor(p3.iter().chain(&p2));
+        if let Some(k) = k {
+            view::stretch(p3.iter_mut().chain(p2.iter_mut()), k);
+        }
+        let (_, _, fit) = raster::fit_picture(&p3, &p2, &self.output())?;
+        Ok(Scale {
+            s: fit.s,
+            k: k.unwrap_or(1.0),
+        })
+    }
+}
+
+/// The axis' two ends in user coordinates, or `None` when the picture has no extent there.
+fn ends(a: &AxisItem, at: AxisAt, b: &UserBox) -> Option<(Vec2, Vec2)> {
+    let (lo, hi, cross_lo, cross_hi) = if a.vertical {
+        (b.lo.y, b.hi.y, b.lo.x, b.hi.x)
+    } else {
+        (b.lo.x, b.hi.x, b.lo.y, b.hi.y)
+    };
+    let from = if a.range.0.is_finite() { a.range.0 } else { lo };
+    let to = if a.range.1.is_finite() { a.range.1 } else { hi };
+    let across = match at {
+        AxisAt::Value(v) => v,
+        AxisAt::Min | AxisAt::Both => cross_lo,
+        AxisAt::Max => cross_hi,
+    };
+    if !(from.is_finite() && to.is_finite() && across.is_finite()) || from > to {
+        return None;
+    }
+    let point = |t: f64| {
+        if a.vertical {
+            Vec2::new(across, t)
+        } else {
+            Vec2::new(t, across)
+        }
+    };
+    Some((point(from), point(to)))
+}
+
+fn axis_line(a: &AxisItem, p: Vec2, q: Vec2) -> Item2 {
+    Item2::Path(
+        Path2::from_nodes(vec![p, q], Join::Straight),
+        a.pen.clone(),
+        a.arrow,
+    )
+}
+
+/// The coordinate along the axis of a point.
+fn along(a: &AxisItem, p: Vec2) -> f64 {
+    if a.vertical {
+        p.y
+    } else {
+        p.x
+    }
+}
+
+/// What one axis draws at `scale`: its line, its ticks and tick labels, and its label; the
+/// `opposite` one of `BottomTop` (`LeftRight`) only its line and its ticks, mirrored.
+fn axis_items(a: &AxisItem, (p, q): (Vec2, Vec2), opposite: bool, scale: Scale) -> Vec<Item2> {
+    if opposite {
+        let bare = AxisItem {
+            arrow: ArrowSpec::NONE,
+            ..a.clone()
+        };
+        let mut out = vec![axis_line(&bare, p, q)];
+        if a.ticks.drawn {
+            ticks(a, p, q, scale, true, &mut out);
+        }
+        return out;
+    }
+    let mut out = vec![axis_line(a, p, q)];
+    let mut labels_reach = None;
+    if a.ticks.drawn {
+        labels_reach = ticks(a, p, q, scale, false, &mut out);
+    }
+    axis_label(a, p, q, scale, labels_reach, &mut out);
+    out
+}
+
+/// The direction ticks point in for sign 1 (`RightTicks`): to the right of the axis'
+/// direction (−i × the direction), in bp.
+fn tick_dir(a: &AxisItem) -> Vec2 {
+    if a.vertical {
+        Vec2::new(1.0, 0.0)
+    } else {
+        Vec2::new(0.0, -1.0)
+    }
+}
+
+/// The ticks and their labels; returns how far (bp) the labels reach from the axis on their
+/// side, for the axis label to clear them.
+fn ticks(
+    a: &AxisItem,
+    p: Vec2,
+    q: Vec2,
+    scale: Scale,
+    opposite: bool,
+    out: &mut Vec<Item2>,
+) -> Option<f64> {
+    let spec = &a.ticks;
+    let sign = if opposite { -spec.sign } else { spec.sign } as f64;
+    let (from, to) = (along(a, p), along(a, q));
+    let norm = from.abs().max(to.abs());
+    let dir = tick_dir(a);
+    let side = a.side;
+    let align = dir * side;
+    let label_pen = a.pen.clone();
+    let length_bp = {
+        let d = q - p;
+        Vec2::new(d.x * scale.s, d.y * scale.s * scale.k).norm()
+    };
+    let measure = |text: &str| -> f64 {
+        let l = tex::layout(text, label_pen.size());
+        if a.vertical {
+            l.ascent + l.descent
+        } else {
+            l.width
+        }
+    };
+    let log = a.scale == ScaleKind::Log;
+    let coarse_format = autoformat(&spec.format, norm, &[from, to]);
+    let text_of = |v: f64, format: &str| -> String {
+        if format == "%" {
+            String::new()
+        } else if log {
+            log_label(v)
+        } else {
+            format_number(format, label_value(v, norm))
+        }
+    };
+    let fits = |vals: &[f64]| -> bool {
+        if vals.is_empty() {
+            return true;
+        }
+        let limit = AXIS_COVERAGE * length_bp / vals.len() as f64;
+        vals.iter().all(|&v| measure(&text_of(v, &coarse_format)) <= limit)
+    };
+    let values: TickValues = if log {
+        log_ticks(spec, from, to, &fits)
+    } else {
+        let bounds = autoscale(from, to);
+        let auto_ends = !(a.range.0.is_finite() && a.range.1.is_finite());
+        let (tick_min, tick_max) = if auto_ends {
+            (bounds.min, bounds.max)
+        } else {
+            (from, to)
+        };
+        linear_ticks(
+            spec,
+            &TickRange {
+                a: from,
+                b: to,
+                tick_min,
+                tick_max,
+                divisor: &bounds.divisor,
+                fits: &fits,
+            },
+        )
+    };
+    let big = if spec.big_size > 0.0 { spec.big_size } else { BIG_TICK };
+    let small = if spec.small_size > 0.0 { spec.small_size } else { SMALL_TICK };
+    let big_pen = spec.big_pen.clone().unwrap_or_else(|| a.pen.clone());
+    let small_pen = spec.small_pen.clone().unwrap_or_else(|| big_pen.clone());
+    let at = |v: f64| {
+        if a.vertical {
+            Vec2::new(p.x, v)
+        } else {
+            Vec2::new(v, p.y)
+        }
+    };
+    let tick = |v: f64, size: f64, pen: &Pen, out: &mut Vec<Item2>| {
+        let z = at(v);
+        let (s, e) = if sign == 0.0 {
+            (z - scale.user(dir * size), z + scale.user(dir * size))
+        } else {
+            (z, z + scale.user(dir * (size * sign)))
+        };
+        out.push(Item2::Path(
+            Path2::from_nodes(vec![s, e], Join::Straight),
+            pen.clone(),
+            ArrowSpec::NONE,
+        ));
+    };
+    let n = values.major.len();
+    for (i, &v) in values.major.iter().enumerate() {
+        if (i == 0 && !spec.begin) || (i + 1 == n && !spec.end) {
+            continue;
+        }
+        tick(v, big, &big_pen, out);
+    }
+    for &v in &values.minor {
+        tick(v, small, &small_pen, out);
+    }
+    if opposite {
+        return None;
+    }
+    let format = autoformat(&spec.format, norm, &values.major);
+    // Beyond the tick when the label is on the tick's side, else just off the axis.
+    let shift_bp = if align.dot(dir * -sign) <= 0.0 {
+        align * big
+    } else {
+        align * (0.25 * label_margin(&label_pen))
+    };
+    let mut reach: f64 = 0.0;
+    let every = values.label_every.max(1);
+    for (i, &v) in values.major.iter().enumerate().step_by(every) {
+        if (i == 0 && !spec.begin_label) || (i + 1 == n && !spec.end_label) {
+            continue;
+        }
+        let text = text_of(v, &format);
+        if text.is_empty() {
+            continue;
+        }
+        let layout = tex::layout(&text, label_pen.size());
+        let (x0, y0, x1, y1) = label_box(&layout, align, 0.0);
+        let far = if a.vertical {
+            (if side < 0.0 { -x0 } else { x1 }).abs()
+        } else {
+            (if side > 0.0 { -y0 } else { y1 }).abs()
+        };
+        reach = reach.max(shift_bp.norm() + far);
+        out.push(Item2::Label(
+            text,
+            at(v) + scale.user(shift_bp),
+            align,
+            label_pen.clone(),
+        ));
+    }
+    Some(reach)
+}
+
+/// labelaxis: the axis label at its position (default the end for an axis at a value, the
+/// middle for one at the picture's bounds), aligned away from the axis; at an end it moves
+/// on along the axis by 1.5 × its half size, in the middle it clears the tick labels.
+fn axis_label(
+    a: &AxisItem,
+    p: Vec2,
+    q: Vec2,
+    scale: Scale,
+    ticks_reach: Option<f64>,
+    out: &mut Vec<Item2>,
+) {
+    let l = &a.label;
+    if l.text.is_empty() {
+        return;
+    }
+    let (default_t, default_align) = (a.label_at, a.label_align);
+    let t = l.position.map_or(default_t, |pos| pos.t).clamp(0.0, 1.0);
+    let pen = l.pen_or(&a.pen);
+    let align = l.align.unwrap_or(default_align);
+    let mut z = p + (q - p) * t;
+    let axis_dir = if a.vertical {
+        Vec2::new(0.0, 1.0)
+    } else {
+        Vec2::new(1.0, 0.0)
+    };
+    if l.align.is_none() {
+        let layout = tex::layout(&l.text, pen.size());
+        let half = Vec2::new(
+            layout.width / 2.0 * axis_dir.x,
+            (layout.ascent + layout.descent) / 2.0 * axis_dir.y,
+        );
+        if t >= 1.0 {
+            z = z + scale.user(half * 1.5);
+        } else if t <= 0.0 {
+            z = z - scale.user(half * 1.5);
+        } else if let Some(reach) = ticks_reach {
+            z = z + scale.user(default_align * reach);
+        }
+    }
+    out.push(Item2::Label(l.text.clone(), z, align, pen));
+}
