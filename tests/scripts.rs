@@ -78,4 +78,5 @@ scripts!(
     redeclaration,
     paths2d,
     transforms2d,
+    graphs,
 );

@@ -10,7 +10,7 @@ use super::graph::{
 use super::label::LabelSpec;
 use super::scene::{label_box, LABEL_MARGIN};
 use super::{flatten2, hidden, raster, tex, view, ArrowSpec, Item2, Path2, Pen, Picture};
-use super::{Join, RenderError};
+use super::{Join, RenderError, MARGIN};
 use crate::algebra::Vec2;
 
 /// Where an axis runs across the other coordinate: at a value (picture coordinates), or
@@ -91,6 +91,9 @@ impl Scale {
     }
 }
 
+/// What asy's label frames add to the text's box, along each axis (bp).
+const LABEL_PAD: f64 = 3.0;
+
 /// Asymptote's `labelmargin(p)`.
 fn label_margin(p: &Pen) -> f64 {
     LABEL_MARGIN * p.size()
@@ -131,12 +134,15 @@ impl Picture {
         for (a, (p, q), _) in &placed {
             lines.items2.push(axis_line(a, *p, *q));
         }
-        let mut scale = lines.fitted_scale()?;
+        // The tick spacing is chosen at the scale of the bare lines: asy's own fit lets end
+        // labels overhang less than DQ's exact one, and this keeps its choices.
+        let bare = lines.fitted_scale()?;
+        let mut scale = bare;
         let mut out = base.clone();
         for round in 0..2 {
             out = base.clone();
             for (a, e, opposite) in &placed {
-                out.items2.extend(axis_items(a, *e, *opposite, scale));
+                out.items2.extend(axis_items(a, *e, *opposite, (bare, scale)));
             }
             let found = out.fitted_scale()?;
             let close = |x: f64, y: f64| (x / y - 1.0).abs() <= 0.01;
@@ -251,7 +257,12 @@ fn along(a: &AxisItem, p: Vec2) -> f64 {
 
 /// What one axis draws at `scale`: its line, its ticks and tick labels, and its label; the
 /// `opposite` one of `BottomTop` (`LeftRight`) only its line and its ticks, mirrored.
-fn axis_items(a: &AxisItem, (p, q): (Vec2, Vec2), opposite: bool, scale: Scale) -> Vec<Item2> {
+fn axis_items(
+    a: &AxisItem,
+    (p, q): (Vec2, Vec2),
+    opposite: bool,
+    (choose, scale): (Scale, Scale),
+) -> Vec<Item2> {
     if opposite {
         let bare = AxisItem {
             arrow: ArrowSpec::NONE,
@@ -259,14 +270,14 @@ fn axis_items(a: &AxisItem, (p, q): (Vec2, Vec2), opposite: bool, scale: Scale) 
         };
         let mut out = vec![axis_line(&bare, p, q)];
         if a.ticks.drawn {
-            ticks(a, p, q, scale, true, &mut out);
+            ticks(a, (p, q), (choose, scale), true, &mut out);
         }
         return out;
     }
     let mut out = vec![axis_line(a, p, q)];
     let mut labels_reach = None;
     if a.ticks.drawn {
-        labels_reach = ticks(a, p, q, scale, false, &mut out);
+        labels_reach = ticks(a, (p, q), (choose, scale), false, &mut out);
     }
     axis_label(a, p, q, scale, labels_reach, &mut out);
     out
@@ -282,13 +293,13 @@ fn tick_dir(a: &AxisItem) -> Vec2 {
     }
 }
 
-/// The ticks and their labels; returns how far (bp) the labels reach from the axis on their
-/// side, for the axis label to clear them.
+/// The ticks and their labels, spaced for the axis' length at `choose` and drawn at
+/// `scale`; returns how far (bp) the labels reach from the axis on their side, for the axis
+/// label to clear them.
 fn ticks(
     a: &AxisItem,
-    p: Vec2,
-    q: Vec2,
-    scale: Scale,
+    (p, q): (Vec2, Vec2),
+    (choose, scale): (Scale, Scale),
     opposite: bool,
     out: &mut Vec<Item2>,
 ) -> Option<f64> {
@@ -302,15 +313,18 @@ fn ticks(
     let label_pen = a.pen.clone();
     let length_bp = {
         let d = q - p;
-        Vec2::new(d.x * scale.s, d.y * scale.s * scale.k).norm()
+        Vec2::new(d.x * choose.s, d.y * choose.s * choose.k).norm()
     };
+    // A label's extent along the axis, with the 3 bp asy's label frames have around the
+    // text (asy 2.85: `size` of a frame holding "$1$" at 12 bp is 8.84 × 10.70).
     let measure = |text: &str| -> f64 {
         let l = tex::layout(text, label_pen.size());
-        if a.vertical {
-            l.ascent + l.descent
-        } else {
-            l.width
-        }
+        LABEL_PAD
+            + if a.vertical {
+                l.ascent + l.descent
+            } else {
+                l.width
+            }
     };
     let log = a.scale == ScaleKind::Log;
     let coarse_format = autoformat(&spec.format, norm, &[from, to]);
@@ -323,11 +337,19 @@ fn ticks(
             format_number(format, label_value(v, norm))
         }
     };
+    // asy's coverage test (`axiscoverage`): each label's extent along the axis at most
+    // 0.8 × the axis' length / the number of labels. The length is the one asy's fit gives:
+    // the bare axis', less what the end labels stick out past its ends (asy fits without
+    // DQ's margin).
+    let bp_per_unit = length_bp / (to - from).abs().max(f64::MIN_POSITIVE);
     let fits = |vals: &[f64]| -> bool {
-        if vals.is_empty() {
+        let (Some(&first), Some(&last)) = (vals.first(), vals.last()) else {
             return true;
-        }
-        let limit = AXIS_COVERAGE * length_bp / vals.len() as f64;
+        };
+        let text = |v: f64| measure(&text_of(v, &coarse_format)) - LABEL_PAD;
+        let overhang = |v: f64, end: f64| (text(v) / 2.0 - (v - end).abs() * bp_per_unit).max(0.0);
+        let length = length_bp + 2.0 * MARGIN - overhang(first, from) - overhang(last, to);
+        let limit = AXIS_COVERAGE * length / vals.len() as f64;
         vals.iter().all(|&v| measure(&text_of(v, &coarse_format)) <= limit)
     };
     let values: TickValues = if log {
@@ -464,4 +486,85 @@ fn axis_label(
         }
     }
     out.push(Item2::Label(l.text.clone(), z, align, pen));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::graph::{ScaleKind, TicksSpec};
+    use super::*;
+
+    /// The tick labels of `xaxis(Bottom, Ticks)` under a drawing of (a, 0)--(b, 1) at
+    /// size(width, 100, IgnoreAspect).
+    fn labels(a: f64, b: f64, width: f64) -> Vec<String> {
+        let mut pic = Picture::new();
+        pic.set_size(width, 100.0);
+        pic.flags.keep_aspect = false;
+        let g = Path2::from_nodes(vec![Vec2::new(a, 0.0), Vec2::new(b, 1.0)], Join::Straight);
+        pic.draw_path2(&g, &Pen::default(), ArrowSpec::NONE);
+        pic.axis2(AxisItem {
+            vertical: false,
+            label: LabelSpec::default(),
+            at: AxisAt::Min,
+            range: (f64::NEG_INFINITY, f64::INFINITY),
+            pen: Pen::default(),
+            ticks: TicksSpec::sided(0),
+            arrow: ArrowSpec::NONE,
+            scale: ScaleKind::Linear,
+            side: 1.0,
+            label_at: 0.5,
+            label_align: Vec2::new(0.0, -1.0),
+        });
+        let resolved = pic.resolve_axes().unwrap().unwrap();
+        resolved
+            .items2
+            .iter()
+            .filter_map(|i| match i {
+                Item2::Label(s, _, _, _) => Some(s.clone()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn ticks_are_where_asy_puts_them() {
+        // asy 2.85's labels for `size(200, 100, IgnoreAspect); draw((a,0)--(b,1));
+        // xaxis(Bottom, Ticks);` (read through a ticklabel function that writes its value).
+        let cases: [(f64, f64, &[&str]); 12] = [
+            (0.0, 1.0, &["0", "0.2", "0.4", "0.6", "0.8", "1"]),
+            (-1.0, 2.0, &["-1", "0", "1", "2"]),
+            (0.0, 3.14159, &["0", "1", "2", "3"]),
+            (0.0, 10.0, &["0", "2", "4", "6", "8", "10"]),
+            (-5.0, 5.0, &["-5", "0", "5"]),
+            (0.0, 100.0, &["0", "20", "40", "60", "80", "100"]),
+            (0.001, 0.005, &["0.001", "0.003", "0.005"]),
+            (1000.0, 5000.0, &["1000", "2000", "3000", "4000", "5000"]),
+            (-2.5, -0.5, &["-2", "-1"]),
+            (0.0, 7.0, &["0", "1", "2", "3", "4", "5", "6", "7"]),
+            (-0.3, 0.7, &["0", "0.5"]),
+            (2.0, 3.0, &["2", "2.5", "3"]),
+        ];
+        for (a, b, want) in cases {
+            let want: Vec<String> = want.iter().map(|s| format!("${s}$")).collect();
+            assert_eq!(labels(a, b, 200.0), want, "[{a}, {b}]");
+        }
+        // Narrower and wider pictures: fewer labels fit, or more.
+        let sized: [(f64, f64, f64, &str); 12] = [
+            (100.0, 0.0, 1.0, "0 0.5 1"),
+            (100.0, 0.0, 10.0, "0 5 10"),
+            (100.0, -1.0, 2.0, "-1 0.5 2"),
+            (100.0, 0.0, 100.0, "0 50 100"),
+            (100.0, 1000.0, 5000.0, "1000 3000 5000"),
+            (100.0, 0.0, 3.14159, "0 1 2 3"),
+            (400.0, 0.0, 1.0, "0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1"),
+            (400.0, 0.0, 10.0, "0 1 2 3 4 5 6 7 8 9 10"),
+            (400.0, -1.0, 2.0, "-1 0 1 2"),
+            (400.0, 0.0, 100.0, "0 10 20 30 40 50 60 70 80 90 100"),
+            (400.0, 1000.0, 5000.0, "1000 2000 3000 4000 5000"),
+            (400.0, 0.0, 3.14159, "0 1 2 3"),
+        ];
+        for (w, a, b, want) in sized {
+            let want: Vec<String> = want.split(' ').map(|s| format!("${s}$")).collect();
+            assert_eq!(labels(a, b, w), want, "[{a}, {b}] at {w} bp");
+        }
+    }
 }
