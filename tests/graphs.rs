@@ -1,0 +1,178 @@
+//! graph's 2-D axes in pixels: tick marks where the scaled tick value puts them (linear and
+//! logarithmic), axes across what is drawn, and the errors of bad arguments. (graph()'s nodes
+//! against asy's are `tests/scripts/graphs.asy`; the tick spacing and label texts against
+//! asy's are the unit tests of `render::graph_axis`.)
+
+use dq::Interpreter;
+use tiny_skia::Pixmap;
+
+fn render(code: &str) -> Pixmap {
+    let mut dq = Interpreter::new();
+    dq.capture_output();
+    if let Err(d) = dq.run("g.asy", code) {
+        panic!("{code}\n{}", dq.render(&d, false));
+    }
+    dq.picture().render().unwrap()
+}
+
+fn error_of(code: &str) -> String {
+    let mut dq = Interpreter::new();
+    dq.capture_output();
+    match dq.run("g.asy", code) {
+        Ok(()) => match dq.picture().render() {
+            Ok(_) => panic!("no error from {code}"),
+            Err(e) => e.to_string(),
+        },
+        Err(d) => dq.render(&d, false),
+    }
+}
+
+fn dark(pm: &Pixmap, x: u32, y: u32) -> bool {
+    let p = pm.pixel(x, y).unwrap().demultiply();
+    (p.red() as u32 + p.green() as u32 + p.blue() as u32) < 384
+}
+
+/// The row with the most dark pixels (the x axis) and its first and last dark column.
+fn axis_row(pm: &Pixmap) -> (u32, u32, u32) {
+    let count = |y: u32| (0..pm.width()).filter(|&x| dark(pm, x, y)).count();
+    let y = (0..pm.height()).max_by_key(|&y| count(y)).unwrap();
+    let xs: Vec<u32> = (0..pm.width()).filter(|&x| dark(pm, x, y)).collect();
+    (y, xs[0], *xs.last().unwrap())
+}
+
+/// The centres of the runs of dark pixels in row y.
+fn runs(pm: &Pixmap, y: u32) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for x in 0..=pm.width() {
+        let d = x < pm.width() && dark(pm, x, y);
+        match (d, start) {
+            (true, None) => start = Some(x),
+            (false, Some(s)) => {
+                out.push((s + x - 1) as f64 / 2.0);
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+#[test]
+fn ticks_are_at_the_pixels_of_their_values() {
+    // An axis from 0 to 4 (drawn nothing else across), ticks every 1 pointing down, no
+    // labels: the tick at v is at v/4 of the way along the axis' ink.
+    let pm = render(
+        "import graph; size(400, 100, IgnoreAspect); draw((0,0)--(4,1), white);\n\
+         xaxis(YZero, RightTicks(\"%\", Step=1));",
+    );
+    let (y, left, right) = axis_row(&pm);
+    // The ticks are 2 mm (5.67 bp, 11 px) long: 6 px below the axis they are alone.
+    let found = runs(&pm, y + 6);
+    let span = right as f64 - left as f64;
+    let want: Vec<f64> = (0..=4).map(|v| left as f64 + span * v as f64 / 4.0).collect();
+    assert_eq!(found.len(), 5, "{found:?}");
+    for (f, w) in found.iter().zip(&want) {
+        // Within a pixel, less the round caps (half the 1-pixel line) at the ends.
+        assert!((f - w).abs() <= 1.0, "tick at {f}, expected {w} ({found:?})");
+    }
+    // Nothing above the axis: RightTicks point down only.
+    assert!(runs(&pm, y - 6).is_empty());
+}
+
+#[test]
+fn minor_ticks_halve_the_steps_and_ticks_go_both_ways() {
+    let pm = render(
+        "import graph; size(400, 100, IgnoreAspect); draw((0,0)--(2,1), white);\n\
+         xaxis(YZero, Ticks(\"%\", Step=1, step=0.5));",
+    );
+    let (y, left, right) = axis_row(&pm);
+    let span = right as f64 - left as f64;
+    // Minor ticks are 1 mm (2.8 bp, 5.7 px) each way: 4 px off the axis all five show.
+    for row in [y - 4, y + 4] {
+        let found = runs(&pm, row);
+        assert_eq!(found.len(), 5, "{found:?}");
+        for (k, f) in found.iter().enumerate() {
+            let w = left as f64 + span * k as f64 / 4.0;
+            assert!((f - w).abs() <= 1.0, "tick at {f}, expected {w}");
+        }
+    }
+    // 8 px off the axis only the major ticks (0, 1, 2) reach.
+    assert_eq!(runs(&pm, y + 8).len(), 3);
+}
+
+#[test]
+fn log_ticks_are_at_the_logarithms_of_their_values() {
+    // x from 1 to 1000 on a log scale: majors at 1, 10, 100, 1000 evenly spaced, and the
+    // minor tick of 2 at log10(2) of the first decade.
+    let pm = render(
+        "import graph; size(300, 100, IgnoreAspect); scale(Log, Linear);\n\
+         draw(graph(new real[] {1, 1000}, new real[] {0, 1}), white);\n\
+         xaxis(YZero, RightTicks(\"%\"));",
+    );
+    let (y, left, right) = axis_row(&pm);
+    let span = right as f64 - left as f64;
+    let majors = runs(&pm, y + 8);
+    assert_eq!(majors.len(), 4, "{majors:?}");
+    for (k, f) in majors.iter().enumerate() {
+        let w = left as f64 + span * k as f64 / 3.0;
+        assert!((f - w).abs() <= 1.0, "major at {f}, expected {w}");
+    }
+    let all = runs(&pm, y + 3);
+    // 4 majors and 8 minors in each of the 3 decades.
+    assert_eq!(all.len(), 4 + 3 * 8, "{all:?}");
+    let two = left as f64 + span * 2f64.log10() / 3.0;
+    assert!((all[1] - two).abs() <= 1.0, "{} vs {two}", all[1]);
+}
+
+#[test]
+fn an_axis_without_limits_spans_what_is_drawn() {
+    // The curve spans x from -1 to 3; the axis' ink (without ticks) is as wide as the
+    // curve's bounding box, 4 units.
+    let pm = render(
+        "import graph; size(400, 100, IgnoreAspect); draw((-1,1)--(3,2), white);\n\
+         xaxis(YZero); draw((-1,0.5)--(3,0.5), white);",
+    );
+    let (_, left, right) = axis_row(&pm);
+    let whole = (right - left) as f64;
+    // The picture is most of its 800 pixels wide (less margins and the curve's caps).
+    assert!(whole > 700.0, "{whole}");
+    // With limits it spans them: half of it.
+    let pm = render(
+        "import graph; size(400, 100, IgnoreAspect); draw((-1,1)--(3,2), white);\n\
+         xaxis(YZero, xmin=0, xmax=2);",
+    );
+    let (_, left, right) = axis_row(&pm);
+    let half = (right - left) as f64;
+    assert!((half / whole - 0.5).abs() < 0.01, "{half} of {whole}");
+}
+
+#[test]
+fn bad_arguments_are_errors_that_say_why() {
+    for (code, words) in [
+        ("import graph; real f(real x) {return x;} graph(f, 0, 1, 0);", "between 1 and"),
+        (
+            "import graph; real f(real x) {return sqrt(-1) + x;} graph(f, 0, 1, 2);",
+            "sqrt",
+        ),
+        ("import graph; graph(new real[] {1, 2}, new real[] {1});", "same length"),
+        (
+            "import graph; scale(Log, Linear); real f(real x) {return x;} graph(f, -1, 1);",
+            "logarithmic",
+        ),
+        (
+            "import graph; scale(Linear, Log); real f(real x) {return x;} graph(f, -1, 1);",
+            "f(-1) = -1",
+        ),
+        ("import graph; xaxis(YZZero);", "graph3 axis"),
+        ("import graph; xaxis(Ticks(extend=true));", "extend"),
+        ("import graph; xaxis(Ticks(Step=-1));", "Step"),
+        ("import graph; xaxis(Ticks(N=-2));", "N = -2"),
+        ("import graph; xlimits(0, 1, Crop);", "Crop"),
+        ("import graph; scale(Log, Log); xaxis(xmin=-1, xmax=1);", "logarithmic"),
+        ("import graph; picture p; xaxis(p);", "currentpicture"),
+    ] {
+        let e = error_of(code);
+        assert!(e.contains(words), "{code}: {e}");
+    }
+}
