@@ -688,6 +688,9 @@ pub fn value_type(value: &Value) -> Option<Type> {
         Value::TickModifier(_) => Type::TickModifier,
         Value::Interpolate(_) => Type::Interpolate,
         Value::ScaleT(_) => Type::ScaleT,
+        Value::Marker(_) => Type::Marker,
+        Value::FillType(_) => Type::FillType,
+        Value::Frame(_) => Type::Frame,
         Value::Array(a) => {
             let items = a.borrow();
             let first = value_type(items.first()?)?;

@@ -49,6 +49,12 @@ pub enum Type {
     Interpolate,
     /// graph's `scaleT` of an axis (`Linear`, `Log`).
     ScaleT,
+    /// A `marker` drawn at the nodes of a path.
+    Marker,
+    /// A `filltype` (`NoFill`, `Fill`, `UnFill`).
+    FillType,
+    /// A `frame`: in DQ, the one `legend()` makes.
+    Frame,
     Array(Rc<Type>),
     Function(Rc<FunctionType>),
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
@@ -117,6 +123,9 @@ impl Type {
             "tickmodifier" => Type::TickModifier,
             "interpolate" => Type::Interpolate,
             "scaleT" => Type::ScaleT,
+            "marker" => Type::Marker,
+            "filltype" => Type::FillType,
+            "frame" => Type::Frame,
             "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
             _ => return None,
         })
@@ -153,6 +162,9 @@ impl Type {
         "tickmodifier",
         "interpolate",
         "scaleT",
+        "marker",
+        "filltype",
+        "frame",
         "ScrewMotion",
     ];
 
@@ -241,6 +253,9 @@ impl fmt::Display for Type {
             Type::TickModifier => f.write_str("tickmodifier"),
             Type::Interpolate => f.write_str("interpolate"),
             Type::ScaleT => f.write_str("scaleT"),
+            Type::Marker => f.write_str("marker"),
+            Type::FillType => f.write_str("filltype"),
+            Type::Frame => f.write_str("frame"),
             Type::Array(e) => write!(f, "{e}[]"),
             Type::Function(ft) => {
                 write!(f, "{}(", ft.ret)?;

@@ -7,6 +7,7 @@ use crate::render::{
     Surface, Ticks3, Transform3,
 };
 use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::graph_legend::{FillType, LegendFrame, MarkerSpec};
 use crate::render::Join;
 use std::cell::RefCell;
 use std::fmt::{self, Write as _};
@@ -51,6 +52,10 @@ pub enum Value {
     /// graph's `interpolate`: `operator --` (straight) or `operator ..` (smooth).
     Interpolate(Join),
     ScaleT(ScaleKind),
+    Marker(Rc<MarkerSpec>),
+    FillType(FillType),
+    /// `legend()`'s frame.
+    Frame(Rc<LegendFrame>),
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -270,6 +275,9 @@ impl PartialEq for Value {
             (TickModifier(a), TickModifier(b)) => a == b,
             (Interpolate(a), Interpolate(b)) => a == b,
             (ScaleT(a), ScaleT(b)) => a == b,
+            (Marker(a), Marker(b)) => a == b,
+            (FillType(a), FillType(b)) => a == b,
+            (Frame(a), Frame(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
             _ => false,
         }
@@ -398,6 +406,13 @@ impl Value {
             }),
             Value::ScaleT(s) => {
                 let _ = write!(out, "{s}");
+            }
+            Value::Marker(_) => out.push_str("<marker>"),
+            Value::FillType(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Frame(f) => {
+                let _ = write!(out, "<frame of a legend of {} entries>", f.entries.len());
             }
             Value::Cell(c) => c.borrow().format_into(out),
         }

@@ -63,7 +63,7 @@ fn ticks_are_at_the_pixels_of_their_values() {
     // An axis from 0 to 4 (drawn nothing else across), ticks every 1 pointing down, no
     // labels: the tick at v is at v/4 of the way along the axis' ink.
     let pm = render(
-        "import graph; size(400, 100, IgnoreAspect); draw((0,0)--(4,1), white);\n\
+        "import graph; size(400, 100, IgnoreAspect); draw((0,1)--(4,2), white);\n\
          xaxis(YZero, RightTicks(\"%\", Step=1));",
     );
     let (y, left, right) = axis_row(&pm);
@@ -83,7 +83,7 @@ fn ticks_are_at_the_pixels_of_their_values() {
 #[test]
 fn minor_ticks_halve_the_steps_and_ticks_go_both_ways() {
     let pm = render(
-        "import graph; size(400, 100, IgnoreAspect); draw((0,0)--(2,1), white);\n\
+        "import graph; size(400, 100, IgnoreAspect); draw((0,1)--(2,2), white);\n\
          xaxis(YZero, Ticks(\"%\", Step=1, step=0.5));",
     );
     let (y, left, right) = axis_row(&pm);
@@ -107,7 +107,7 @@ fn log_ticks_are_at_the_logarithms_of_their_values() {
     // minor tick of 2 at log10(2) of the first decade.
     let pm = render(
         "import graph; size(300, 100, IgnoreAspect); scale(Log, Linear);\n\
-         draw(graph(new real[] {1, 1000}, new real[] {0, 1}), white);\n\
+         draw(graph(new real[] {1, 1000}, new real[] {1, 2}), white);\n\
          xaxis(YZero, RightTicks(\"%\"));",
     );
     let (y, left, right) = axis_row(&pm);
@@ -171,6 +171,86 @@ fn bad_arguments_are_errors_that_say_why() {
         ("import graph; xlimits(0, 1, Crop);", "Crop"),
         ("import graph; scale(Log, Log); xaxis(xmin=-1, xmax=1);", "logarithmic"),
         ("import graph; picture p; xaxis(p);", "currentpicture"),
+    ] {
+        let e = error_of(code);
+        assert!(e.contains(words), "{code}: {e}");
+    }
+}
+
+/// The pixels of a colour (within 60 of it in each channel).
+fn count_colour(pm: &Pixmap, rgb: (u8, u8, u8)) -> usize {
+    let near = |a: u8, b: u8| (a as i32 - b as i32).abs() < 60;
+    (0..pm.height())
+        .flat_map(|y| (0..pm.width()).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let p = pm.pixel(x, y).unwrap().demultiply();
+            near(p.red(), rgb.0) && near(p.green(), rgb.1) && near(p.blue(), rgb.2)
+        })
+        .count()
+}
+
+#[test]
+fn markers_are_drawn_at_every_node_at_their_size_in_bp() {
+    // Five filled discs 8 bp across (16 px at 2 px per bp) at the nodes of a graph, on an
+    // invisible line: about 5 × π × 8² px² of red.
+    let pm = render(
+        "import graph; size(300, 100, IgnoreAspect);\n\
+         draw(graph(new real[] {0, 1, 2, 3, 4}, new real[] {0, 1, 0, 1, 0}), invisible,\n\
+              marker=marker(scale(4)*unitcircle, red, Fill));",
+    );
+    let red = count_colour(&pm, (255, 0, 0)) as f64;
+    let want = 5.0 * std::f64::consts::PI * 64.0;
+    assert!((red / want - 1.0).abs() < 0.1, "{red} vs {want}");
+    // The same marks are the same size in a picture twice as wide (bp, not user units).
+    let wide = render(
+        "import graph; size(600, 100, IgnoreAspect);\n\
+         draw(graph(new real[] {0, 1, 2, 3, 4}, new real[] {0, 1, 0, 1, 0}), invisible,\n\
+              marker=marker(scale(4)*unitcircle, red, Fill));",
+    );
+    let red2 = count_colour(&wide, (255, 0, 0)) as f64;
+    assert!((red2 / red - 1.0).abs() < 0.05, "{red2} vs {red}");
+}
+
+#[test]
+fn a_legend_shows_each_entry_in_its_pen_beside_the_picture() {
+    let code = "import graph; size(200, 100, IgnoreAspect);\n\
+         draw((0,0)--(1,1), blue+2bp, legend=\"up\");\n\
+         draw((0,1)--(1,0), red+2bp, legend=\"down\");\n";
+    let plain = render(code);
+    let with = render(&format!("{code}add(legend(), point(E), 20E, UnFill);"));
+    // The legend stands right of the drawing: the picture is as high, and the drawing is
+    // narrower to leave it room.
+    assert_eq!(with.height(), plain.height());
+    let right_half = |pm: &Pixmap, rgb| {
+        let mut n = 0;
+        for y in 0..pm.height() {
+            for x in pm.width() / 2..pm.width() {
+                let p = pm.pixel(x, y).unwrap().demultiply();
+                let near = |a: u8, b: u8| (a as i32 - b as i32).abs() < 60;
+                let (r, g, b): (u8, u8, u8) = rgb;
+                if near(p.red(), r) && near(p.green(), g) && near(p.blue(), b) {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    // Its lines (50 bp, 100 px) and labels in each entry's colour, in the right half.
+    assert!(right_half(&with, (0, 0, 255)) >= 100, "{}", right_half(&with, (0, 0, 255)));
+    assert!(right_half(&with, (255, 0, 0)) >= 100);
+    // An empty legend (nothing drawn with legend=) adds nothing.
+    let none = render("import graph; size(200, 100); draw((0,0)--(1,1)); add(legend(), point(E), 20E);");
+    let alone = render("import graph; size(200, 100); draw((0,0)--(1,1));");
+    assert_eq!((none.width(), none.height()), (alone.width(), alone.height()));
+}
+
+#[test]
+fn legend_and_marker_arguments_are_checked() {
+    for (code, words) in [
+        ("import graph; legend(perline=0);", "perline"),
+        ("import graph; marker(unitcircle, UnFill);", "UnFill"),
+        ("import graph; add(legend(), (0,0), (1e5, 0));", "10000 bp"),
+        ("import graph; point(E);", "nothing is drawn"),
     ] {
         let e = error_of(code);
         assert!(e.contains(words), "{code}: {e}");

@@ -299,6 +299,9 @@ impl<'s> Checker<'s> {
             Type::TickModifier => Value::TickModifier(crate::render::graph::TickModifier::None),
             Type::Interpolate => Value::Interpolate(crate::render::Join::Straight),
             Type::ScaleT => Value::ScaleT(crate::render::graph::ScaleKind::Linear),
+            Type::Marker => Value::Marker(Rc::new(crate::render::graph_legend::MarkerSpec::none())),
+            Type::FillType => Value::FillType(crate::render::graph_legend::FillType::NoFill),
+            Type::Frame => Value::Frame(Rc::new(crate::render::graph_legend::LegendFrame::empty())),
             Type::Arrow => Value::Arrow(crate::render::ArrowSpec::NONE),
             Type::Projection => {
                 Value::Projection(Rc::new(crate::render::Picture::new().projection))

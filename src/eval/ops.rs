@@ -44,6 +44,9 @@ fn kind(v: &Value) -> &'static str {
         Value::TickModifier(_) => "tickmodifier",
         Value::Interpolate(_) => "interpolate",
         Value::ScaleT(_) => "scaleT",
+        Value::Marker(_) => "marker",
+        Value::FillType(_) => "filltype",
+        Value::Frame(_) => "frame",
         Value::Cell(_) => "cell",
     }
 }

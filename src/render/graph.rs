@@ -79,6 +79,8 @@ pub struct GraphState {
     pub scale: (ScaleKind, ScaleKind),
     pub xlimits: Option<(Option<f64>, Option<f64>)>,
     pub ylimits: Option<(Option<f64>, Option<f64>)>,
+    /// The legend entries drawn so far (`draw(…, legend = "…")`).
+    pub legend: Vec<super::graph_legend::LegendEntry>,
 }
 
 /// graph's `ticks`: `NoTicks`, or `Ticks`/`LeftTicks`/`RightTicks` with their arguments.

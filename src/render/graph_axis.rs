@@ -10,6 +10,7 @@ use super::graph::{
 use super::label::LabelSpec;
 use super::scene::{label_box, LABEL_MARGIN};
 use super::{flatten2, hidden, raster, tex, view, ArrowSpec, Item2, Path2, Pen, Picture};
+use super::graph_legend::{frame_items, marks_items};
 use super::{Join, RenderError, MARGIN};
 use crate::algebra::Vec2;
 
@@ -41,6 +42,8 @@ pub struct AxisItem {
     pub side: f64,
     pub label_at: f64,
     pub label_align: Vec2,
+    /// Drawn over what the picture has (else under it, asy's default `above = false`).
+    pub above: bool,
 }
 
 /// The box of what a picture draws in 2-D, in user coordinates.
@@ -80,16 +83,20 @@ impl UserBox {
 /// The scale a picture is drawn at: bp per user unit along x, and the stretch of y
 /// (`keepAspect = false`), so that a bp offset (dx, dy) is (dx / s, dy / (s·k)) in user units.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Scale {
+pub(super) struct Scale {
     s: f64,
     k: f64,
 }
 
 impl Scale {
-    fn user(&self, bp: Vec2) -> Vec2 {
+    pub(super) fn user(&self, bp: Vec2) -> Vec2 {
         Vec2::new(bp.x / self.s, bp.y / (self.s * self.k))
     }
 }
+
+/// At most this many fits with what the axes, legends and marks draw, each at the scale the
+/// one before found, until the scale changes by at most 1%.
+const ROUNDS: usize = 4;
 
 /// What asy's label frames add to the text's box, along each axis (bp).
 const LABEL_PAD: f64 = 3.0;
@@ -103,7 +110,9 @@ impl Picture {
     /// The picture with its axes replaced by what they draw (lines, ticks, labels), or `None`
     /// when it has none.
     pub(super) fn resolve_axes(&self) -> Result<Option<Picture>, RenderError> {
-        if !self.items2.iter().any(|i| matches!(i, Item2::Axis(_))) {
+        let deferred =
+            |i: &Item2| matches!(i, Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_));
+        if !self.items2.iter().any(deferred) {
             return Ok(None);
         }
         let axes: Vec<AxisItem> = self
@@ -115,43 +124,107 @@ impl Picture {
             })
             .collect();
         let mut base = self.clone();
-        base.items2.retain(|i| !matches!(i, Item2::Axis(_)));
+        base.items2.retain(|i| !deferred(i));
         let bounds = self.user_box(&base.items2, &axes)?;
-        // The ends of each axis, then the picture fitted with the bare axis lines, then with
-        // their ticks at that scale, and again if the ticks changed the scale by over 1%.
-        let mut placed: Vec<(AxisItem, (Vec2, Vec2), bool)> = Vec::new();
+        // The ends of each axis (and the opposite one of BottomTop), in drawing order.
+        let mut placed: Vec<Vec<((Vec2, Vec2), bool)>> = Vec::new();
         for a in &axes {
+            let mut here = Vec::new();
             if let Some(e) = ends(a, a.at, &bounds) {
-                placed.push((a.clone(), e, false));
+                here.push((e, false));
             }
             if a.at == AxisAt::Both {
                 if let Some(e) = ends(a, AxisAt::Max, &bounds) {
-                    placed.push((a.clone(), e, true));
+                    here.push((e, true));
                 }
             }
+            placed.push(here);
         }
+        // The picture fitted with the bare axis lines, then with the ticks, labels, legends
+        // and marks at that scale, and again if they changed the scale by over 1%.
         let mut lines = base.clone();
-        for (a, (p, q), _) in &placed {
-            lines.items2.push(axis_line(a, *p, *q));
+        for (a, here) in axes.iter().zip(&placed) {
+            for ((p, q), _) in here {
+                lines.items2.push(axis_line(a, *p, *q));
+            }
+        }
+        // Marked points count in the bare picture (unseen): a path of nothing but marks.
+        for item in &self.items2 {
+            if let Item2::Marks(m) = item {
+                let unseen = Pen::opacity(0.0);
+                for &p in &m.at {
+                    lines.items2.push(Item2::Dot(p, unseen.combine(&Pen::width(0.0))));
+                }
+            }
         }
         // The tick spacing is chosen at the scale of the bare lines: asy's own fit lets end
         // labels overhang less than DQ's exact one, and this keeps its choices.
         let bare = lines.fitted_scale()?;
         let mut scale = bare;
         let mut out = base.clone();
-        for round in 0..2 {
-            out = base.clone();
-            for (a, e, opposite) in &placed {
-                out.items2.extend(axis_items(a, *e, *opposite, (bare, scale)));
+        for round in 0..ROUNDS {
+            out = self.clone();
+            out.items2.clear();
+            // Axes below what is drawn unless `above`, as asy prepends them.
+            let mut below = Vec::new();
+            let mut axis_index = 0;
+            for item in &self.items2 {
+                match item {
+                    Item2::Axis(a) => {
+                        let mut drawn = Vec::new();
+                        for (e, opposite) in &placed[axis_index] {
+                            drawn.extend(axis_items(a, *e, *opposite, (bare, scale)));
+                        }
+                        axis_index += 1;
+                        if a.above {
+                            out.items2.extend(drawn);
+                        } else {
+                            below.extend(drawn);
+                        }
+                    }
+                    Item2::Legend(f) => out.items2.extend(frame_items(f, scale)),
+                    Item2::Marks(m) => out.items2.extend(marks_items(m, scale)),
+                    other => out.items2.push(other.clone()),
+                }
             }
+            below.append(&mut out.items2);
+            out.items2 = below;
             let found = out.fitted_scale()?;
             let close = |x: f64, y: f64| (x / y - 1.0).abs() <= 0.01;
-            if round == 1 || (close(found.s, scale.s) && close(found.k, scale.k)) {
+            if round + 1 == ROUNDS || (close(found.s, scale.s) && close(found.k, scale.k)) {
                 break;
             }
             scale = found;
         }
         Ok(Some(out))
+    }
+
+    /// asy's `point(pic, dir)`: the point of the box of what is drawn so far (in user
+    /// coordinates) toward dir (E is the middle of its right side); `None` for an empty
+    /// picture.
+    pub fn user_point(&self, dir: Vec2) -> Result<Option<Vec2>, RenderError> {
+        let axes: Vec<AxisItem> = self
+            .items2
+            .iter()
+            .filter_map(|i| match i {
+                Item2::Axis(a) => Some((**a).clone()),
+                _ => None,
+            })
+            .collect();
+        let b = self.user_box(&self.items2, &axes)?;
+        if !(b.lo.x <= b.hi.x && b.lo.y <= b.hi.y) {
+            return Ok(None);
+        }
+        let m = dir.x.abs().max(dir.y.abs());
+        let r = if m > 0.0 {
+            Vec2::new((dir.x / m + 1.0) / 2.0, (dir.y / m + 1.0) / 2.0)
+        } else {
+            Vec2::new(0.5, 0.5)
+        };
+        Ok(Some(Vec2::new(
+            b.lo.x + r.x * (b.hi.x - b.lo.x),
+            b.lo.y + r.y * (b.hi.y - b.lo.y),
+        )))
     }
 
     /// What the 2-D items and the axes' finite ends cover.
@@ -163,7 +236,8 @@ impl Picture {
                     flatten2(g, &self.guard)?.into_iter().for_each(|p| b.add(p))
                 }
                 Item2::Dot(p, _) | Item2::Label(_, p, _, _) => b.add(*p),
-                Item2::Axis(_) => {}
+                Item2::Marks(m) => m.at.iter().for_each(|&p| b.add(p)),
+                Item2::Axis(_) | Item2::Legend(_) => {}
             }
         }
         // xlimits/ylimits: the given ends replace what is drawn.
@@ -513,6 +587,7 @@ mod tests {
             side: 1.0,
             label_at: 0.5,
             label_align: Vec2::new(0.0, -1.0),
+            above: false,
         });
         let resolved = pic.resolve_axes().unwrap().unwrap();
         resolved

@@ -40,6 +40,7 @@ mod depth;
 mod encode;
 pub mod graph;
 mod graph_axis;
+pub mod graph_legend;
 mod hidden;
 pub mod intersect;
 pub mod label;
@@ -260,6 +261,9 @@ enum Item2 {
     Label(String, Vec2, Vec2, Pen),
     /// graph's `xaxis`/`yaxis`, drawn once the picture's bounds and scale are known.
     Axis(Box<AxisItem>),
+    /// A legend's frame and a path's markers, sized in bp: drawn with the axes.
+    Legend(Box<graph_legend::PlacedFrame>),
+    Marks(Box<graph_legend::Marks>),
 }
 
 /// A picture: drawing commands collected for output.
@@ -360,6 +364,7 @@ impl Picture {
     }
     /// Remove all content (size and projection stay).
     pub fn clear(&mut self) {
+        self.graph.legend.clear();
         self.items2.clear();
         self.items3.clear();
     }
@@ -402,6 +407,25 @@ impl Picture {
             }
         }
         self.items2.push(Item2::Axis(Box::new(axis)));
+    }
+    /// `add(legend(), position, align, filltype)`: the frame at a user point.
+    pub fn add_frame(&mut self, mut f: graph_legend::PlacedFrame) {
+        f.frame.pen = self.resolved(&f.frame.pen);
+        for e in &mut f.frame.entries {
+            e.pen = self.resolved(&e.pen);
+            if let Some(m) = &mut e.marker {
+                m.pen = self.resolved(&m.pen);
+            }
+        }
+        self.items2.push(Item2::Legend(Box::new(f)));
+    }
+    /// A marker at each of `at` (the nodes of a path drawn).
+    pub fn marks(&mut self, at: Vec<Vec2>, mut marker: graph_legend::MarkerSpec) {
+        if marker.pen.visible() && !at.is_empty() && !marker.path.nodes.is_empty() {
+            marker.pen = self.resolved(&marker.pen);
+            self.items2
+                .push(Item2::Marks(Box::new(graph_legend::Marks { at, marker })));
+        }
     }
     /// `fill(g, p)` of a cyclic path (the caller has checked that it is one).
     pub fn fill_path2(&mut self, path: &Path2, pen: &Pen) {
@@ -631,6 +655,8 @@ impl Picture {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))
                 }
                 Item2::Axis(a) => ("an axis", bounds::pen(&a.pen)),
+                Item2::Legend(f) => ("a legend", bounds::point2(f.at)),
+                Item2::Marks(m) => ("marks", bounds::pen(&m.marker.pen)),
             };
             checked.map_err(|e| named(k, "2-D", what, e))?;
         }

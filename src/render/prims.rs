@@ -234,7 +234,7 @@ impl Picture {
                 }
             }
             // Replaced by what it draws before the items are built (`resolve_axes`).
-            Item2::Axis(_) => {}
+            Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_) => {}
         }
         Ok(prims2)
     }

@@ -10,6 +10,7 @@ use super::{Builtin, Constant};
 use crate::algebra::Vec2;
 use crate::eval::{Machine, RtError};
 use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::graph_legend::{FillType, LegendEntry, LegendFrame, MarkerSpec, PlacedFrame};
 use crate::render::{
     bounds, ArrowSpec, AxisAt, AxisItem, AxisPlacement, Join, LabelSpec, Path2, Pen,
     PictureFlags,
@@ -258,6 +259,7 @@ struct AxisArgs {
     pen: Pen,
     ticks: TicksSpec,
     arrow: ArrowSpec,
+    above: bool,
 }
 
 /// `xaxis` (`vertical` false) and `yaxis`: checked, mapped by the axis' scale, added to the
@@ -305,6 +307,7 @@ fn axis2(m: &mut Machine, vertical: bool, args: AxisArgs) -> Result<(), RtError>
         ticks: args.ticks,
         arrow: args.arrow,
         scale: own,
+        above: args.above,
     });
     Ok(())
 }
@@ -432,7 +435,10 @@ fn size_aspect(m: &mut Machine, w: f64, h: f64, keep: bool) -> Result<(), RtErro
 }
 
 pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
-    vec![("Graphs and 2-D axes", table())]
+    vec![
+        ("Graphs and 2-D axes", table()),
+        ("Legends and markers", legend_table()),
+    ]
 }
 
 #[rustfmt::skip]
@@ -460,15 +466,15 @@ fn table() -> Vec<Builtin> {
             m.picture.graph.scale = (x, y);
         }),
         builtin!("void size(real width, real height, bool keepAspect)", "Fit the picture into width × height bp; keepAspect = IgnoreAspect stretches it to fill both.", m; |w: f64, h: f64, k: bool| size_aspect(m, w, h, k)),
-        builtin!("void xaxis(picture pic = currentpicture, Label L = \"\", axis axis = YZero, real xmin = -infinity, real xmax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = false)", "graph's x axis from xmin to xmax (default: across what the picture draws) where axis puts it, with ticks and the label L.", m; |pic: PictureFlags, l: LabelSpec, ax: AxisPlacement, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, _above: bool| axis2(m, false, AxisArgs { pic, label: l, placement: ax, range: (a, b), pen: p, ticks: t, arrow: ar })),
-        builtin!("void yaxis(picture pic = currentpicture, Label L = \"\", axis axis = XZero, real ymin = -infinity, real ymax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = false)", "graph's y axis from ymin to ymax (default: across what the picture draws) where axis puts it, with ticks and the label L.", m; |pic: PictureFlags, l: LabelSpec, ax: AxisPlacement, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, _above: bool| axis2(m, true, AxisArgs { pic, label: l, placement: ax, range: (a, b), pen: p, ticks: t, arrow: ar })),
-        builtin!("void xequals(picture pic = currentpicture, Label L = \"\", real x, bool extend = false, real ymin = -infinity, real ymax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = true)", "A y axis at x (yaxis(L, XEquals(x), ymin, ymax, …)).", m; |pic: PictureFlags, l: LabelSpec, x: f64, _e: bool, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, _above: bool| {
+        builtin!("void xaxis(picture pic = currentpicture, Label L = \"\", axis axis = YZero, real xmin = -infinity, real xmax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = false)", "graph's x axis from xmin to xmax (default: across what the picture draws) where axis puts it, with ticks and the label L.", m; |pic: PictureFlags, l: LabelSpec, ax: AxisPlacement, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, above: bool| axis2(m, false, AxisArgs { pic, label: l, placement: ax, range: (a, b), pen: p, ticks: t, arrow: ar, above })),
+        builtin!("void yaxis(picture pic = currentpicture, Label L = \"\", axis axis = XZero, real ymin = -infinity, real ymax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = false)", "graph's y axis from ymin to ymax (default: across what the picture draws) where axis puts it, with ticks and the label L.", m; |pic: PictureFlags, l: LabelSpec, ax: AxisPlacement, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, above: bool| axis2(m, true, AxisArgs { pic, label: l, placement: ax, range: (a, b), pen: p, ticks: t, arrow: ar, above })),
+        builtin!("void xequals(picture pic = currentpicture, Label L = \"\", real x, bool extend = false, real ymin = -infinity, real ymax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = true)", "A y axis at x (yaxis(L, XEquals(x), ymin, ymax, …)).", m; |pic: PictureFlags, l: LabelSpec, x: f64, _e: bool, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, above: bool| {
             let placement = AxisPlacement { name: "XEquals", values: (x, 0.0) };
-            axis2(m, true, AxisArgs { pic, label: l, placement, range: (a, b), pen: p, ticks: t, arrow: ar })
+            axis2(m, true, AxisArgs { pic, label: l, placement, range: (a, b), pen: p, ticks: t, arrow: ar, above })
         }),
-        builtin!("void yequals(picture pic = currentpicture, Label L = \"\", real y, bool extend = false, real xmin = -infinity, real xmax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = true)", "An x axis at y (xaxis(L, YEquals(y), xmin, xmax, …)).", m; |pic: PictureFlags, l: LabelSpec, y: f64, _e: bool, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, _above: bool| {
+        builtin!("void yequals(picture pic = currentpicture, Label L = \"\", real y, bool extend = false, real xmin = -infinity, real xmax = infinity, pen p = currentpen, ticks ticks = NoTicks, arrowbar arrow = None, bool above = true)", "An x axis at y (xaxis(L, YEquals(y), xmin, xmax, …)).", m; |pic: PictureFlags, l: LabelSpec, y: f64, _e: bool, a: f64, b: f64, p: Pen, t: TicksSpec, ar: ArrowSpec, above: bool| {
             let placement = AxisPlacement { name: "YEquals", values: (y, 0.0) };
-            axis2(m, false, AxisArgs { pic, label: l, placement, range: (a, b), pen: p, ticks: t, arrow: ar })
+            axis2(m, false, AxisArgs { pic, label: l, placement, range: (a, b), pen: p, ticks: t, arrow: ar, above })
         }),
         builtin!("axis YEquals(real y)", "An x axis at y (in the y axis' values).", |y: f64| placement("YEquals", y)),
         builtin!("axis XEquals(real x)", "A y axis at x.", |x: f64| placement("XEquals", x)),
@@ -517,6 +523,7 @@ pub fn constants() -> Vec<Constant> {
         Constant { name: "IgnoreAspect", ty: "bool", doc: "size(w, h, IgnoreAspect): stretch the picture to w × h.", value: Value::Bool(false) },
         Constant { name: "KeepAspect", ty: "bool", doc: "size(w, h, KeepAspect): keep the picture's aspect ratio.", value: Value::Bool(true) },
     ];
+    out.extend(legend_constants());
     for (name, doc) in [
         ("YZero", "An x axis at y = 0 (y = 1 on a log y axis), tick labels below."),
         ("XZero", "A y axis at x = 0, tick labels on its left."),
@@ -535,4 +542,160 @@ pub fn constants() -> Vec<Constant> {
         });
     }
     out
+}
+
+impl FromValue for MarkerSpec {
+    fn from_value(v: &Value) -> Result<Self, RtError> {
+        match v {
+            Value::Marker(m) => Ok((**m).clone()),
+            _ => Err(RtError::new("internal error: a built-in expected a marker")),
+        }
+    }
+}
+
+impl FromValue for FillType {
+    fn from_value(v: &Value) -> Result<Self, RtError> {
+        match v {
+            Value::FillType(f) => Ok(*f),
+            _ => Err(RtError::new(
+                "internal error: a built-in expected a filltype",
+            )),
+        }
+    }
+}
+
+impl FromValue for LegendFrame {
+    fn from_value(v: &Value) -> Result<Self, RtError> {
+        match v {
+            Value::Frame(f) => Ok((**f).clone()),
+            _ => Err(RtError::new("internal error: a built-in expected a frame")),
+        }
+    }
+}
+
+/// `marker(g, p, filltype)`: g in bp, drawn (NoFill) or filled (Fill) with p.
+fn marker(g: Path2, p: Pen, fill: FillType) -> Result<Value, RtError> {
+    checked("marker", bounds::path2(&g).and(bounds::pen(&p)))?;
+    if fill == FillType::UnFill {
+        return Err(RtError::new(
+            "marker: UnFill makes no mark; use NoFill (the outline) or Fill",
+        ));
+    }
+    if g.nodes.len() > 10_000 {
+        return Err(RtError::new(format!(
+            "marker: a path of {} nodes is too long for a mark (at most 10000)",
+            g.nodes.len()
+        )));
+    }
+    Ok(Value::Marker(Rc::new(MarkerSpec {
+        path: g,
+        pen: p,
+        fill: fill == FillType::Fill,
+    })))
+}
+
+/// `draw(g, p, arrow, legend, marker)`: the path drawn, its marks at its nodes, its legend
+/// entry kept for `legend()`.
+fn draw_entry(
+    m: &mut Machine,
+    g: &Path2,
+    (p, arrow): (Pen, ArrowSpec),
+    legend: &LabelSpec,
+    mark: Option<MarkerSpec>,
+) -> Result<(), RtError> {
+    super::draw::draw_path2(m, g, &p, arrow)?;
+    if let Some(mk) = mark.as_ref().filter(|mk| !mk.path.nodes.is_empty()) {
+        reserve::<Vec2>(m, g.nodes.len().saturating_mul(mk.path.nodes.len()))?;
+        m.picture.marks(g.nodes.clone(), mk.clone());
+    }
+    if !legend.text.is_empty() {
+        reserve::<u8>(m, legend.text.len())?;
+        if m.picture.graph.legend.len() >= 1000 {
+            return Err(RtError::new("draw: a legend of more than 1000 entries"));
+        }
+        m.picture.graph.legend.push(LegendEntry {
+            text: legend.text.clone(),
+            pen: legend.pen.clone().unwrap_or(p),
+            marker: mark.filter(|mk| !mk.path.nodes.is_empty()),
+        });
+    }
+    Ok(())
+}
+
+fn legend(m: &Machine, perline: i64, margin: (f64, f64), line: f64, p: Pen) -> Result<Value, RtError> {
+    if !(1..=1000).contains(&perline) {
+        return Err(RtError::new(format!(
+            "legend: perline = {perline}: it must be between 1 and 1000"
+        )));
+    }
+    for (what, x) in [("xmargin", margin.0), ("ymargin", margin.1), ("linelength", line)] {
+        if !(x.is_finite() && (0.0..=1000.0).contains(&x)) {
+            return Err(RtError::new(format!(
+                "legend: {what} = {} bp must be between 0 and 1000",
+                Value::Real(x)
+            )));
+        }
+    }
+    checked("legend", bounds::pen(&p))?;
+    Ok(Value::Frame(Rc::new(LegendFrame {
+        entries: m.picture.graph.legend.clone(),
+        perline: perline as usize,
+        margin,
+        line_length: line,
+        pen: p,
+    })))
+}
+
+fn add_frame(m: &mut Machine, name: &str, f: LegendFrame, at: Vec2, align: Vec2, fill: FillType) -> Result<(), RtError> {
+    checked(name, bounds::point2(at).and(bounds::point2(align)))?;
+    if align.x.abs() > 1e4 || align.y.abs() > 1e4 {
+        return Err(RtError::new(format!(
+            "{name}: the offset {} is over 10000 bp",
+            bounds::show2(align)
+        )));
+    }
+    m.picture.add_frame(PlacedFrame {
+        frame: f,
+        at,
+        align,
+        fill,
+    });
+    Ok(())
+}
+
+fn dot_marker(m: &Machine, p: Pen, fill: FillType) -> Result<Value, RtError> {
+    // A dot's size: the pen's width, else dotfactor × the default line width.
+    let line = m.picture.default_pen().line_width();
+    let d = p.width.unwrap_or(crate::render::DOT_FACTOR * line);
+    let circle = crate::render::shapes::ellipse(Vec2::ZERO, d / 2.0, d / 2.0);
+    // An outline is drawn with the default line width (the pen's width is the dot's size).
+    marker(circle, p.combine(&Pen::width(line)), fill)
+}
+
+pub fn legend_table() -> Vec<Builtin> {
+    vec![
+        builtin!("void draw(path g, pen p = currentpen, arrowbar arrow = None, Label legend)", "Draw a 2-D path and keep legend (its text, p's line) for legend().", m; |g: Path2, p: Pen, a: ArrowSpec, l: LabelSpec| draw_entry(m, &g, (p, a), &l, None)),
+        builtin!("void draw(path g, pen p = currentpen, arrowbar arrow = None, Label legend = \"\", marker marker)", "Draw a 2-D path with marker at each of its nodes (and its legend entry, if any).", m; |g: Path2, p: Pen, a: ArrowSpec, l: LabelSpec, mk: MarkerSpec| draw_entry(m, &g, (p, a), &l, Some(mk))),
+        builtin!("marker marker(path g, pen p = currentpen, filltype filltype = NoFill)", "A mark: g in bp (marker(scale(2)*unitcircle) is a circle 4 bp across), drawn with p, or filled (Fill).", |g: Path2, p: Pen, f: FillType| marker(g, p, f)),
+        builtin!("marker dot(pen p = currentpen, filltype filltype = Fill)", "A dot as a mark, as wide as dot(z, p) draws it.", m; |p: Pen, f: FillType| dot_marker(m, p, f)),
+        builtin!("frame legend(int perline = 1, real xmargin = 10, real ymargin = xmargin, real linelength = 50, pen p = currentpen)", "The legend of the entries drawn so far: each entry's line (linelength bp) and label, perline to a row, boxed with p at the margins.", m; |n: i64, x: f64, y: f64, l: f64, p: Pen| legend(m, n, (x, y), l, p)),
+        builtin!("void add(frame f, pair position = 0, pair align = 0, filltype filltype = NoFill)", "Put the frame at position (user coordinates), its point toward −align align bp off (add(legend(), point(E), 20E, UnFill)); UnFill clears its box.", m; |f: LegendFrame, at: Vec2, al: Vec2, ft: FillType| add_frame(m, "add", f, at, al, ft)),
+        builtin!("void attach(frame f, pair position = 0, pair align = 0, filltype filltype = NoFill)", "As add: in DQ every frame counts in the picture's size.", m; |f: LegendFrame, at: Vec2, al: Vec2, ft: FillType| add_frame(m, "attach", f, at, al, ft)),
+        builtin!("pair point(picture pic = currentpicture, pair dir, bool user = true)", "The point of the box of what is drawn so far toward dir (point(E): the middle of its right side), in user coordinates.", m; |_pic: PictureFlags, d: Vec2, _u: bool| {
+            checked("point", bounds::point2(d))?;
+            m.picture
+                .user_point(d)
+                .map_err(|e| RtError::new(e.message))?
+                .ok_or_else(|| RtError::new("point: nothing is drawn yet, so the picture has no box"))
+        }),
+    ]
+}
+
+pub fn legend_constants() -> Vec<Constant> {
+    vec![
+        Constant { name: "nomarker", ty: "marker", doc: "No marks.", value: Value::Marker(Rc::new(MarkerSpec::none())) },
+        Constant { name: "NoFill", ty: "filltype", doc: "Draw the outline only.", value: Value::FillType(FillType::NoFill) },
+        Constant { name: "Fill", ty: "filltype", doc: "Fill with the pen.", value: Value::FillType(FillType::Fill) },
+        Constant { name: "UnFill", ty: "filltype", doc: "Clear (paint white) the frame's box first.", value: Value::FillType(FillType::UnFill) },
+    ]
 }
