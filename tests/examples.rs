@@ -18,6 +18,9 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("arrows3", 300, 300),
     ("hidden_lines", 400, 300),
     ("shapes", 460, 230),
+    ("graph_derivative", 400, 240),
+    ("graph_axes", 400, 260),
+    ("graph_log", 360, 240),
 ];
 
 fn examples_dir() -> PathBuf {
@@ -172,18 +175,19 @@ fn the_computing_examples_print_what_the_docs_say() {
 
 #[test]
 fn the_gallery_shows_each_figure_script_as_it_is() {
-    let gallery =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/gallery.md"))
-            .unwrap();
+    // The gallery, or (graph's figures) the page on graphs.
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    let gallery = std::fs::read_to_string(docs.join("gallery.md")).unwrap()
+        + &std::fs::read_to_string(docs.join("graphs.md")).unwrap();
     for (name, _, _) in FIGURES {
         let script = std::fs::read_to_string(examples_dir().join(format!("{name}.dq"))).unwrap();
         assert!(
             gallery.contains(script.trim_end()),
-            "docs/gallery.md does not show the current examples/{name}.dq"
+            "docs/gallery.md (or graphs.md) does not show the current examples/{name}.dq"
         );
         assert!(
             gallery.contains(&format!("images/{name}.png")),
-            "docs/gallery.md does not show images/{name}.png"
+            "docs/gallery.md (or graphs.md) does not show images/{name}.png"
         );
     }
 }

@@ -521,8 +521,9 @@ fn ticks(
 }
 
 /// labelaxis: the axis label at its position (default the end for an axis at a value, the
-/// middle for one at the picture's bounds), aligned away from the axis; at an end it moves
-/// on along the axis by 1.5 × its half size, in the middle it clears the tick labels.
+/// middle for one at the picture's bounds), aligned away from the axis; past the tick labels
+/// when there are some, and at an end drawn back inside the axis by half its size, as asy
+/// places it.
 fn axis_label(
     a: &AxisItem,
     p: Vec2,
@@ -535,28 +536,30 @@ fn axis_label(
     if l.text.is_empty() {
         return;
     }
-    let (default_t, default_align) = (a.label_at, a.label_align);
-    let t = l.position.map_or(default_t, |pos| pos.t).clamp(0.0, 1.0);
+    let t = l.position.map_or(a.label_at, |pos| pos.t).clamp(0.0, 1.0);
     let pen = l.pen_or(&a.pen);
-    let align = l.align.unwrap_or(default_align);
+    let align = l.align.unwrap_or(a.label_align);
     let mut z = p + (q - p) * t;
     let axis_dir = if a.vertical {
         Vec2::new(0.0, 1.0)
     } else {
         Vec2::new(1.0, 0.0)
     };
-    if l.align.is_none() {
-        let layout = tex::layout(&l.text, pen.size());
-        let half = Vec2::new(
-            layout.width / 2.0 * axis_dir.x,
-            (layout.ascent + layout.descent) / 2.0 * axis_dir.y,
-        );
-        if t >= 1.0 {
-            z = z + scale.user(half * 1.5);
-        } else if t <= 0.0 {
-            z = z - scale.user(half * 1.5);
-        } else if let Some(reach) = ticks_reach {
-            z = z + scale.user(default_align * reach);
+    let layout = tex::layout(&l.text, pen.size());
+    let half = Vec2::new(
+        layout.width / 2.0 * axis_dir.x,
+        (layout.ascent + layout.descent) / 2.0 * axis_dir.y,
+    );
+    if t >= 1.0 {
+        z = z - scale.user(half);
+    } else if t <= 0.0 {
+        z = z + scale.user(half);
+    }
+    if let Some(reach) = ticks_reach {
+        // Across the axis, on the side the label is aligned to.
+        let across = align - axis_dir * align.dot(axis_dir);
+        if let Some(u) = across.try_unit() {
+            z = z + scale.user(u * reach);
         }
     }
     out.push(Item2::Label(l.text.clone(), z, align, pen));
