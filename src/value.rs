@@ -2,13 +2,13 @@
 //! operation); strings, arrays, functions and drawing objects are shared behind `Rc`.
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
+use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::graph_legend::{FillType, LegendFrame, MarkerSpec};
+use crate::render::Join;
 use crate::render::{
     ArrowSpec, AxisPlacement, LabelSpec, Path2, Path3, Pen, PictureFlags, Position, Projection,
     Surface, Ticks3, Transform3,
 };
-use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
-use crate::render::graph_legend::{FillType, LegendFrame, MarkerSpec};
-use crate::render::Join;
 use std::cell::RefCell;
 use std::fmt::{self, Write as _};
 use std::rc::Rc;

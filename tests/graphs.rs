@@ -70,11 +70,16 @@ fn ticks_are_at_the_pixels_of_their_values() {
     // The ticks are 2 mm (5.67 bp, 11 px) long: 6 px below the axis they are alone.
     let found = runs(&pm, y + 6);
     let span = right as f64 - left as f64;
-    let want: Vec<f64> = (0..=4).map(|v| left as f64 + span * v as f64 / 4.0).collect();
+    let want: Vec<f64> = (0..=4)
+        .map(|v| left as f64 + span * v as f64 / 4.0)
+        .collect();
     assert_eq!(found.len(), 5, "{found:?}");
     for (f, w) in found.iter().zip(&want) {
         // Within a pixel, less the round caps (half the 1-pixel line) at the ends.
-        assert!((f - w).abs() <= 1.0, "tick at {f}, expected {w} ({found:?})");
+        assert!(
+            (f - w).abs() <= 1.0,
+            "tick at {f}, expected {w} ({found:?})"
+        );
     }
     // Nothing above the axis: RightTicks point down only.
     assert!(runs(&pm, y - 6).is_empty());
@@ -150,12 +155,18 @@ fn an_axis_without_limits_spans_what_is_drawn() {
 #[test]
 fn bad_arguments_are_errors_that_say_why() {
     for (code, words) in [
-        ("import graph; real f(real x) {return x;} graph(f, 0, 1, 0);", "between 1 and"),
+        (
+            "import graph; real f(real x) {return x;} graph(f, 0, 1, 0);",
+            "between 1 and",
+        ),
         (
             "import graph; real f(real x) {return sqrt(-1) + x;} graph(f, 0, 1, 2);",
             "sqrt",
         ),
-        ("import graph; graph(new real[] {1, 2}, new real[] {1});", "same length"),
+        (
+            "import graph; graph(new real[] {1, 2}, new real[] {1});",
+            "same length",
+        ),
         (
             "import graph; scale(Log, Linear); real f(real x) {return x;} graph(f, -1, 1);",
             "logarithmic",
@@ -169,7 +180,10 @@ fn bad_arguments_are_errors_that_say_why() {
         ("import graph; xaxis(Ticks(Step=-1));", "Step"),
         ("import graph; xaxis(Ticks(N=-2));", "N = -2"),
         ("import graph; xlimits(0, 1, Crop);", "Crop"),
-        ("import graph; scale(Log, Log); xaxis(xmin=-1, xmax=1);", "logarithmic"),
+        (
+            "import graph; scale(Log, Log); xaxis(xmin=-1, xmax=1);",
+            "logarithmic",
+        ),
         ("import graph; picture p; xaxis(p);", "currentpicture"),
     ] {
         let e = error_of(code);
@@ -236,12 +250,20 @@ fn a_legend_shows_each_entry_in_its_pen_beside_the_picture() {
         n
     };
     // Its lines (50 bp, 100 px) and labels in each entry's colour, in the right half.
-    assert!(right_half(&with, (0, 0, 255)) >= 100, "{}", right_half(&with, (0, 0, 255)));
+    assert!(
+        right_half(&with, (0, 0, 255)) >= 100,
+        "{}",
+        right_half(&with, (0, 0, 255))
+    );
     assert!(right_half(&with, (255, 0, 0)) >= 100);
     // An empty legend (nothing drawn with legend=) adds nothing.
-    let none = render("import graph; size(200, 100); draw((0,0)--(1,1)); add(legend(), point(E), 20E);");
+    let none =
+        render("import graph; size(200, 100); draw((0,0)--(1,1)); add(legend(), point(E), 20E);");
     let alone = render("import graph; size(200, 100); draw((0,0)--(1,1));");
-    assert_eq!((none.width(), none.height()), (alone.width(), alone.height()));
+    assert_eq!(
+        (none.width(), none.height()),
+        (alone.width(), alone.height())
+    );
 }
 
 #[test]

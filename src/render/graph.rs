@@ -289,7 +289,11 @@ pub fn autoscale(min: f64, max: f64) -> Bounds {
     if b - a > wide(a) {
         b = upscale(b, a);
         if a >= 0.0 {
-            a = if a <= 5.0 { 0.0 } else { (a / 10.0).floor() * 10.0 };
+            a = if a <= 5.0 {
+                0.0
+            } else {
+                (a / 10.0).floor() * 10.0
+            };
         } else {
             a = -upscale(-a, -1.0);
         }
@@ -572,7 +576,8 @@ pub fn autoformat(format: &str, norm: f64, values: &[f64]) -> String {
     let mut n = 0;
     if fixed {
         for &v in &sorted {
-            while n < 16 && format_number(&default_format(n, "", fixed), v) != format_number(&four, v)
+            while n < 16
+                && format_number(&default_format(n, "", fixed), v) != format_number(&four, v)
             {
                 n += 1;
             }
@@ -808,6 +813,7 @@ mod tests {
         assert_eq!(autoformat("", 0.25, &twentieths), "$%.2f$");
     }
 
+    #[allow(clippy::approx_constant)]
     #[test]
     fn autoscale_rounds_out_as_asy() {
         let b = autoscale(-1.0, 2.0);

@@ -4,13 +4,13 @@
 //! drawers do. The numbers (tick spacing, label format) are `graph.rs`'s.
 
 use super::graph::{
-    autoformat, autoscale, format_number, label_value, linear_ticks, log_ticks, log_label,
+    autoformat, autoscale, format_number, label_value, linear_ticks, log_label, log_ticks,
     ScaleKind, TickRange, TickValues, TicksSpec, AXIS_COVERAGE, BIG_TICK, SMALL_TICK,
 };
+use super::graph_legend::{frame_items, marks_items};
 use super::label::LabelSpec;
 use super::scene::{label_box, LABEL_MARGIN};
 use super::{flatten2, hidden, raster, tex, view, ArrowSpec, Item2, Path2, Pen, Picture};
-use super::graph_legend::{frame_items, marks_items};
 use super::{Join, RenderError, MARGIN};
 use crate::algebra::Vec2;
 
@@ -80,6 +80,9 @@ impl UserBox {
     }
 }
 
+/// Widens a box along one coordinate.
+type Extend = fn(&mut UserBox, f64);
+
 /// The scale a picture is drawn at: bp per user unit along x, and the stretch of y
 /// (`keepAspect = false`), so that a bp offset (dx, dy) is (dx / s, dy / (s·k)) in user units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -110,8 +113,7 @@ impl Picture {
     /// The picture with its axes replaced by what they draw (lines, ticks, labels), or `None`
     /// when it has none.
     pub(super) fn resolve_axes(&self) -> Result<Option<Picture>, RenderError> {
-        let deferred =
-            |i: &Item2| matches!(i, Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_));
+        let deferred = |i: &Item2| matches!(i, Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_));
         if !self.items2.iter().any(deferred) {
             return Ok(None);
         }
@@ -153,7 +155,9 @@ impl Picture {
             if let Item2::Marks(m) = item {
                 let unseen = Pen::opacity(0.0);
                 for &p in &m.at {
-                    lines.items2.push(Item2::Dot(p, unseen.combine(&Pen::width(0.0))));
+                    lines
+                        .items2
+                        .push(Item2::Dot(p, unseen.combine(&Pen::width(0.0))));
                 }
             }
         }
@@ -254,7 +258,7 @@ impl Picture {
         limit(&self.graph.xlimits, &mut b.lo.x, &mut b.hi.x);
         limit(&self.graph.ylimits, &mut b.lo.y, &mut b.hi.y);
         for a in axes {
-            let (along, across): (fn(&mut UserBox, f64), fn(&mut UserBox, f64)) = if a.vertical {
+            let (along, across): (Extend, Extend) = if a.vertical {
                 (UserBox::add_y, UserBox::add_x)
             } else {
                 (UserBox::add_x, UserBox::add_y)
@@ -424,7 +428,8 @@ fn ticks(
         let overhang = |v: f64, end: f64| (text(v) / 2.0 - (v - end).abs() * bp_per_unit).max(0.0);
         let length = length_bp + 2.0 * MARGIN - overhang(first, from) - overhang(last, to);
         let limit = AXIS_COVERAGE * length / vals.len() as f64;
-        vals.iter().all(|&v| measure(&text_of(v, &coarse_format)) <= limit)
+        vals.iter()
+            .all(|&v| measure(&text_of(v, &coarse_format)) <= limit)
     };
     let values: TickValues = if log {
         log_ticks(spec, from, to, &fits)
@@ -448,8 +453,16 @@ fn ticks(
             },
         )
     };
-    let big = if spec.big_size > 0.0 { spec.big_size } else { BIG_TICK };
-    let small = if spec.small_size > 0.0 { spec.small_size } else { SMALL_TICK };
+    let big = if spec.big_size > 0.0 {
+        spec.big_size
+    } else {
+        BIG_TICK
+    };
+    let small = if spec.small_size > 0.0 {
+        spec.small_size
+    } else {
+        SMALL_TICK
+    };
     let big_pen = spec.big_pen.clone().unwrap_or_else(|| a.pen.clone());
     let small_pen = spec.small_pen.clone().unwrap_or_else(|| big_pen.clone());
     let at = |v: f64| {
@@ -551,15 +564,15 @@ fn axis_label(
         (layout.ascent + layout.descent) / 2.0 * axis_dir.y,
     );
     if t >= 1.0 {
-        z = z - scale.user(half);
+        z -= scale.user(half);
     } else if t <= 0.0 {
-        z = z + scale.user(half);
+        z += scale.user(half);
     }
     if let Some(reach) = ticks_reach {
         // Across the axis, on the side the label is aligned to.
         let across = align - axis_dir * align.dot(axis_dir);
         if let Some(u) = across.try_unit() {
-            z = z + scale.user(u * reach);
+            z += scale.user(u * reach);
         }
     }
     out.push(Item2::Label(l.text.clone(), z, align, pen));
@@ -603,6 +616,8 @@ mod tests {
             .collect()
     }
 
+    // 3.14159 is the number asy was given, not π.
+    #[allow(clippy::approx_constant)]
     #[test]
     fn ticks_are_where_asy_puts_them() {
         // asy 2.85's labels for `size(200, 100, IgnoreAspect); draw((a,0)--(b,1));

@@ -148,12 +148,19 @@ pub(super) fn frame_items(f: &PlacedFrame, scale: Scale) -> Vec<Item2> {
     if lg.entries.is_empty() {
         return out;
     }
-    let line = lg.entries.iter().fold(lg.line_length, |l, e| match &e.marker {
-        // Room for a marker twice its width.
-        Some(m) => l.max(2.0 * path_width(&m.path)),
-        None => l,
-    });
-    let sizes: Vec<(f64, f64, f64)> = lg.entries.iter().map(|e| entry_size(e, line, &lg.pen)).collect();
+    let line = lg
+        .entries
+        .iter()
+        .fold(lg.line_length, |l, e| match &e.marker {
+            // Room for a marker twice its width.
+            Some(m) => l.max(2.0 * path_width(&m.path)),
+            None => l,
+        });
+    let sizes: Vec<(f64, f64, f64)> = lg
+        .entries
+        .iter()
+        .map(|e| entry_size(e, line, &lg.pen))
+        .collect();
     let height = sizes.iter().map(|s| s.1).fold(0.0, f64::max);
     let width = sizes.iter().map(|s| s.0).fold(0.0, f64::max);
     let per = lg.perline.max(1);
@@ -166,7 +173,10 @@ pub(super) fn frame_items(f: &PlacedFrame, scale: Scale) -> Vec<Item2> {
     // The frame's box in bp, the margins added.
     let rows = lg.entries.len().div_ceil(per);
     let cols = per.min(lg.entries.len());
-    let lo = Vec2::new(-lg.margin.0, -((rows - 1) as f64) * height * LEGEND_SKIP - height / 2.0 - lg.margin.1);
+    let lo = Vec2::new(
+        -lg.margin.0,
+        -((rows - 1) as f64) * height * LEGEND_SKIP - height / 2.0 - lg.margin.1,
+    );
     let hi = Vec2::new(
         (cols - 1) as f64 * width * LEGEND_SKIP + width + lg.margin.0,
         height / 2.0 + lg.margin.1,
@@ -178,12 +188,18 @@ pub(super) fn frame_items(f: &PlacedFrame, scale: Scale) -> Vec<Item2> {
     let to_user = |p: Vec2| f.at + scale.user(p + offset);
     let border = map_points(&box_path(lo, hi), to_user);
     if f.fill == FillType::UnFill {
-        out.push(Item2::Fill(border.clone(), Pen::color(super::Rgb::gray(1.0))));
+        out.push(Item2::Fill(
+            border.clone(),
+            Pen::color(super::Rgb::gray(1.0)),
+        ));
     }
     for (i, e) in lg.entries.iter().enumerate() {
         let o = origin(i);
         if e.pen.visible() {
-            let g = Path2::from_nodes(vec![to_user(o), to_user(o + Vec2::new(line, 0.0))], Join::Straight);
+            let g = Path2::from_nodes(
+                vec![to_user(o), to_user(o + Vec2::new(line, 0.0))],
+                Join::Straight,
+            );
             out.push(Item2::Path(g, e.pen.clone(), ArrowSpec::NONE));
         }
         if let Some(m) = &e.marker {
@@ -203,7 +219,9 @@ pub(super) fn frame_items(f: &PlacedFrame, scale: Scale) -> Vec<Item2> {
 
 fn path_width(g: &Path2) -> f64 {
     let xs = g.nodes.iter().map(|p| p.x);
-    let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
     if hi >= lo {
         hi - lo
     } else {

@@ -12,8 +12,7 @@ use crate::eval::{Machine, RtError};
 use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
 use crate::render::graph_legend::{FillType, LegendEntry, LegendFrame, MarkerSpec, PlacedFrame};
 use crate::render::{
-    bounds, ArrowSpec, AxisAt, AxisItem, AxisPlacement, Join, LabelSpec, Path2, Pen,
-    PictureFlags,
+    bounds, ArrowSpec, AxisAt, AxisItem, AxisPlacement, Join, LabelSpec, Path2, Pen, PictureFlags,
 };
 use crate::syntax::ast::Span;
 use crate::value::{Array, Value};
@@ -162,7 +161,12 @@ fn graph_fn(
         let v = sx.from_picture(x);
         let y = call_real(m, f, v)?;
         let y = scaled("graph", 'y', sy, y).map_err(|e| {
-            RtError::new(format!("{} (f({}) = {})", e.message, Value::Real(v), Value::Real(y)))
+            RtError::new(format!(
+                "{} (f({}) = {})",
+                e.message,
+                Value::Real(v),
+                Value::Real(y)
+            ))
         })?;
         let p = Vec2::new(x, y);
         checked("graph", bounds::point2(p))?;
@@ -180,7 +184,10 @@ fn graph_points(m: &mut Machine, pts: Vec<Vec2>, join: Join) -> Result<Value, Rt
 }
 
 fn graph_arrays(m: &mut Machine, x: &Array, y: &Array, join: Join) -> Result<Value, RtError> {
-    let (xs, ys) = (Vec::<f64>::from_value(&Value::Array(x.clone()))?, Vec::<f64>::from_value(&Value::Array(y.clone()))?);
+    let (xs, ys) = (
+        Vec::<f64>::from_value(&Value::Array(x.clone()))?,
+        Vec::<f64>::from_value(&Value::Array(y.clone()))?,
+    );
     if xs.len() != ys.len() {
         return Err(RtError::new(format!(
             "graph: x has {} values and y {}: the arrays must have the same length",
@@ -188,7 +195,11 @@ fn graph_arrays(m: &mut Machine, x: &Array, y: &Array, join: Join) -> Result<Val
             ys.len()
         )));
     }
-    let pts = xs.into_iter().zip(ys).map(|(x, y)| Vec2::new(x, y)).collect();
+    let pts = xs
+        .into_iter()
+        .zip(ys)
+        .map(|(x, y)| Vec2::new(x, y))
+        .collect();
     graph_points(m, pts, join)
 }
 
@@ -507,38 +518,131 @@ fn placement(name: &'static str, v: f64) -> Result<Value, RtError> {
 
 pub fn constants() -> Vec<Constant> {
     let mut out = vec![
-        Constant { name: "infinity", ty: "real", doc: "Asymptote's name of positive infinity (inf): the default limits of axes.", value: Value::Real(f64::INFINITY) },
-        Constant { name: "ngraph", ty: "int", doc: "The number of intervals graph samples a function in (100).", value: Value::Int(NGRAPH) },
-        Constant { name: "operator --", ty: "interpolate", doc: "graph's join by straight segments (the default).", value: Value::Interpolate(Join::Straight) },
-        Constant { name: "operator ..", ty: "interpolate", doc: "graph's join by a smooth curve through the points.", value: Value::Interpolate(Join::Smooth) },
-        Constant { name: "Linear", ty: "scaleT", doc: "A linear axis scale.", value: Value::ScaleT(ScaleKind::Linear) },
-        Constant { name: "Log", ty: "scaleT", doc: "A base-10 logarithmic axis scale.", value: Value::ScaleT(ScaleKind::Log) },
-        Constant { name: "NoTicks", ty: "ticks", doc: "An axis without ticks.", value: Value::Ticks(Rc::new(TicksSpec::none())) },
-        Constant { name: "Ticks", ty: "ticks", doc: "Labelled ticks on both sides, spaced as asy chooses.", value: Value::Ticks(Rc::new(TicksSpec::sided(0))) },
-        Constant { name: "LeftTicks", ty: "ticks", doc: "Labelled ticks on the left of the axis' direction.", value: Value::Ticks(Rc::new(TicksSpec::sided(-1))) },
-        Constant { name: "RightTicks", ty: "ticks", doc: "Labelled ticks on the right of the axis' direction.", value: Value::Ticks(Rc::new(TicksSpec::sided(1))) },
-        Constant { name: "NoZero", ty: "tickmodifier", doc: "Leave out the tick at 0 (Ticks(NoZero)).", value: Value::TickModifier(TickModifier::NoZero) },
-        Constant { name: "Crop", ty: "bool", doc: "xlimits' crop: cut the drawing at the limits (not supported by DQ).", value: Value::Bool(true) },
-        Constant { name: "NoCrop", ty: "bool", doc: "xlimits' crop: keep the drawing whole.", value: Value::Bool(false) },
-        Constant { name: "IgnoreAspect", ty: "bool", doc: "size(w, h, IgnoreAspect): stretch the picture to w × h.", value: Value::Bool(false) },
-        Constant { name: "KeepAspect", ty: "bool", doc: "size(w, h, KeepAspect): keep the picture's aspect ratio.", value: Value::Bool(true) },
+        Constant {
+            name: "infinity",
+            ty: "real",
+            doc: "Asymptote's name of positive infinity (inf): the default limits of axes.",
+            value: Value::Real(f64::INFINITY),
+        },
+        Constant {
+            name: "ngraph",
+            ty: "int",
+            doc: "The number of intervals graph samples a function in (100).",
+            value: Value::Int(NGRAPH),
+        },
+        Constant {
+            name: "operator --",
+            ty: "interpolate",
+            doc: "graph's join by straight segments (the default).",
+            value: Value::Interpolate(Join::Straight),
+        },
+        Constant {
+            name: "operator ..",
+            ty: "interpolate",
+            doc: "graph's join by a smooth curve through the points.",
+            value: Value::Interpolate(Join::Smooth),
+        },
+        Constant {
+            name: "Linear",
+            ty: "scaleT",
+            doc: "A linear axis scale.",
+            value: Value::ScaleT(ScaleKind::Linear),
+        },
+        Constant {
+            name: "Log",
+            ty: "scaleT",
+            doc: "A base-10 logarithmic axis scale.",
+            value: Value::ScaleT(ScaleKind::Log),
+        },
+        Constant {
+            name: "NoTicks",
+            ty: "ticks",
+            doc: "An axis without ticks.",
+            value: Value::Ticks(Rc::new(TicksSpec::none())),
+        },
+        Constant {
+            name: "Ticks",
+            ty: "ticks",
+            doc: "Labelled ticks on both sides, spaced as asy chooses.",
+            value: Value::Ticks(Rc::new(TicksSpec::sided(0))),
+        },
+        Constant {
+            name: "LeftTicks",
+            ty: "ticks",
+            doc: "Labelled ticks on the left of the axis' direction.",
+            value: Value::Ticks(Rc::new(TicksSpec::sided(-1))),
+        },
+        Constant {
+            name: "RightTicks",
+            ty: "ticks",
+            doc: "Labelled ticks on the right of the axis' direction.",
+            value: Value::Ticks(Rc::new(TicksSpec::sided(1))),
+        },
+        Constant {
+            name: "NoZero",
+            ty: "tickmodifier",
+            doc: "Leave out the tick at 0 (Ticks(NoZero)).",
+            value: Value::TickModifier(TickModifier::NoZero),
+        },
+        Constant {
+            name: "Crop",
+            ty: "bool",
+            doc: "xlimits' crop: cut the drawing at the limits (not supported by DQ).",
+            value: Value::Bool(true),
+        },
+        Constant {
+            name: "NoCrop",
+            ty: "bool",
+            doc: "xlimits' crop: keep the drawing whole.",
+            value: Value::Bool(false),
+        },
+        Constant {
+            name: "IgnoreAspect",
+            ty: "bool",
+            doc: "size(w, h, IgnoreAspect): stretch the picture to w × h.",
+            value: Value::Bool(false),
+        },
+        Constant {
+            name: "KeepAspect",
+            ty: "bool",
+            doc: "size(w, h, KeepAspect): keep the picture's aspect ratio.",
+            value: Value::Bool(true),
+        },
     ];
     out.extend(legend_constants());
     for (name, doc) in [
-        ("YZero", "An x axis at y = 0 (y = 1 on a log y axis), tick labels below."),
+        (
+            "YZero",
+            "An x axis at y = 0 (y = 1 on a log y axis), tick labels below.",
+        ),
         ("XZero", "A y axis at x = 0, tick labels on its left."),
         ("Bottom", "An x axis along the bottom of what is drawn."),
-        ("Top", "An x axis along the top of what is drawn, tick labels above."),
-        ("BottomTop", "x axes along the bottom and the top (the top one without labels)."),
+        (
+            "Top",
+            "An x axis along the top of what is drawn, tick labels above.",
+        ),
+        (
+            "BottomTop",
+            "x axes along the bottom and the top (the top one without labels).",
+        ),
         ("Left", "A y axis along the left of what is drawn."),
-        ("Right", "A y axis along the right of what is drawn, tick labels on its right."),
-        ("LeftRight", "y axes along the left and the right (the right one without labels)."),
+        (
+            "Right",
+            "A y axis along the right of what is drawn, tick labels on its right.",
+        ),
+        (
+            "LeftRight",
+            "y axes along the left and the right (the right one without labels).",
+        ),
     ] {
         out.push(Constant {
             name,
             ty: "axis",
             doc,
-            value: Value::Axis(AxisPlacement { name, values: (0.0, 0.0) }),
+            value: Value::Axis(AxisPlacement {
+                name,
+                values: (0.0, 0.0),
+            }),
         });
     }
     out
@@ -622,13 +726,23 @@ fn draw_entry(
     Ok(())
 }
 
-fn legend(m: &Machine, perline: i64, margin: (f64, f64), line: f64, p: Pen) -> Result<Value, RtError> {
+fn legend(
+    m: &Machine,
+    perline: i64,
+    margin: (f64, f64),
+    line: f64,
+    p: Pen,
+) -> Result<Value, RtError> {
     if !(1..=1000).contains(&perline) {
         return Err(RtError::new(format!(
             "legend: perline = {perline}: it must be between 1 and 1000"
         )));
     }
-    for (what, x) in [("xmargin", margin.0), ("ymargin", margin.1), ("linelength", line)] {
+    for (what, x) in [
+        ("xmargin", margin.0),
+        ("ymargin", margin.1),
+        ("linelength", line),
+    ] {
         if !(x.is_finite() && (0.0..=1000.0).contains(&x)) {
             return Err(RtError::new(format!(
                 "legend: {what} = {} bp must be between 0 and 1000",
@@ -646,7 +760,14 @@ fn legend(m: &Machine, perline: i64, margin: (f64, f64), line: f64, p: Pen) -> R
     })))
 }
 
-fn add_frame(m: &mut Machine, name: &str, f: LegendFrame, at: Vec2, align: Vec2, fill: FillType) -> Result<(), RtError> {
+fn add_frame(
+    m: &mut Machine,
+    name: &str,
+    f: LegendFrame,
+    at: Vec2,
+    align: Vec2,
+    fill: FillType,
+) -> Result<(), RtError> {
     checked(name, bounds::point2(at).and(bounds::point2(align)))?;
     if align.x.abs() > 1e4 || align.y.abs() > 1e4 {
         return Err(RtError::new(format!(
@@ -693,9 +814,29 @@ pub fn legend_table() -> Vec<Builtin> {
 
 pub fn legend_constants() -> Vec<Constant> {
     vec![
-        Constant { name: "nomarker", ty: "marker", doc: "No marks.", value: Value::Marker(Rc::new(MarkerSpec::none())) },
-        Constant { name: "NoFill", ty: "filltype", doc: "Draw the outline only.", value: Value::FillType(FillType::NoFill) },
-        Constant { name: "Fill", ty: "filltype", doc: "Fill with the pen.", value: Value::FillType(FillType::Fill) },
-        Constant { name: "UnFill", ty: "filltype", doc: "Clear (paint white) the frame's box first.", value: Value::FillType(FillType::UnFill) },
+        Constant {
+            name: "nomarker",
+            ty: "marker",
+            doc: "No marks.",
+            value: Value::Marker(Rc::new(MarkerSpec::none())),
+        },
+        Constant {
+            name: "NoFill",
+            ty: "filltype",
+            doc: "Draw the outline only.",
+            value: Value::FillType(FillType::NoFill),
+        },
+        Constant {
+            name: "Fill",
+            ty: "filltype",
+            doc: "Fill with the pen.",
+            value: Value::FillType(FillType::Fill),
+        },
+        Constant {
+            name: "UnFill",
+            ty: "filltype",
+            doc: "Clear (paint white) the frame's box first.",
+            value: Value::FillType(FillType::UnFill),
+        },
     ]
 }
