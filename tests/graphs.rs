@@ -278,3 +278,65 @@ fn legend_and_marker_arguments_are_checked() {
         assert!(e.contains(words), "{code}: {e}");
     }
 }
+
+/// The dark rows (their indices) of a picture, each with how many dark pixels it has.
+fn dark_rows(pm: &Pixmap) -> Vec<(u32, usize)> {
+    (0..pm.height())
+        .map(|y| (y, (0..pm.width()).filter(|&x| dark(pm, x, y)).count()))
+        .filter(|&(_, n)| n > 0)
+        .collect()
+}
+
+#[test]
+fn bottom_top_draws_two_axes_and_yequals_one_where_asked() {
+    // BottomTop: a line along the bottom and one along the top of what is drawn.
+    let pm = render(
+        "import graph; size(200, 100, IgnoreAspect); draw((0,0)--(1,1), white);\n\
+         xaxis(BottomTop);",
+    );
+    let full: Vec<u32> = dark_rows(&pm)
+        .into_iter()
+        .filter(|&(_, n)| n > 300)
+        .map(|(y, _)| y)
+        .collect();
+    assert!(full.len() >= 2, "{full:?}");
+    let (top, bottom) = (full[0], *full.last().unwrap());
+    assert!(bottom - top > 150, "{top} {bottom}");
+    // yequals(0.5) (and xaxis(YEquals(0.5))): one line half way up.
+    for code in ["yequals(0.5);", "xaxis(YEquals(0.5));"] {
+        let pm = render(&format!(
+            "import graph; size(200, 100, IgnoreAspect); draw((0,0)--(1,1), white); {code}"
+        ));
+        let rows: Vec<u32> = dark_rows(&pm)
+            .into_iter()
+            .filter(|&(_, n)| n > 300)
+            .map(|(y, _)| y)
+            .collect();
+        let mid = pm.height() as f64 / 2.0;
+        assert!(
+            rows.iter().all(|&y| (y as f64 - mid).abs() <= 2.0) && !rows.is_empty(),
+            "{code}: {rows:?} of {}",
+            pm.height()
+        );
+    }
+}
+
+#[test]
+fn xlimits_set_the_span_of_an_axis_without_limits() {
+    let width = |code: &str| {
+        let pm = render(&format!(
+            "import graph; size(400, 100, IgnoreAspect); draw((-1,1)--(3,2), white); {code}"
+        ));
+        let (_, left, right) = axis_row(&pm);
+        (right - left) as f64
+    };
+    let whole = width("xaxis();");
+    let limited = width("xlimits(0, 2); xaxis();");
+    assert!((limited / whole - 0.5).abs() < 0.01, "{limited} of {whole}");
+    // An infinite end keeps what is drawn: 1 to 3 of -1 to 3.
+    let half_open = width("xlimits(1, inf); xaxis();");
+    assert!(
+        (half_open / whole - 0.5).abs() < 0.01,
+        "{half_open} of {whole}"
+    );
+}

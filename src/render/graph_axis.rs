@@ -586,6 +586,12 @@ mod tests {
     /// The tick labels of `xaxis(Bottom, Ticks)` under a drawing of (a, 0)--(b, 1) at
     /// size(width, 100, IgnoreAspect).
     fn labels(a: f64, b: f64, width: f64) -> Vec<String> {
+        labels_on(ScaleKind::Linear, a, b, width)
+    }
+
+    /// The same on an axis of the given scale (a and b in picture coordinates: exponents
+    /// on a log axis).
+    fn labels_on(scale: ScaleKind, a: f64, b: f64, width: f64) -> Vec<String> {
         let mut pic = Picture::new();
         pic.set_size(width, 100.0);
         pic.flags.keep_aspect = false;
@@ -599,7 +605,7 @@ mod tests {
             pen: Pen::default(),
             ticks: TicksSpec::sided(0),
             arrow: ArrowSpec::NONE,
-            scale: ScaleKind::Linear,
+            scale,
             side: 1.0,
             label_at: 0.5,
             label_align: Vec2::new(0.0, -1.0),
@@ -658,6 +664,23 @@ mod tests {
         for (w, a, b, want) in sized {
             let want: Vec<String> = want.split(' ').map(|s| format!("${s}$")).collect();
             assert_eq!(labels(a, b, w), want, "[{a}, {b}] at {w} bp");
+        }
+    }
+
+    #[test]
+    fn log_ticks_are_labelled_every_few_decades_as_asy_labels_them() {
+        // asy 2.85, `scale(Log, Linear); draw(graph({a, b}, {0, 1})); xaxis(Bottom, Ticks);`
+        // at size(w, 100, IgnoreAspect): the exponents it labels.
+        let cases: [(f64, f64, f64, &str); 4] = [
+            (200.0, 1.0, 22026.0, "0 1 2 3 4"),
+            (200.0, 1.0, 1e20, "0 4 8 12 16 20"),
+            (100.0, 1.0, 1e20, "0 6 12 18"),
+            (100.0, 0.01, 1000.0, "-2 1"),
+        ];
+        for (w, a, b, want) in cases {
+            let want: Vec<String> = want.split(' ').map(|k| format!("$10^{{{k}}}$")).collect();
+            let got = labels_on(ScaleKind::Log, f64::log10(a), f64::log10(b), w);
+            assert_eq!(got, want, "[{a}, {b}] at {w} bp");
         }
     }
 }
