@@ -343,7 +343,7 @@ mod tests {
         assert_eq!(complete_at(&n, "mo", 2), Some((0, vec!["motor".into()])));
         assert_eq!(
             complete_at(&n, "write(m", 7),
-            Some((6, vec!["mine".into(), "motor".into()]))
+            Some((6, vec!["marker".into(), "mine".into(), "motor".into()]))
         );
         assert_eq!(
             complete_at(&n, "dualq", 5),

@@ -595,11 +595,13 @@ mod tests {
                     argument_of(&p.ty, n, &mut program)
                 })
                 .collect();
+            // The shortest prefix holding every required parameter (graph's `xequals(pic, L,
+            // x, …)` has one after defaulted ones, as in Asymptote).
             let required = sig
                 .params
                 .iter()
-                .take_while(|p| p.default == DefaultArg::Required)
-                .count();
+                .rposition(|p| p.default == DefaultArg::Required)
+                .map_or(0, |i| i + 1);
             let mut arities = vec![required, args.len()];
             // A function-typed result is declared through a typedef.
             let ret = match &sig.ret {
