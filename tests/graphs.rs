@@ -340,3 +340,22 @@ fn xlimits_set_the_span_of_an_axis_without_limits() {
         "{half_open} of {whole}"
     );
 }
+
+#[test]
+fn a_step_that_makes_too_many_ticks_is_an_error_not_a_hang() {
+    let e = error_of("import graph; size(100); draw((0,0)--(1,1)); xaxis(Ticks(Step=1e-9));");
+    assert!(
+        e.contains("Step = 1e-9") && e.contains("at most 10000"),
+        "{e}"
+    );
+    let e = error_of("import graph; size(100); draw((0,0)--(1,1)); xaxis(Ticks(step=1e-12));");
+    assert!(e.contains("step = 1e-12"), "{e}");
+    // Huge coordinates still give an axis.
+    render("import graph; size(100); draw((1e15,0)--(1e15+1,1)); xaxis(Ticks);");
+}
+
+#[test]
+fn with_both_limits_a_step_too_fine_is_an_error_at_the_call() {
+    let e = error_of("import graph;\nxaxis(xmin=0, xmax=1, Ticks(Step=1e-9));");
+    assert!(e.contains("g.asy:2") && e.contains("at most 10000"), "{e}");
+}

@@ -193,7 +193,7 @@ fn scale(x: f64, exp: i64) -> f64 {
     let max = 0.1 * f64::MAX;
     let limit = -max.log10();
     x * if exp as f64 > limit {
-        10f64.powi(-(exp as i32))
+        10f64.powi(-(exp.clamp(-400, 400) as i32))
     } else {
         max
     }
@@ -201,7 +201,9 @@ fn scale(x: f64, exp: i64) -> f64 {
 
 /// graph.asy's `divisors(a, b)`: the numbers of intervals [a, b] may be cut into.
 fn divisors(a: i64, b: i64) -> Vec<i64> {
-    let n = b - a;
+    let n = b.saturating_sub(a);
+    // a·b ≥ 0 in asy, without the product (which may overflow).
+    let same_side = a == 0 || b == 0 || (a > 0) == (b > 0);
     if n == 1 {
         return vec![1, 10, 100];
     }
@@ -209,14 +211,18 @@ fn divisors(a: i64, b: i64) -> Vec<i64> {
         return vec![1, 2];
     }
     let mut out = vec![1];
-    let sqrtn = (n.max(0) as f64).sqrt().floor() as i64;
+    // autoscale's zoom leaves at most a few hundred units; more is a range DQ does not cut.
+    if !(0..=100_000).contains(&n) {
+        return out;
+    }
+    let sqrtn = (n as f64).sqrt().floor() as i64;
     for d in 2..=sqrtn {
-        if n % d == 0 && (a * b >= 0 || b % (n / d) == 0) {
+        if n % d == 0 && (same_side || b % (n / d) == 0) {
             out.push(d);
         }
     }
     for d in (1..=sqrtn).rev() {
-        if n % d == 0 && (a * b >= 0 || b % d == 0) {
+        if n % d == 0 && (same_side || b % d == 0) {
             out.push(n / d);
         }
     }
@@ -278,7 +284,7 @@ pub fn autoscale(min: f64, max: f64) -> Bounds {
         zoom(&mut exp, &mut a, &mut b);
     }
     for _ in 0..64 {
-        if (b - a) * 10f64.powi(exp as i32) > 10.0 * (hi - lo) {
+        if (b - a) * 10f64.powi(exp.clamp(-400, 400) as i32) > 10.0 * (hi - lo) {
             zoom(&mut exp, &mut a, &mut b);
         } else {
             break;
@@ -304,7 +310,7 @@ pub fn autoscale(min: f64, max: f64) -> Bounds {
     if negative {
         (a, b) = (-b, -a);
     }
-    let unit = 10f64.powi(exp as i32);
+    let unit = 10f64.powi(exp.clamp(-400, 400) as i32);
     m.min = a * unit;
     m.max = b * unit;
     if m.min > m.max {
@@ -824,5 +830,12 @@ mod tests {
         assert_eq!(b.divisor, vec![1, 2, 5, 10]);
         let b = autoscale(0.0, 3.14159);
         assert_eq!((b.min, b.max), (0.0, 4.0));
+        // Huge and tiny ranges round out without overflow.
+        let b = autoscale(1e15, 1e15 + 1.0);
+        assert!(b.min <= 1e15 && b.max >= 1e15 + 1.0, "{b:?}");
+        let b = autoscale(-1e300, 1e300);
+        assert!(b.min <= -1e300 && b.max >= 1e300, "{b:?}");
+        let b = autoscale(1e-300, 2e-300);
+        assert!(b.min <= 1e-300 && b.max >= 2e-300, "{b:?}");
     }
 }

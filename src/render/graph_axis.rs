@@ -5,7 +5,7 @@
 
 use super::graph::{
     autoformat, autoscale, format_number, label_value, linear_ticks, log_label, log_ticks,
-    ScaleKind, TickRange, TickValues, TicksSpec, AXIS_COVERAGE, BIG_TICK, SMALL_TICK,
+    ScaleKind, TickRange, TickValues, TicksSpec, AXIS_COVERAGE, BIG_TICK, MAX_TICKS, SMALL_TICK,
 };
 use super::graph_legend::{frame_items, marks_items};
 use super::label::LabelSpec;
@@ -177,7 +177,7 @@ impl Picture {
                     Item2::Axis(a) => {
                         let mut drawn = Vec::new();
                         for (e, opposite) in &placed[axis_index] {
-                            drawn.extend(axis_items(a, *e, *opposite, (bare, scale)));
+                            drawn.extend(axis_items(a, *e, *opposite, (bare, scale))?);
                         }
                         axis_index += 1;
                         if a.above {
@@ -340,7 +340,7 @@ fn axis_items(
     (p, q): (Vec2, Vec2),
     opposite: bool,
     (choose, scale): (Scale, Scale),
-) -> Vec<Item2> {
+) -> Result<Vec<Item2>, RenderError> {
     if opposite {
         let bare = AxisItem {
             arrow: ArrowSpec::NONE,
@@ -348,17 +348,17 @@ fn axis_items(
         };
         let mut out = vec![axis_line(&bare, p, q)];
         if a.ticks.drawn {
-            ticks(a, (p, q), (choose, scale), true, &mut out);
+            ticks(a, (p, q), (choose, scale), true, &mut out)?;
         }
-        return out;
+        return Ok(out);
     }
     let mut out = vec![axis_line(a, p, q)];
     let mut labels_reach = None;
     if a.ticks.drawn {
-        labels_reach = ticks(a, (p, q), (choose, scale), false, &mut out);
+        labels_reach = ticks(a, (p, q), (choose, scale), false, &mut out)?;
     }
     axis_label(a, p, q, scale, labels_reach, &mut out);
-    out
+    Ok(out)
 }
 
 /// The direction ticks point in for sign 1 (`RightTicks`): to the right of the axis'
@@ -380,10 +380,23 @@ fn ticks(
     (choose, scale): (Scale, Scale),
     opposite: bool,
     out: &mut Vec<Item2>,
-) -> Option<f64> {
+) -> Result<Option<f64>, RenderError> {
     let spec = &a.ticks;
-    let sign = if opposite { -spec.sign } else { spec.sign } as f64;
     let (from, to) = (along(a, p), along(a, q));
+    for (what, step) in [("Step", spec.big_step), ("step", spec.small_step)] {
+        let count = (to - from).abs() / step;
+        if step > 0.0 && a.scale == ScaleKind::Linear && count > MAX_TICKS as f64 {
+            return Err(RenderError::picture(format!(
+                "{}: {what} = {} makes {} ticks on the axis from {} to {}; at most {MAX_TICKS}",
+                if a.vertical { "yaxis" } else { "xaxis" },
+                super::bounds::show(step),
+                count.ceil(),
+                super::bounds::show(from),
+                super::bounds::show(to)
+            )));
+        }
+    }
+    let sign = if opposite { -spec.sign } else { spec.sign } as f64;
     let norm = from.abs().max(to.abs());
     let dir = tick_dir(a);
     let side = a.side;
@@ -496,7 +509,7 @@ fn ticks(
         tick(v, small, &small_pen, out);
     }
     if opposite {
-        return None;
+        return Ok(None);
     }
     let format = autoformat(&spec.format, norm, &values.major);
     // Beyond the tick when the label is on the tick's side, else just off the axis.
@@ -530,7 +543,7 @@ fn ticks(
             label_pen.clone(),
         ));
     }
-    Some(reach)
+    Ok(Some(reach))
 }
 
 /// labelaxis: the axis label at its position (default the end for an axis at a value, the

@@ -304,6 +304,27 @@ fn axis2(m: &mut Machine, vertical: bool, args: AxisArgs) -> Result<(), RtError>
         }
     };
     let range = (end(lo)?, end(hi)?);
+    // With both limits known, a step too fine is an error here, at the call (else when the
+    // picture is written).
+    let span = (range.1 - range.0).abs();
+    for (what, step) in [
+        ("Step", args.ticks.big_step),
+        ("step", args.ticks.small_step),
+    ] {
+        if span.is_finite() && step > 0.0 && own == ScaleKind::Linear {
+            let count = span / step;
+            if count > crate::render::graph::MAX_TICKS as f64 {
+                return Err(RtError::new(format!(
+                    "{name}: {what} = {} makes {} ticks on the axis from {} to {}; at most {}",
+                    bounds::show(step),
+                    count.ceil(),
+                    bounds::show(range.0),
+                    bounds::show(range.1),
+                    crate::render::graph::MAX_TICKS
+                )));
+            }
+        }
+    }
     let (at, side, label_at, label_align) = placement_2d(name, &args.placement, scale)?;
     reserve::<u8>(m, args.label.text.len())?;
     m.picture.axis2(AxisItem {
