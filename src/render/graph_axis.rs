@@ -10,7 +10,7 @@ use super::graph::{
 use super::graph_legend::{frame_items, marks_items};
 use super::label::LabelSpec;
 use super::scene::{label_box, LABEL_MARGIN};
-use super::{flatten2, hidden, raster, tex, view, ArrowSpec, Item2, Path2, Pen, Picture};
+use super::{flatten2, hidden, raster, tex, ArrowSpec, Item2, Path2, Pen, Picture, Prim};
 use super::{Join, RenderError, MARGIN};
 use crate::algebra::Vec2;
 
@@ -144,31 +144,30 @@ impl Picture {
         }
         // The picture fitted with the bare axis lines, then with the ticks, labels, legends
         // and marks at that scale, and again if they changed the scale by over 1%.
-        let mut lines = base.clone();
+        // What is drawn besides is projected once (a surface or a long graph is costly).
+        let base_prims = base.unstretched_primitives()?;
+        let mut lines = Vec::new();
         for (a, here) in axes.iter().zip(&placed) {
             for ((p, q), _) in here {
-                lines.items2.push(axis_line(a, *p, *q));
+                lines.push(axis_line(a, *p, *q));
             }
         }
-        // Marked points count in the bare picture (unseen): a path of nothing but marks.
+        // Marked points count in the bare picture (unseen).
         for item in &self.items2 {
             if let Item2::Marks(m) = item {
-                let unseen = Pen::opacity(0.0);
-                for &p in &m.at {
-                    lines
-                        .items2
-                        .push(Item2::Dot(p, unseen.combine(&Pen::width(0.0))));
-                }
+                let unseen = Pen::opacity(0.0).combine(&Pen::width(0.0));
+                lines.extend(m.at.iter().map(|&p| Item2::Dot(p, unseen.clone())));
             }
         }
         // The tick spacing is chosen at the scale of the bare lines: asy's own fit lets end
         // labels overhang less than DQ's exact one, and this keeps its choices.
-        let bare = lines.fitted_scale()?;
+        let bare = self.fitted_scale_with(&base_prims, lines)?;
         let mut scale = bare;
         let mut out = base.clone();
         for round in 0..ROUNDS {
             out = self.clone();
             out.items2.clear();
+            let mut resolved = Vec::new();
             // Axes below what is drawn unless `above`, as asy prepends them.
             let mut below = Vec::new();
             let mut axis_index = 0;
@@ -180,20 +179,29 @@ impl Picture {
                             drawn.extend(axis_items(a, *e, *opposite, (bare, scale))?);
                         }
                         axis_index += 1;
+                        resolved.extend(drawn.iter().cloned());
                         if a.above {
                             out.items2.extend(drawn);
                         } else {
                             below.extend(drawn);
                         }
                     }
-                    Item2::Legend(f) => out.items2.extend(frame_items(f, scale)),
-                    Item2::Marks(m) => out.items2.extend(marks_items(m, scale)),
+                    Item2::Legend(f) => {
+                        let drawn = frame_items(f, scale);
+                        resolved.extend(drawn.iter().cloned());
+                        out.items2.extend(drawn);
+                    }
+                    Item2::Marks(m) => {
+                        let drawn = marks_items(m, scale);
+                        resolved.extend(drawn.iter().cloned());
+                        out.items2.extend(drawn);
+                    }
                     other => out.items2.push(other.clone()),
                 }
             }
             below.append(&mut out.items2);
             out.items2 = below;
-            let found = out.fitted_scale()?;
+            let found = self.fitted_scale_with(&base_prims, resolved)?;
             let close = |x: f64, y: f64| (x / y - 1.0).abs() <= 0.01;
             if round + 1 == ROUNDS || (close(found.s, scale.s) && close(found.k, scale.k)) {
                 break;
@@ -272,16 +280,33 @@ impl Picture {
         Ok(b)
     }
 
-    /// The scale this picture (without axes) is drawn at.
-    fn fitted_scale(&self) -> Result<Scale, RenderError> {
+    /// The primitives of this picture (without axes) before any `keepAspect = false`
+    /// stretch.
+    fn unstretched_primitives(&self) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
         let mut flat = self.clone();
         flat.flags.keep_aspect = true;
-        let (mut p3, mut p2) = flat.primitives(hidden::Output::Raster)?;
-        let k = self.stretch_factor(p3.iter().chain(&p2));
-        if let Some(k) = k {
-            view::stretch(p3.iter_mut().chain(p2.iter_mut()), k);
-        }
-        let (_, _, fit) = raster::fit_picture(&p3, &p2, &self.output())?;
+        flat.primitives(hidden::Output::Raster)
+    }
+
+    /// The scale the picture is drawn at with `base` (its own primitives, unstretched) and
+    /// the 2-D items `extra` (pens resolved) over them.
+    fn fitted_scale_with(
+        &self,
+        base: &(Vec<Prim>, Vec<Prim>),
+        extra: Vec<Item2>,
+    ) -> Result<Scale, RenderError> {
+        let mut more = Picture::new();
+        more.size = self.size;
+        more.unitsize = self.unitsize;
+        more.default_pen = self.default_pen.clone();
+        more.guard = self.guard.clone();
+        more.items2 = extra;
+        let (_, added) = more.unstretched_primitives()?;
+        let all = || base.0.iter().chain(&base.1).chain(&added);
+        let k = self.stretch_factor(all());
+        let mut ext = raster::Extents::default();
+        ext.add(all(), k.unwrap_or(1.0), &self.guard)?;
+        let (_, _, fit) = ext.fit(&self.output())?;
         Ok(Scale {
             s: fit.s,
             k: k.unwrap_or(1.0),
