@@ -359,3 +359,16 @@ fn with_both_limits_a_step_too_fine_is_an_error_at_the_call() {
     let e = error_of("import graph;\nxaxis(xmin=0, xmax=1, Ticks(Step=1e-9));");
     assert!(e.contains("g.asy:2") && e.contains("at most 10000"), "{e}");
 }
+
+#[test]
+fn dot_marks_are_discs_of_the_dot_size() {
+    // dot(red + 4bp) marks: discs 4 bp (8 px) across at the five nodes.
+    let pm = render(
+        "import graph; size(300, 100, IgnoreAspect);\n\
+         draw(graph(new real[] {0, 1, 2, 3, 4}, new real[] {0, 1, 0, 1, 0}), invisible,\n\
+              marker=dot(red + 4bp));",
+    );
+    let red = count_colour(&pm, (255, 0, 0)) as f64;
+    let want = 5.0 * std::f64::consts::PI * 16.0;
+    assert!((red / want - 1.0).abs() < 0.15, "{red} vs {want}");
+}

@@ -706,6 +706,45 @@ mod tests {
     }
 
     #[test]
+    fn no_zero_leaves_out_the_label_at_zero() {
+        let mut pic = Picture::new();
+        pic.set_size(200.0, 100.0);
+        let g = Path2::from_nodes(
+            vec![Vec2::new(-1.0, 0.0), Vec2::new(2.0, 1.0)],
+            Join::Straight,
+        );
+        pic.draw_path2(&g, &Pen::default(), ArrowSpec::NONE);
+        let ticks = TicksSpec {
+            modify: super::super::graph::TickModifier::NoZero,
+            ..TicksSpec::sided(0)
+        };
+        pic.axis2(AxisItem {
+            vertical: false,
+            label: LabelSpec::default(),
+            at: AxisAt::Min,
+            range: (f64::NEG_INFINITY, f64::INFINITY),
+            pen: Pen::default(),
+            ticks,
+            arrow: ArrowSpec::NONE,
+            scale: ScaleKind::Linear,
+            side: 1.0,
+            label_at: 0.5,
+            label_align: Vec2::new(0.0, -1.0),
+            above: false,
+        });
+        let resolved = pic.resolve_axes().unwrap().unwrap();
+        let texts: Vec<&str> = resolved
+            .items2
+            .iter()
+            .filter_map(|i| match i {
+                Item2::Label(s, _, _, _) => Some(s.as_str()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(texts, ["$-1$", "$1$", "$2$"]);
+    }
+
+    #[test]
     fn log_ticks_are_labelled_every_few_decades_as_asy_labels_them() {
         // asy 2.85, `scale(Log, Linear); draw(graph({a, b}, {0, 1})); xaxis(Bottom, Ticks);`
         // at size(w, 100, IgnoreAspect): the exponents it labels.
