@@ -372,3 +372,26 @@ fn dot_marks_are_discs_of_the_dot_size() {
     let want = 5.0 * std::f64::consts::PI * 16.0;
     assert!((red / want - 1.0).abs() < 0.15, "{red} vs {want}");
 }
+
+#[test]
+fn a_legend_entry_drawn_with_a_marker_shows_the_marker() {
+    // The curve is invisible and its marks are off to the left; the legend on the right
+    // holds one green disc 6 bp (12 px) across, on the entry's line.
+    let pm = render(
+        "import graph; size(200, 100, IgnoreAspect);\n\
+         draw((0,0)--(1,1), invisible, legend=\"data\",\n\
+              marker=marker(scale(3)*unitcircle, green, Fill));\n\
+         add(legend(), point(E), 20E);",
+    );
+    let mut green = 0;
+    for y in 0..pm.height() {
+        for x in pm.width() / 2..pm.width() {
+            let p = pm.pixel(x, y).unwrap().demultiply();
+            if p.green() > 200 && p.red() < 60 && p.blue() < 60 {
+                green += 1;
+            }
+        }
+    }
+    let disc = std::f64::consts::PI * 36.0;
+    assert!((green as f64 / disc - 1.0).abs() < 0.2, "{green} vs {disc}");
+}

@@ -706,6 +706,46 @@ mod tests {
     }
 
     #[test]
+    fn the_axis_label_ends_at_the_axis_end_below_the_tick_labels() {
+        let mut pic = Picture::new();
+        pic.set_size(200.0, 200.0);
+        let g = Path2::from_nodes(
+            vec![Vec2::new(0.0, 0.0), Vec2::new(2.0, 2.0)],
+            Join::Straight,
+        );
+        pic.draw_path2(&g, &Pen::default(), ArrowSpec::NONE);
+        pic.axis2(AxisItem {
+            vertical: false,
+            label: LabelSpec::text("$x$"),
+            at: AxisAt::Value(0.0),
+            range: (f64::NEG_INFINITY, f64::INFINITY),
+            pen: Pen::default(),
+            ticks: TicksSpec::sided(1),
+            arrow: ArrowSpec::NONE,
+            scale: ScaleKind::Linear,
+            side: 1.0,
+            label_at: 1.0,
+            label_align: Vec2::new(0.0, -1.0),
+            above: false,
+        });
+        let resolved = pic.resolve_axes().unwrap().unwrap();
+        let labels: Vec<(&str, Vec2)> = resolved
+            .items2
+            .iter()
+            .filter_map(|i| match i {
+                Item2::Label(s, at, _, _) => Some((s.as_str(), *at)),
+                _ => None,
+            })
+            .collect();
+        let (_, x) = labels.iter().find(|(s, _)| *s == "$x$").copied().unwrap();
+        let (_, two) = labels.iter().find(|(s, _)| *s == "$2$").copied().unwrap();
+        // Drawn back inside the end by half its width, so left of x = 2 by a little.
+        assert!(x.x < 2.0 && x.x > 1.9, "{x:?}");
+        // Its anchor is as low as the tick labels reach, below their anchors.
+        assert!(x.y < two.y, "{x:?} {two:?}");
+    }
+
+    #[test]
     fn no_zero_leaves_out_the_label_at_zero() {
         let mut pic = Picture::new();
         pic.set_size(200.0, 100.0);
