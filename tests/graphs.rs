@@ -395,3 +395,26 @@ fn a_legend_entry_drawn_with_a_marker_shows_the_marker() {
     let disc = std::f64::consts::PI * 36.0;
     assert!((green as f64 / disc - 1.0).abs() < 0.2, "{green} vs {disc}");
 }
+
+#[test]
+fn ticks_at_given_values_are_where_the_values_are() {
+    // Ticks(new real[] {0, 1, 3}) on an axis from 0 to 4, and minor ones at 0.5 and 3.5.
+    let pm = render(
+        "import graph; size(400, 100, IgnoreAspect); draw((0,1)--(4,2), white);\n\
+         xaxis(YZero, RightTicks(\"%\", new real[] {0, 1, 3}, new real[] {0.5, 3.5}));",
+    );
+    let (y, left, right) = axis_row(&pm);
+    let span = right as f64 - left as f64;
+    let at = |v: f64| left as f64 + span * v / 4.0;
+    let majors = runs(&pm, y + 8);
+    assert_eq!(majors.len(), 3, "{majors:?}");
+    for (f, v) in majors.iter().zip([0.0, 1.0, 3.0]) {
+        assert!((f - at(v)).abs() <= 1.0, "{f} vs {}", at(v));
+    }
+    let all = runs(&pm, y + 3);
+    assert_eq!(all.len(), 5, "{all:?}");
+    assert!((all[1] - at(0.5)).abs() <= 1.0 && (all[4] - at(3.5)).abs() <= 1.0, "{all:?}");
+    // A value that is not finite is refused.
+    let e = error_of("import graph; xaxis(Ticks(new real[] {0, inf}));");
+    assert!(e.contains("not a finite number"), "{e}");
+}

@@ -108,6 +108,9 @@ pub struct TicksSpec {
     pub small_size: f64,
     pub big_pen: Option<Pen>,
     pub small_pen: Option<Pen>,
+    /// `Ticks(real[] Ticks, real[] ticks)`: the major and minor tick values given (in the
+    /// axis' values), instead of spaced ones.
+    pub given: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 impl TicksSpec {
@@ -137,6 +140,7 @@ impl TicksSpec {
             small_size: 0.0,
             big_pen: None,
             small_pen: None,
+            given: None,
         }
     }
 }

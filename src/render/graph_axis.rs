@@ -469,7 +469,24 @@ fn ticks(
         vals.iter()
             .all(|&v| measure(&text_of(v, &coarse_format)) <= limit)
     };
-    let values: TickValues = if log {
+    let values: TickValues = if let Some((big, small)) = &spec.given {
+        // The values given, on the axis (mapped by its scale), in order.
+        let (lo, hi) = (from.min(to), from.max(to));
+        let place = |v: &Vec<f64>| -> Vec<f64> {
+            let mut out: Vec<f64> = v
+                .iter()
+                .filter_map(|&x| a.scale.to_picture(x))
+                .filter(|&x| x >= lo && x <= hi)
+                .collect();
+            out.sort_by(f64::total_cmp);
+            out
+        };
+        TickValues {
+            major: place(big),
+            minor: place(small),
+            label_every: 1,
+        }
+    } else if log {
         log_ticks(spec, from, to, &fits)
     } else {
         let bounds = autoscale(from, to);
