@@ -413,7 +413,10 @@ fn ticks_at_given_values_are_where_the_values_are() {
     }
     let all = runs(&pm, y + 3);
     assert_eq!(all.len(), 5, "{all:?}");
-    assert!((all[1] - at(0.5)).abs() <= 1.0 && (all[4] - at(3.5)).abs() <= 1.0, "{all:?}");
+    assert!(
+        (all[1] - at(0.5)).abs() <= 1.0 && (all[4] - at(3.5)).abs() <= 1.0,
+        "{all:?}"
+    );
     // A value that is not finite is refused.
     let e = error_of("import graph; xaxis(Ticks(new real[] {0, inf}));");
     assert!(e.contains("not a finite number"), "{e}");

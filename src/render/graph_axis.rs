@@ -110,6 +110,20 @@ fn label_margin(p: &Pen) -> f64 {
 }
 
 impl Picture {
+    /// graph's `xaxis`/`yaxis` (its pens resolved now, as those of what is drawn).
+    pub fn axis2(&mut self, mut axis: AxisItem) {
+        axis.pen = self.resolved(&axis.pen);
+        if let Some(p) = &axis.label.pen {
+            axis.label.pen = Some(self.resolved(p));
+        }
+        for p in [&mut axis.ticks.big_pen, &mut axis.ticks.small_pen] {
+            if let Some(q) = p.as_ref() {
+                *p = Some(self.resolved(q));
+            }
+        }
+        self.items2.push(Item2::Axis(Box::new(axis)));
+    }
+
     /// The picture with its axes replaced by what they draw (lines, ticks, labels), or `None`
     /// when it has none.
     pub(super) fn resolve_axes(&self) -> Result<Option<Picture>, RenderError> {

@@ -6,7 +6,7 @@
 use super::graph_axis::Scale;
 use super::scene::LABEL_MARGIN;
 use super::shapes::{box_path, map_points};
-use super::{tex, ArrowSpec, Item2, Join, Path2, Pen};
+use super::{tex, ArrowSpec, Item2, Join, Path2, Pen, Picture};
 use crate::algebra::Vec2;
 
 /// plain_markers.asy's `legendlinelength`, `legendhskip` (= `legendvskip`) and
@@ -236,4 +236,26 @@ fn label_colour(p: &Pen) -> Pen {
         c = c.combine(&Pen::opacity(p.alpha()));
     }
     c
+}
+
+impl Picture {
+    /// `add(legend(), position, align, filltype)`: the frame at a user point.
+    pub fn add_frame(&mut self, mut f: PlacedFrame) {
+        f.frame.pen = self.resolved(&f.frame.pen);
+        for e in &mut f.frame.entries {
+            e.pen = self.resolved(&e.pen);
+            if let Some(m) = &mut e.marker {
+                m.pen = self.resolved(&m.pen);
+            }
+        }
+        self.items2.push(Item2::Legend(Box::new(f)));
+    }
+    /// A marker at each of `at` (the nodes of a path drawn).
+    pub fn marks(&mut self, at: Vec<Vec2>, mut marker: MarkerSpec) {
+        if marker.pen.visible() && !at.is_empty() && !marker.path.nodes.is_empty() {
+            marker.pen = self.resolved(&marker.pen);
+            self.items2
+                .push(Item2::Marks(Box::new(Marks { at, marker })));
+        }
+    }
 }

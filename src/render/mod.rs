@@ -395,38 +395,6 @@ impl Picture {
             self.items2.push(Item2::Path(path.clone(), pen, arrow));
         }
     }
-    /// graph's `xaxis`/`yaxis` (its pens resolved now, as those of what is drawn).
-    pub fn axis2(&mut self, mut axis: AxisItem) {
-        axis.pen = self.resolved(&axis.pen);
-        if let Some(p) = &axis.label.pen {
-            axis.label.pen = Some(self.resolved(p));
-        }
-        for p in [&mut axis.ticks.big_pen, &mut axis.ticks.small_pen] {
-            if let Some(q) = p.as_ref() {
-                *p = Some(self.resolved(q));
-            }
-        }
-        self.items2.push(Item2::Axis(Box::new(axis)));
-    }
-    /// `add(legend(), position, align, filltype)`: the frame at a user point.
-    pub fn add_frame(&mut self, mut f: graph_legend::PlacedFrame) {
-        f.frame.pen = self.resolved(&f.frame.pen);
-        for e in &mut f.frame.entries {
-            e.pen = self.resolved(&e.pen);
-            if let Some(m) = &mut e.marker {
-                m.pen = self.resolved(&m.pen);
-            }
-        }
-        self.items2.push(Item2::Legend(Box::new(f)));
-    }
-    /// A marker at each of `at` (the nodes of a path drawn).
-    pub fn marks(&mut self, at: Vec<Vec2>, mut marker: graph_legend::MarkerSpec) {
-        if marker.pen.visible() && !at.is_empty() && !marker.path.nodes.is_empty() {
-            marker.pen = self.resolved(&marker.pen);
-            self.items2
-                .push(Item2::Marks(Box::new(graph_legend::Marks { at, marker })));
-        }
-    }
     /// `fill(g, p)` of a cyclic path (the caller has checked that it is one).
     pub fn fill_path2(&mut self, path: &Path2, pen: &Pen) {
         if pen.visible() && !path.nodes.is_empty() {
