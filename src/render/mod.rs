@@ -364,7 +364,8 @@ impl Picture {
     }
     /// Remove all content (size and projection stay).
     pub fn clear(&mut self) {
-        self.graph.legend.clear();
+        // As asy's erase: the scales, limits and legend go too.
+        self.graph = Default::default();
         self.items2.clear();
         self.items3.clear();
     }

@@ -26,3 +26,6 @@ scale(Log, Log);
 path ll = graph(f, 1, 100, 2);
 write(point(ll, 1));
 write(point(graph(new real[] {10, 1000}, new real[] {0.1, 10}), 1));
+// erase() forgets the scales, as asy's does.
+erase();
+write(point(graph(new real[] {10, 1000}, new real[] {0.1, 10}), 1));
