@@ -183,11 +183,7 @@ fn graph_points(m: &mut Machine, pts: Vec<Vec2>, join: Join) -> Result<Value, Rt
     Ok(path_of(mapped, join))
 }
 
-fn graph_arrays(m: &mut Machine, x: &Array, y: &Array, join: Join) -> Result<Value, RtError> {
-    let (xs, ys) = (
-        Vec::<f64>::from_value(&Value::Array(x.clone()))?,
-        Vec::<f64>::from_value(&Value::Array(y.clone()))?,
-    );
+fn graph_arrays(m: &mut Machine, xs: Vec<f64>, ys: Vec<f64>, join: Join) -> Result<Value, RtError> {
     if xs.len() != ys.len() {
         return Err(RtError::new(format!(
             "graph: x has {} values and y {}: the arrays must have the same length",
@@ -510,7 +506,7 @@ fn table() -> Vec<Builtin> {
             let pts = z.borrow().iter().map(Vec2::from_value).collect::<Result<Vec<_>, _>>()?;
             graph_points(m, pts, j)
         }),
-        builtin!("path graph(real[] x, real[] y, interpolate join = operator --)", "The points (x[i], y[i]) joined by join; x and y of one length.", m; |x: Array, y: Array, j: Join| graph_arrays(m, &x, &y, j)),
+        builtin!("path graph(real[] x, real[] y, interpolate join = operator --)", "The points (x[i], y[i]) joined by join; x and y of one length.", m; |x: Vec<f64>, y: Vec<f64>, j: Join| graph_arrays(m, x, y, j)),
         builtin!("void scale(scaleT x, scaleT y = x)", "How graphs and axes map values from now on: scale(Linear, Log) draws y at log10(y).", m; |x: ScaleKind, y: ScaleKind| {
             m.picture.graph.scale = (x, y);
         }),
