@@ -42,6 +42,13 @@ fn kind(v: &Value) -> &'static str {
         Value::Transform3(_) => "transform3",
         Value::Axis(_) => "axis",
         Value::Ticks3(_) => "ticks3",
+        Value::Ticks(_) => "ticks",
+        Value::TickModifier(_) => "tickmodifier",
+        Value::Interpolate(_) => "interpolate",
+        Value::ScaleT(_) => "scaleT",
+        Value::Marker(_) => "marker",
+        Value::FillType(_) => "filltype",
+        Value::Frame(_) => "frame",
         Value::Cell(_) => "cell",
     }
 }

@@ -2,6 +2,9 @@
 //! operation); strings, arrays, functions and drawing objects are shared behind `Rc`.
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
+use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::graph_legend::{FillType, LegendFrame, MarkerSpec};
+use crate::render::Join;
 use crate::render::{
     ArrowSpec, AxisPlacement, LabelSpec, Path2, Path3, Pen, PictureFlags, Position, Projection,
     Surface, Ticks3, Transform3,
@@ -46,6 +49,16 @@ pub enum Value {
     Transform3(Rc<Transform3>),
     Axis(AxisPlacement),
     Ticks3(Ticks3),
+    /// graph's 2-D ticks.
+    Ticks(Rc<TicksSpec>),
+    TickModifier(TickModifier),
+    /// graph's `interpolate`: `operator --` (straight) or `operator ..` (smooth).
+    Interpolate(Join),
+    ScaleT(ScaleKind),
+    Marker(Rc<MarkerSpec>),
+    FillType(FillType),
+    /// `legend()`'s frame.
+    Frame(Rc<LegendFrame>),
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -261,6 +274,13 @@ impl PartialEq for Value {
             (Transform3(a), Transform3(b)) => a == b,
             (Axis(a), Axis(b)) => a == b,
             (Ticks3(a), Ticks3(b)) => a == b,
+            (Ticks(a), Ticks(b)) => a == b,
+            (TickModifier(a), TickModifier(b)) => a == b,
+            (Interpolate(a), Interpolate(b)) => a == b,
+            (ScaleT(a), ScaleT(b)) => a == b,
+            (Marker(a), Marker(b)) => a == b,
+            (FillType(a), FillType(b)) => a == b,
+            (Frame(a), Frame(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
             _ => false,
         }
@@ -379,6 +399,24 @@ impl Value {
             Value::Ticks3(t) => {
                 let _ = write!(out, "{t}");
             }
+            Value::Ticks(_) => out.push_str("<ticks>"),
+            Value::TickModifier(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Interpolate(j) => out.push_str(match j {
+                Join::Straight => "operator --",
+                Join::Smooth => "operator ..",
+            }),
+            Value::ScaleT(s) => {
+                let _ = write!(out, "{s}");
+            }
+            Value::Marker(_) => out.push_str("<marker>"),
+            Value::FillType(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Frame(f) => {
+                let _ = write!(out, "<frame of a legend of {} entries>", f.entries.len());
+            }
             Value::Cell(c) => c.borrow().format_into(out),
         }
     }
@@ -427,6 +465,13 @@ pub fn value_type(value: &Value) -> Option<crate::types::Type> {
         Value::Transform3(_) => crate::types::Type::Transform3,
         Value::Axis(_) => crate::types::Type::AxisPlacement,
         Value::Ticks3(_) => crate::types::Type::Ticks3,
+        Value::Ticks(_) => crate::types::Type::Ticks,
+        Value::TickModifier(_) => crate::types::Type::TickModifier,
+        Value::Interpolate(_) => crate::types::Type::Interpolate,
+        Value::ScaleT(_) => crate::types::Type::ScaleT,
+        Value::Marker(_) => crate::types::Type::Marker,
+        Value::FillType(_) => crate::types::Type::FillType,
+        Value::Frame(_) => crate::types::Type::Frame,
         Value::Array(a) => {
             let items = a.borrow();
             let first = value_type(items.first()?)?;

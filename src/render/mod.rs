@@ -39,6 +39,9 @@ mod bsp;
 mod clip;
 mod depth;
 mod encode;
+pub mod graph;
+mod graph_axis;
+pub mod graph_legend;
 mod hidden;
 pub mod intersect;
 pub mod label;
@@ -65,6 +68,7 @@ mod vector;
 mod view;
 
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
+pub use graph_axis::{AxisAt, AxisItem};
 pub use label::{LabelAlign, LabelSpec, Position};
 pub use output::exit_removing_partial_files;
 pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
@@ -259,6 +263,11 @@ enum Item2 {
     Label(String, Vec2, Vec2, Pen),
     /// `clip(g)`: what is drawn before it kept only inside the cyclic g (see `clip`).
     Clip(Path2),
+    /// graph's `xaxis`/`yaxis`, drawn once the picture's bounds and scale are known.
+    Axis(Box<AxisItem>),
+    /// A legend's frame and a path's markers, sized in bp: drawn with the axes.
+    Legend(Box<graph_legend::PlacedFrame>),
+    Marks(Box<graph_legend::Marks>),
 }
 
 /// A picture: drawing commands collected for output.
@@ -284,6 +293,8 @@ pub struct Picture {
     guard: Guard,
     /// The TeX commands met in labels that are not typeset, each once, not yet taken.
     unsupported_tex: Vec<String>,
+    /// graph's `scale(x, y)` and `xlimits`/`ylimits`.
+    pub graph: graph::GraphState,
 }
 
 impl Default for Picture {
@@ -310,6 +321,7 @@ impl Picture {
             progress: Progress::default(),
             guard: Guard::default(),
             unsupported_tex: Vec::new(),
+            graph: Default::default(),
         }
     }
     /// The TeX commands met in labels since the last call that labels do not typeset (they
@@ -356,6 +368,8 @@ impl Picture {
     }
     /// Remove all content (size and projection stay).
     pub fn clear(&mut self) {
+        // As asy's erase: the scales, limits and legend go too.
+        self.graph = Default::default();
         self.items2.clear();
         self.items3.clear();
     }
@@ -614,6 +628,9 @@ impl Picture {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))
                 }
                 Item2::Clip(path) => ("a clip", bounds::path2(path)),
+                Item2::Axis(a) => ("an axis", bounds::pen(&a.pen)),
+                Item2::Legend(f) => ("a legend", bounds::point2(f.at)),
+                Item2::Marks(m) => ("marks", bounds::pen(&m.marker.pen)),
             };
             checked.map_err(|e| named(k, "2-D", what, e))?;
         }

@@ -20,6 +20,9 @@ impl Picture {
         output: hidden::Output,
     ) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
         self.check_items()?;
+        if let Some(resolved) = self.resolve_axes()? {
+            return resolved.primitives(output);
+        }
         let guard = &self.guard;
         let frame = self.view().frame();
         let diag = scene_diagonal(&self.items3);
@@ -236,6 +239,8 @@ impl Picture {
                     prims2.push(Prim::Clip { pts });
                 }
             }
+            // Replaced by what it draws before the items are built (`resolve_axes`).
+            Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_) => {}
         }
         Ok(prims2)
     }

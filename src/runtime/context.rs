@@ -37,6 +37,8 @@ pub trait Runtime {
     fn asy_ignored(&mut self, key: &str, item: String, why: &str);
     /// Brings the picture up to date with `currentprojection`, `currentpicture` and `render`.
     fn sync_picture(&mut self);
+    /// The global in `slot`: the well-known globals the host parts name (`picture_slot`…).
+    fn global_mut(&mut self, slot: u32) -> Option<&mut Value>;
     fn host(&self) -> &Host;
     fn host_mut(&mut self) -> &mut Host;
 }
