@@ -458,3 +458,56 @@ fn a_push_in_its_slot_keeps_to_the_array_length_limit() {
     assert_eq!(msg, "array of 6 elements exceeds the limit of 5");
     assert_eq!(at, "a.push(i)");
 }
+
+// ----- the IR's plain types -----
+
+/// The closure kinds compiling and running `source` made.
+fn kinds_made(source: &str) -> std::collections::BTreeSet<&'static str> {
+    dq::eval::census::start();
+    let mut dq = interpreter();
+    let result = dq.run("t.dq", source);
+    let made = dq::eval::census::take();
+    if let Err(d) = result {
+        panic!("{}", dq.render(&d, false));
+    }
+    made
+}
+
+#[test]
+fn a_conditional_of_any_plain_type_runs_plain_wherever_its_value_goes() {
+    // The checker keeps each node's plain type in the IR (`Ex::plain`), so a conditional of
+    // variables (whose form says nothing of their type) runs unboxed for every type the
+    // compiler holds plain, not only ints, even stored, declared or passed in a boxed place.
+    for (ty, a, b, kind, printed) in [
+        ("int", "3", "4", "int Ternary", "3 4"),
+        ("real", "1.5", "2.25", "real Ternary", "1.5 2.25"),
+        ("bool", "true", "false", "bool Ternary", "true false"),
+        (
+            "dualquat",
+            "dualquat(quat(1, 0, 0, 0), quat(0, 1, 2, 3))",
+            "dualquat(quat(0, 1, 0, 0), quat(0, 0, 0, 0))",
+            "dualquat Ternary",
+            "",
+        ),
+    ] {
+        let source = format!(
+            "{ty} a = {a}; {ty} b = {b}; bool c = true;\n\
+             {ty} r = c ? a : b; {ty} s; s = !c ? a : b;\n\
+             {}",
+            if printed.is_empty() {
+                "write(r == a && s == b);".to_string()
+            } else {
+                "write(r, s);".to_string()
+            }
+        );
+        let made = kinds_made(&source);
+        assert!(made.contains(kind), "{ty}: {made:?}");
+        assert!(!made.contains("boxed Ternary"), "{ty}: {made:?}");
+        let expected = if printed.is_empty() { "true" } else { printed };
+        assert_eq!(output(&source), format!("{expected}\n"), "{ty}");
+    }
+    // A conditional of a type held boxed stays boxed, and gives the same values.
+    let source = "pair a = (1, 2); pair b = (3, 4); bool c = false; pair r = c ? a : b; write(r);";
+    assert!(kinds_made(source).contains("boxed Ternary"));
+    assert_eq!(output(source), "(3,4)\n");
+}

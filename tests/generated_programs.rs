@@ -499,8 +499,9 @@ impl<'a> Gen<'a> {
                     };
                     self.line(indent, &text);
                 } else if let Some(q) = self.var_of(Ty::Quat, false) {
+                    // A field, then the whole value: a compound assignment of a boxed type.
                     let e = self.expr(Ty::Real, 1);
-                    self.line(indent, &format!("{q}.x = {e};"));
+                    self.line(indent, &format!("{q}.x = {e}; {q} += {q};"));
                 } else {
                     self.line(indent, ";");
                 }

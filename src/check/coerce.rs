@@ -55,6 +55,7 @@ impl<'s> Checker<'s> {
                         None => ex(ExKind::Convert(c, Box::new(x)), s),
                     };
                 }
+                x.plain = super::ir::PlainType::of(to);
                 x
             }
             None => {

@@ -1,6 +1,6 @@
 //! Expressions: the depth limit, literals, tuples, arrays, names as values, indexing and fields.
 
-use super::ir::{Ex, ExKind, Field};
+use super::ir::{Ex, ExKind, Field, PlainType};
 use super::scope::{Binding, Meaning};
 use super::{err, ex, Checker};
 use crate::syntax::ast::{self, BinaryOp, Expr, ExprKind, Span};
@@ -34,7 +34,10 @@ impl<'s> Checker<'s> {
             )
         };
         self.depth -= 1;
-        r
+        let (mut x, t) = r;
+        // The IR keeps the type the node's result has, where the evaluator holds it plain.
+        x.plain = PlainType::of(&t);
+        (x, t)
     }
 
     fn expr_inner(&mut self, e: &Expr, expected: Option<&Type>) -> (Ex, Type) {

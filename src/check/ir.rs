@@ -29,6 +29,32 @@ pub use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp, Unb
 pub struct Ex {
     pub kind: ExKind,
     pub span: Span,
+    /// The node's result type when it is one the evaluator holds plain, as the checker typed
+    /// it: the compiler runs, passes, stores and returns such a result without a value around
+    /// it (`None` where the checker made the node without a type at hand; the compiler then
+    /// reads what the node's form says, see `Repr::of`).
+    pub plain: Option<PlainType>,
+}
+
+/// A result type the evaluator holds plain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlainType {
+    Int,
+    Real,
+    DualQuat,
+    Bool,
+}
+
+impl PlainType {
+    pub fn of(t: &Type) -> Option<PlainType> {
+        match t {
+            Type::Int => Some(PlainType::Int),
+            Type::Real => Some(PlainType::Real),
+            Type::DualQuat => Some(PlainType::DualQuat),
+            Type::Bool => Some(PlainType::Bool),
+            _ => None,
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -214,6 +240,7 @@ impl crate::deep_drop::Operands for Ex {
         Ex {
             kind: ExKind::Const(Value::Void),
             span: span_of.span,
+            plain: None,
         }
     }
 }

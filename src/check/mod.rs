@@ -98,7 +98,11 @@ fn err(span: Span, msg: impl Into<String>) -> Diagnostic {
 }
 
 fn ex(kind: ExKind, span: Span) -> Ex {
-    Ex { kind, span }
+    Ex {
+        kind,
+        span,
+        plain: None,
+    }
 }
 
 impl<'s> Checker<'s> {

@@ -22,7 +22,7 @@ mod typed;
 
 use super::{Machine, RtError};
 use crate::algebra::DualQuat;
-use crate::check::ir::{Conversion, Ex, ExKind, St, UnOp};
+use crate::check::ir::{Conversion, Ex, ExKind, PlainType, St, UnOp};
 use crate::types::Type;
 use crate::value::Value;
 
@@ -77,10 +77,19 @@ impl Repr {
         }
     }
 
-    /// The result of `e`, as far as its form says (the checker typed every node; the IR keeps
-    /// the types that decide how a node runs in its operators: [`ExKind::Unboxed`], the
-    /// conversions, the constants).
+    /// The result of `e`: the plain type the checker gave it ([`Ex::plain`]) or, for a node
+    /// the checker made without a type at hand (a widening, a folded constant, a desugaring),
+    /// what its form says: the operators ([`ExKind::Unboxed`]), the conversions, the
+    /// constants.
     pub(super) fn of(e: &Ex) -> Repr {
+        if let Some(p) = e.plain {
+            return match p {
+                PlainType::Int => Repr::Int,
+                PlainType::Real => Repr::Real,
+                PlainType::DualQuat => Repr::DualQuat,
+                PlainType::Bool => Repr::Bool,
+            };
+        }
         match &e.kind {
             ExKind::Const(v) => match v {
                 Value::Int(_) => Repr::Int,
