@@ -95,9 +95,9 @@ fn references(text: &str) -> Vec<(String, usize)> {
                 .collect();
             if name.starts_with(|c: char| c.is_uppercase()) {
                 out.push(("<root>".to_string(), n + 1));
-            } else if rest.starts_with('{') {
+            } else if let Some(group) = rest.strip_prefix('{') {
                 // `use crate::{a::X, b::Y}`: each item's first segment.
-                let group = rest[1..].split('}').next().unwrap_or("");
+                let group = group.split('}').next().unwrap_or("");
                 for item in group.split(',') {
                     let item = item.trim();
                     let first: String = item

@@ -2,10 +2,13 @@
 //! (`compile`). Names are already slots, overloads already chosen and widenings explicit, so
 //! nothing is looked up by name; numbers and algebra values stay plain or unboxed in [`Value`].
 //!
-//! Here: the machine, its variables and its stack guard. Apart: the compiler and the closures
-//! it makes (`compile`), built-in calls and frame entry (`call`), runtime errors (`error`), the
-//! limits and the step clock (`limits`), what operations cost (`cost`), the operators on
-//! values (`ops`) and the value stack (`stack`).
+//! Here: the machine (its globals, and the parts it is made of), its variables and its stack
+//! guard. Apart: the compiler and the closures it makes (`compile`), built-in calls and frame
+//! entry (`call`), the call frames (`frames`), the budget with the step clock (`budget`), what
+//! operations cost (`cost`), the value stack (`stack`), and the machine as built-ins see it
+//! (`runtime`, implementing [`crate::runtime::Runtime`]). The operators on values are
+//! [`crate::ops`], the host parts [`crate::runtime::Host`]: below this module, shared with the
+//! checker and the library.
 
 mod asy_write;
 mod budget;
