@@ -118,6 +118,34 @@ impl Unboxed {
     }
 }
 
+/// An operand type held inline in a value (an algebra value or a point) on which the checker
+/// settled an arithmetic operation that runs on values: the evaluator picks the operation for
+/// it once, when it compiles the node, instead of matching the operator at every run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Inline {
+    Dual,
+    Quat,
+    DualQuat,
+    Pair,
+    Triple,
+}
+
+impl Inline {
+    /// The inline type on which `op` runs on values this way, if it does (the operations of
+    /// [`crate::ops::inline_binary`]).
+    pub fn of(op: BinOp, operand: &Type) -> Option<Inline> {
+        use BinOp::*;
+        match operand {
+            Type::Dual if matches!(op, Add | Sub | Mul | Div) => Some(Inline::Dual),
+            Type::Quat if matches!(op, Add | Sub | Mul | Div) => Some(Inline::Quat),
+            Type::DualQuat if matches!(op, Add | Sub | Mul | Div) => Some(Inline::DualQuat),
+            Type::Pair if matches!(op, Add | Sub) => Some(Inline::Pair),
+            Type::Triple if matches!(op, Add | Sub) => Some(Inline::Triple),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ElemOp {
     Add,

@@ -3,7 +3,7 @@
 //! know only values and the operator enums ([`crate::operator`]).
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
-use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp};
+use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, Inline, UnOp};
 use crate::render::{Join, Path2};
 use crate::value::Value;
 use std::rc::Rc;
@@ -318,6 +318,47 @@ pub fn binary(op: BinOp, a: Value, b: Value) -> R {
                     .collect(),
             ))
         }
+    }
+}
+
+/// The operation `op` on two values of the inline type `k`, picked once (the compiler's
+/// `ExKind::Inline`): each is `binary`'s arm for that type, without matching the operator.
+pub fn inline_binary(k: Inline, op: BinOp) -> fn(Value, Value) -> R {
+    use Value::*;
+    macro_rules! on {
+        ($variant:ident, $sym:literal, |$x:ident, $y:ident| $body:expr) => {
+            |a, b| match (a, b) {
+                ($variant($x), $variant($y)) => $body,
+                (a, b) => Err(mismatch($sym, &a, &b)),
+            }
+        };
+    }
+    match (k, op) {
+        (Inline::Dual, BinOp::Add) => on!(Dual, "+", |x, y| Ok(Dual(x + y))),
+        (Inline::Dual, BinOp::Sub) => on!(Dual, "-", |x, y| Ok(Dual(x - y))),
+        (Inline::Dual, BinOp::Mul) => on!(Dual, "*", |x, y| Ok(Dual(x * y))),
+        (Inline::Dual, BinOp::Div) => on!(Dual, "/", |x, y| x
+            .checked_div(y)
+            .map(Dual)
+            .map_err(|e| e.to_string())),
+        (Inline::Quat, BinOp::Add) => on!(Quat, "+", |x, y| Ok(Quat(x + y))),
+        (Inline::Quat, BinOp::Sub) => on!(Quat, "-", |x, y| Ok(Quat(x - y))),
+        (Inline::Quat, BinOp::Mul) => on!(Quat, "*", |x, y| Ok(Quat(x * y))),
+        (Inline::Quat, BinOp::Div) => on!(Quat, "/", |x, y| Ok(Quat(
+            x * y.inverse().map_err(|e| e.to_string())?
+        ))),
+        (Inline::DualQuat, BinOp::Add) => on!(DualQuat, "+", |x, y| Ok(DualQuat(x + y))),
+        (Inline::DualQuat, BinOp::Sub) => on!(DualQuat, "-", |x, y| Ok(DualQuat(x - y))),
+        (Inline::DualQuat, BinOp::Mul) => on!(DualQuat, "*", |x, y| Ok(DualQuat(x * y))),
+        (Inline::DualQuat, BinOp::Div) => on!(DualQuat, "/", |x, y| Ok(DualQuat(
+            x * y.inverse().map_err(|e| e.to_string())?
+        ))),
+        (Inline::Pair, BinOp::Add) => on!(Pair, "+", |x, y| Ok(Pair(x + y))),
+        (Inline::Pair, BinOp::Sub) => on!(Pair, "-", |x, y| Ok(Pair(x - y))),
+        (Inline::Triple, BinOp::Add) => on!(Triple, "+", |x, y| Ok(Triple(x + y))),
+        (Inline::Triple, BinOp::Sub) => on!(Triple, "-", |x, y| Ok(Triple(x - y))),
+        // `Inline::of` makes no other pair.
+        _ => |a, b| Err(mismatch("an operation the checker did not settle", &a, &b)),
     }
 }
 
@@ -641,5 +682,101 @@ pub fn dual_parameter(z: Dual) -> f64 {
         f64::INFINITY
     } else {
         z.b / z.a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::types::Type;
+
+    #[test]
+    fn each_inline_operation_is_binary_s_arm_for_its_type() {
+        // Every (type, operator) pair the checker marks inline gives what the general
+        // `binary` gives, values and errors alike (a zero divisor), on values that are not
+        // symmetric in their parts.
+        let samples: [(Type, Vec<Value>); 5] = [
+            (
+                Type::Dual,
+                vec![
+                    Value::Dual(Dual::new(1.5, -2.0)),
+                    Value::Dual(Dual::new(-0.25, 3.0)),
+                    Value::Dual(Dual::new(0.0, 1.0)),
+                ],
+            ),
+            (
+                Type::Quat,
+                vec![
+                    Value::Quat(Quat::new(1.0, 2.0, -3.0, 0.5)),
+                    Value::Quat(Quat::new(-0.5, 0.25, 4.0, 1.0)),
+                    Value::Quat(Quat::new(0.0, 0.0, 0.0, 0.0)),
+                ],
+            ),
+            (
+                Type::DualQuat,
+                vec![
+                    Value::DualQuat(DualQuat::new(
+                        Quat::new(0.5, 0.5, -0.5, 0.5),
+                        Quat::new(0.0, 1.0, 2.0, 3.0),
+                    )),
+                    Value::DualQuat(DualQuat::new(
+                        Quat::new(1.0, 0.0, 2.0, 0.0),
+                        Quat::new(-1.0, 0.5, 0.0, 0.25),
+                    )),
+                    Value::DualQuat(DualQuat::new(
+                        Quat::new(0.0, 0.0, 0.0, 0.0),
+                        Quat::new(1.0, 0.0, 0.0, 0.0),
+                    )),
+                ],
+            ),
+            (
+                Type::Pair,
+                vec![
+                    Value::Pair(Vec2::new(1.0, -2.0)),
+                    Value::Pair(Vec2::new(0.5, 3.0)),
+                ],
+            ),
+            (
+                Type::Triple,
+                vec![
+                    Value::Triple(Vec3::new(1.0, -2.0, 4.0)),
+                    Value::Triple(Vec3::new(0.5, 3.0, -1.0)),
+                ],
+            ),
+        ];
+        let ops = [
+            BinOp::Add,
+            BinOp::Sub,
+            BinOp::Mul,
+            BinOp::Div,
+            BinOp::Lt,
+            BinOp::Pow,
+        ];
+        let mut checked = 0;
+        for (ty, values) in &samples {
+            for op in ops {
+                let Some(k) = Inline::of(op, ty) else {
+                    continue;
+                };
+                for a in values {
+                    for b in values {
+                        let general = binary(op, a.clone(), b.clone());
+                        let picked = inline_binary(k, op)(a.clone(), b.clone());
+                        assert_eq!(picked, general, "{ty} {op:?} on {a:?} and {b:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        // 3 types × 4 operators × 9 pairs, 2 types × 2 operators × 4 pairs.
+        assert_eq!(checked, 3 * 4 * 9 + 2 * 2 * 4);
+        // Zero divisors fail, as `binary` fails.
+        assert!(inline_binary(Inline::Dual, BinOp::Div)(
+            Value::Dual(Dual::new(1.0, 0.0)),
+            Value::Dual(Dual::new(0.0, 1.0))
+        )
+        .is_err());
+        // A value of another type is an internal error, not a wrong answer.
+        assert!(inline_binary(Inline::Pair, BinOp::Add)(Value::Int(1), Value::Int(2)).is_err());
     }
 }

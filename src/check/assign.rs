@@ -195,7 +195,9 @@ impl<'s> Checker<'s> {
             ));
         }
         match e.into_kind() {
-            ExKind::Binary(bop, l, r) | ExKind::Unboxed(_, bop, l, r)
+            ExKind::Binary(bop, l, r)
+            | ExKind::Unboxed(_, bop, l, r)
+            | ExKind::Inline(_, bop, l, r)
                 if matches!(l.kind, ExKind::Const(Value::Void)) =>
             {
                 (bop, *r)

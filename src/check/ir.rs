@@ -23,7 +23,7 @@ pub enum Place {
     GlobalCell(u32),
 }
 
-pub use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp, Unboxed};
+pub use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, Inline, UnOp, Unboxed};
 
 #[derive(Clone, Debug)]
 pub struct Ex {
@@ -95,6 +95,9 @@ pub enum ExKind {
     /// evaluator runs it (and such operands beneath it) on plain numbers, the hot path of
     /// loops and recursion.
     Unboxed(Unboxed, BinOp, Box<Ex>, Box<Ex>),
+    /// An arithmetic operation on two operands of one inline type (dual, quat, pair, …) that
+    /// runs on values, its operand type kept so that the evaluator decides the operation once.
+    Inline(Inline, BinOp, Box<Ex>, Box<Ex>),
     And(Box<Ex>, Box<Ex>),
     Or(Box<Ex>, Box<Ex>),
     Ternary(Box<Ex>, Box<Ex>, Box<Ex>),
@@ -213,6 +216,7 @@ impl crate::deep_drop::Operands for Ex {
             | ExKind::ArrayPop(v) => [Some(v), None, None],
             ExKind::Binary(_, a, b)
             | ExKind::Unboxed(_, _, a, b)
+            | ExKind::Inline(_, _, a, b)
             | ExKind::And(a, b)
             | ExKind::Or(a, b)
             | ExKind::MakePair(a, b)

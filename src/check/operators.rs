@@ -1,18 +1,20 @@
 //! Unary and binary operators, element-wise array arithmetic, and constant folding.
 
-use super::ir::{BinOp, ElemOp, ElemShape, Ex, ExKind, UnOp};
+use super::ir::{BinOp, ElemOp, ElemShape, Ex, ExKind, Inline, UnOp};
 use super::{err, ex, Checker};
 use crate::syntax::ast::{BinaryOp, Expr, ExprKind, Span, UnaryOp};
 use crate::types::Type;
 use crate::value::Value;
 
-/// Marks an operation on operands of type `operand` for the evaluator's unboxed path.
+/// Marks an operation on operands of type `operand` for the evaluator's unboxed path, or
+/// keeps the operand type of one on inline values.
 fn unbox(e: Ex, operand: &Type) -> Ex {
     let span = e.span;
     match e.into_kind() {
-        ExKind::Binary(op, a, b) => match op.unboxed_on(operand) {
-            Some(k) => ex(ExKind::Unboxed(k, op, a, b), span),
-            None => ex(ExKind::Binary(op, a, b), span),
+        ExKind::Binary(op, a, b) => match (op.unboxed_on(operand), Inline::of(op, operand)) {
+            (Some(k), _) => ex(ExKind::Unboxed(k, op, a, b), span),
+            (None, Some(k)) => ex(ExKind::Inline(k, op, a, b), span),
+            (None, None) => ex(ExKind::Binary(op, a, b), span),
         },
         kind => ex(kind, span),
     }

@@ -124,6 +124,15 @@ impl Compiler {
                     m.unary_charged(op, v).map_err(|err| err.at(span))
                 })
             }
+            ExKind::Inline(k, op, a, b) => {
+                made!("boxed Inline");
+                let (run, a, b) = (ops::inline_binary(*k, *op), self.value(a), self.value(b));
+                Box::new(move |m| {
+                    let x = a(m)?;
+                    let y = b(m)?;
+                    run(x, y).map_err(|msg| RtError::new(msg).at(span))
+                })
+            }
             ExKind::Binary(op, a, b) | ExKind::Unboxed(_, op, a, b) => {
                 made!("boxed Binary");
                 let (op, a, b) = (*op, self.value(a), self.value(b));

@@ -97,7 +97,7 @@ fn pure(e: &Ex, depth: u32) -> bool {
     }
     match &e.kind {
         ExKind::Const(_) | ExKind::Load(_) => true,
-        ExKind::Unboxed(_, _, a, b) | ExKind::Binary(_, a, b) => {
+        ExKind::Unboxed(_, _, a, b) | ExKind::Binary(_, a, b) | ExKind::Inline(_, _, a, b) => {
             pure(a, depth + 1) && pure(b, depth + 1)
         }
         ExKind::Index { array, index } => pure(array, depth + 1) && pure(index, depth + 1),
