@@ -11,7 +11,7 @@ use std::fmt::{self, Write as _};
 use std::rc::Rc;
 
 mod function;
-pub use function::{code_as, Cell, Closure, FunctionCode};
+pub use function::{Cell, Closure, UserCode};
 
 /// A shared, mutable array (arrays have reference semantics, as in Asymptote).
 pub type Array = Rc<RefCell<Vec<Value>>>;

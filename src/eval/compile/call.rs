@@ -9,7 +9,7 @@ use crate::algebra::DualQuat;
 use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
 use crate::eval::{Cell, Closure, Machine, RtError};
 use crate::syntax::ast::Span;
-use crate::value::{code_as, FunctionCode, Value};
+use crate::value::{UserCode, Value};
 use std::rc::Rc;
 
 /// A user function, compiled.
@@ -20,12 +20,6 @@ pub struct Code {
     /// Whether the frame needs preparing on entry (defaults to fill, parameters to box).
     prepare: bool,
     body: Body,
-}
-
-impl FunctionCode for Code {
-    fn name(&self) -> &str {
-        &self.func.name
-    }
 }
 
 /// A function body, by the type of its result.
@@ -99,7 +93,7 @@ impl Returns for Value {
 }
 
 /// Compiles a function: its defaults and its body, for the result type it declares.
-pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
+pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<UserCode> {
     let ret = Repr::of_type(&func.ret);
     let mut c = Compiler::new(ret);
     let defaults = func
@@ -115,12 +109,13 @@ pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
         Repr::Bool => Body::Bool(c.body(&func.body)),
         Repr::Value => Body::Value(c.body(&func.body)),
     };
-    Rc::new(Code {
+    let code = Code {
         func: func.clone(),
         prepare: !func.defaults.is_empty() || !func.boxed_params.is_empty(),
         defaults,
         body,
-    })
+    };
+    Rc::new(UserCode::new(func.name.clone(), code))
 }
 
 /// An argument of a call: pushed onto the value stack (an int written straight into its
@@ -323,14 +318,14 @@ fn call_other<T: Returns>(
 #[inline(always)]
 pub(in crate::eval) fn invoke<R>(
     m: &mut Machine,
-    code: &Rc<dyn FunctionCode>,
+    code: &UserCode,
     captures: &Rc<[Cell]>,
     base: usize,
     span: Span,
     run: fn(&Body, &mut Machine) -> Result<R, RtError>,
 ) -> Result<R, RtError> {
     // Only this compiler makes function code (see `crate::value::function`).
-    let Some(code) = code_as::<Code>(code) else {
+    let Some(code) = code.get::<Code>() else {
         m.frames.stack.truncate(base);
         return Err(RtError::new("internal error: a function of another evaluator").at(span));
     };

@@ -7,7 +7,7 @@ use super::{not_a, Compiler, Repr, ValFn};
 use crate::check::ir::{Ex, ExKind, Place};
 use crate::eval::{index_error, Closure, Machine, RtError};
 use crate::ops::{self, convert, field};
-use crate::value::{Array, FunctionCode, Value};
+use crate::value::{Array, Value};
 use std::rc::Rc;
 
 impl Compiler {
@@ -279,7 +279,7 @@ impl Compiler {
                         .map(|p| m.cell(*p))
                         .collect::<Result<Vec<_>, _>>()?;
                     Ok(Value::Function(Rc::new(Closure::User {
-                        code: code.clone() as Rc<dyn FunctionCode>,
+                        code: code.clone(),
                         captures: cells.into(),
                     })))
                 })
