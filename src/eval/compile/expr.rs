@@ -7,7 +7,7 @@ use super::{not_a, Compiler, Repr, ValFn};
 use crate::check::ir::{Ex, ExKind, Place};
 use crate::eval::{index_error, Closure, Machine, RtError};
 use crate::ops::{self, convert, field};
-use crate::value::{Array, FunctionCode, Value};
+use crate::value::{Array, Value};
 use std::rc::Rc;
 
 impl Compiler {
@@ -122,6 +122,15 @@ impl Compiler {
                 Box::new(move |m| {
                     let v = x(m)?;
                     m.unary_charged(op, v).map_err(|err| err.at(span))
+                })
+            }
+            ExKind::Inline(k, op, a, b) => {
+                made!("boxed Inline");
+                let (run, a, b) = (ops::inline_binary(*k, *op), self.value(a), self.value(b));
+                Box::new(move |m| {
+                    let x = a(m)?;
+                    let y = b(m)?;
+                    run(x, y).map_err(|msg| RtError::new(msg).at(span))
                 })
             }
             ExKind::Binary(op, a, b) | ExKind::Unboxed(_, op, a, b) => {
@@ -270,7 +279,7 @@ impl Compiler {
                         .map(|p| m.cell(*p))
                         .collect::<Result<Vec<_>, _>>()?;
                     Ok(Value::Function(Rc::new(Closure::User {
-                        code: code.clone() as Rc<dyn FunctionCode>,
+                        code: code.clone(),
                         captures: cells.into(),
                     })))
                 })
