@@ -576,6 +576,11 @@ impl Interpreter {
         self.machine.default_output = path.into();
     }
 
+    /// Where `a.movie()` writes (`.gif`: an animated GIF, `.png`: an APNG).
+    pub fn set_default_movie_output(&mut self, path: impl Into<std::path::PathBuf>) {
+        self.machine.default_movie = path.into();
+    }
+
     pub fn picture_mut(&mut self) -> &mut crate::render::Picture {
         &mut self.machine.picture
     }
@@ -684,6 +689,7 @@ pub fn value_type(value: &Value) -> Option<Type> {
         Value::Transform3(_) => Type::Transform3,
         Value::Axis(_) => Type::AxisPlacement,
         Value::Ticks3(_) => Type::Ticks3,
+        Value::Animation(_) => Type::Animation,
         Value::Array(a) => {
             let items = a.borrow();
             let first = value_type(items.first()?)?;

@@ -347,6 +347,7 @@ fn run(cli: Cli) -> ExitCode {
         (None, _, Some(code)) => {
             stop_on_signals(&interp, false);
             interp.set_default_output(default_output(cli.output.as_deref(), Path::new("out")));
+            interp.set_default_movie_output(movie_output(cli.output.as_deref(), Path::new("out")));
             let status = StatusLine::start(&interp.progress(), "the script");
             let result = interp.run("<command line>", code);
             finish(
@@ -366,6 +367,10 @@ fn run(cli: Cli) -> ExitCode {
                             cli.output.as_deref(),
                             Path::new("out"),
                         ));
+                        interp.set_default_movie_output(movie_output(
+                            cli.output.as_deref(),
+                            Path::new("out"),
+                        ));
                         let status = StatusLine::start(&interp.progress(), "the script");
                         (interp.run("<stdin>", &src), status, PathBuf::from("out"))
                     }
@@ -377,6 +382,7 @@ fn run(cli: Cli) -> ExitCode {
                     .map(PathBuf::from)
                     .unwrap_or_else(|| PathBuf::from("out"));
                 interp.set_default_output(default_output(cli.output.as_deref(), &stem));
+                interp.set_default_movie_output(movie_output(cli.output.as_deref(), &stem));
                 interp.set_dialect(dq::Dialect::of_path(file));
                 let name = file.file_name().map_or(file.as_os_str(), |n| n);
                 let status = StatusLine::start(&interp.progress(), &name.to_string_lossy());
@@ -416,6 +422,13 @@ fn default_output(output: Option<&Path>, stem: &Path) -> PathBuf {
     output
         .map(Path::to_path_buf)
         .unwrap_or_else(|| stem.with_extension("png"))
+}
+
+/// Where `a.movie()` writes: the `-o` file, or the script's name with `.gif`.
+fn movie_output(output: Option<&Path>, stem: &Path) -> PathBuf {
+    output
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| stem.with_extension("gif"))
 }
 
 /// After a run: report errors, or write the picture if the script drew one.

@@ -41,6 +41,8 @@ pub enum Type {
     AxisPlacement,
     /// Asymptote's `ticks3` (`NoTicks3`, …).
     Ticks3,
+    /// Asymptote's `animation` (module `animate`): frames for a movie.
+    Animation,
     Array(Rc<Type>),
     Function(Rc<FunctionType>),
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
@@ -105,6 +107,7 @@ impl Type {
             "transform" => Type::Transform,
             "axis" => Type::AxisPlacement,
             "ticks3" => Type::Ticks3,
+            "animation" => Type::Animation,
             "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
             _ => return None,
         })
@@ -137,6 +140,7 @@ impl Type {
         "transform",
         "axis",
         "ticks3",
+        "animation",
         "ScrewMotion",
     ];
 
@@ -221,6 +225,7 @@ impl fmt::Display for Type {
             Type::Transform => f.write_str("transform"),
             Type::AxisPlacement => f.write_str("axis"),
             Type::Ticks3 => f.write_str("ticks3"),
+            Type::Animation => f.write_str("animation"),
             Type::Array(e) => write!(f, "{e}[]"),
             Type::Function(ft) => {
                 write!(f, "{}(", ft.ret)?;

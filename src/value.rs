@@ -43,6 +43,8 @@ pub enum Value {
     Transform3(Rc<Transform3>),
     Axis(AxisPlacement),
     Ticks3(Ticks3),
+    /// Shared and mutable: `a.add()` adds a frame to every name of it, as in Asymptote.
+    Animation(Rc<RefCell<crate::render::Animation>>),
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -375,6 +377,9 @@ impl Value {
             }
             Value::Ticks3(t) => {
                 let _ = write!(out, "{t}");
+            }
+            Value::Animation(a) => {
+                let _ = write!(out, "<animation of {} frames>", a.borrow().len());
             }
             Value::Cell(c) => c.borrow().format_into(out),
         }

@@ -13,7 +13,17 @@ use crate::value::Value;
 /// `import` of them is accepted and does nothing. `unicode` and `fontsize` only set up TeX,
 /// which DQ does not use, for text DQ handles anyway.
 const BUILT_IN_MODULES: &[&str] = &[
-    "three", "graph3", "graph", "math", "plain", "settings", "unicode", "fontsize", "dq",
+    "three",
+    "graph3",
+    "graph",
+    "math",
+    "plain",
+    "settings",
+    "unicode",
+    "fontsize",
+    "dq",
+    "animate",
+    "animation",
 ];
 
 /// `import sizeNN;`: Asymptote's LaTeX base sizes.
@@ -22,8 +32,6 @@ const SIZE_MODULES: &[(&str, i64)] = &[("size10", 10), ("size11", 11), ("size12"
 /// Asymptote's other standard modules: an import of one says that DQ lacks it.
 const ASY_MODULES: &[&str] = &[
     "CAD",
-    "animate",
-    "animation",
     "annotate",
     "babel",
     "bezulate",

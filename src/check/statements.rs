@@ -295,6 +295,14 @@ impl<'s> Checker<'s> {
                 values: (0.0, 0.0),
             }),
             Type::Ticks3 => Value::Ticks3(crate::render::Ticks3::None),
+            // A new one each time the declaration runs (a constant would be shared).
+            Type::Animation => {
+                let id = crate::stdlib::builtin_id("__new_animation");
+                return match id {
+                    Some(id) => ex(ExKind::CallBuiltin { id, args: vec![] }, span),
+                    None => ex(ExKind::Const(Value::Void), span),
+                };
+            }
             Type::Arrow => Value::Arrow(crate::render::ArrowSpec::NONE),
             Type::Projection => {
                 Value::Projection(Rc::new(crate::render::Picture::new().projection))

@@ -102,6 +102,10 @@ pub struct Machine {
     pub render_slot: Option<u32>,
     /// Where `shipout()` without a name writes.
     pub default_output: std::path::PathBuf,
+    /// Where `a.movie()` writes: the `-o` file, or the script's name with `.gif`.
+    pub default_movie: std::path::PathBuf,
+    /// The pictures `save()` kept, for `restore()`.
+    pub saved_pictures: Vec<Picture>,
     /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
     pub files: crate::files::SessionFiles,
     /// Host functions, numbered after the static built-ins.
@@ -150,6 +154,8 @@ impl Machine {
             picture_slot: None,
             render_slot: None,
             default_output: std::path::PathBuf::from("out.png"),
+            default_movie: std::path::PathBuf::from("out.gif"),
+            saved_pictures: Vec::new(),
             files: crate::files::SessionFiles::default(),
             natives: Vec::new(),
             arg_pool: Vec::new(),

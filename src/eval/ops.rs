@@ -40,6 +40,7 @@ fn kind(v: &Value) -> &'static str {
         Value::Transform3(_) => "transform3",
         Value::Axis(_) => "axis",
         Value::Ticks3(_) => "ticks3",
+        Value::Animation(_) => "animation",
         Value::Cell(_) => "cell",
     }
 }

@@ -32,6 +32,7 @@
 //! PDF are in bp). The background is white.
 
 mod along;
+pub mod animation;
 mod arrowhead;
 pub mod axes;
 pub mod bounds;
@@ -62,6 +63,7 @@ pub mod transform;
 mod vector;
 mod view;
 
+pub use animation::{Animation, Movie};
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
 pub use label::{LabelAlign, LabelSpec, Position};
 pub use output::exit_removing_partial_files;

@@ -285,6 +285,15 @@ impl Extents {
         Ok(())
     }
 
+    /// Takes in the extents another gathered (the union of two pictures' ink).
+    pub(crate) fn merge(&mut self, other: &Extents) {
+        for (&pad, &(lo, hi)) in &(other.0).0 {
+            let pad = pad.map(f64::from_bits);
+            self.0.add((lo, pad));
+            self.0.add((hi, pad));
+        }
+    }
+
     /// The picture's size and map as [`fit_picture`] gives them.
     pub(crate) fn fit(self, out: &Output) -> Result<(u32, u32, Fit), RenderError> {
         let ext = self.0.extents();
@@ -312,6 +321,17 @@ pub(crate) fn render(
 ) -> Result<Pixmap, RenderError> {
     let (w, h, f) = fit_picture(prims3, prims2, out)?;
     let (w, h, f) = at_resolution(w, h, f, out.px_per_bp)?;
+    render_fitted(prims3, prims2, out, (w, h, f))
+}
+
+/// [`render`] onto an image of `w` × `h` pixels through the map `f` already fitted (the
+/// frames of an animation share one).
+pub(crate) fn render_fitted(
+    prims3: &[Prim],
+    prims2: &[Prim],
+    out: &Output,
+    (w, h, f): (u32, u32, Fit),
+) -> Result<Pixmap, RenderError> {
     // Four bytes a pixel, asked of the budget before they are taken.
     out.guard.reserve(w as usize * h as usize * 4)?;
     let mut pm = Pixmap::new(w, h)
@@ -416,7 +436,12 @@ fn depth_tolerance(prims3: &[Prim]) -> f64 {
 }
 
 /// The image of a picture fitted in bp, `k` pixels per bp: `k` times as many pixels across.
-fn at_resolution(w: u32, h: u32, f: Fit, k: f64) -> Result<(u32, u32, Fit), RenderError> {
+pub(crate) fn at_resolution(
+    w: u32,
+    h: u32,
+    f: Fit,
+    k: f64,
+) -> Result<(u32, u32, Fit), RenderError> {
     let k = if k.is_finite() && k > 0.0 { k } else { 1.0 };
     let (pw, ph) = ((w as f64 * k).round(), (h as f64 * k).round());
     if !(pw <= MAX_SIDE as f64 && ph <= MAX_SIDE as f64) {

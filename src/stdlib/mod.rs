@@ -3,6 +3,7 @@
 //! completion, and the reference in `docs/` all read this table.
 
 mod algebra;
+mod animate;
 mod arrows;
 pub mod asy_settings;
 mod convert;
@@ -168,6 +169,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(arrows::sections());
     out.extend(three::sections());
     out.extend(asy_settings::sections());
+    out.extend(animate::sections());
     // LIBRARY-SECTIONS
     // The talk's library last: bound only by its import.
     out.extend(talk::sections());
