@@ -139,6 +139,11 @@ fn the_defaults_loop_for_ever_at_50_ms_a_frame() {
     let gif = decode_gif(&dir.join("dots.gif"));
     assert_eq!(gif.repeat, gif::Repeat::Infinite);
     assert_eq!(gif.delays, [5; 4]);
+    // Asymptote's global default, set by the script.
+    let script = format!("animationdelay = 100;\n{MOVING_DOT}a.movie();\n");
+    let (status, stderr) = run(&dir, "slower", &script, &[]);
+    assert_eq!(status, 0, "{stderr}");
+    assert_eq!(decode_gif(&dir.join("slower.gif")).delays, [10; 4]);
 }
 
 #[test]

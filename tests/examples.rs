@@ -20,6 +20,25 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("shapes", 460, 230),
 ];
 
+/// The animated examples and how many frames each writes to NAME.gif.
+const ANIMATIONS: &[(&str, usize)] = &[("helicoid_animation", 30)];
+
+/// The number of frames of a GIF and whether they all have the image's size.
+fn gif_frames(path: &Path) -> (usize, bool) {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(path).unwrap())
+        .unwrap();
+    let size = (decoder.width(), decoder.height());
+    let (mut n, mut same) = (0, true);
+    while let Some(f) = decoder.read_next_frame().unwrap() {
+        n += 1;
+        same &= (f.width, f.height) == size;
+    }
+    (n, same)
+}
+
 fn examples_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")
 }
@@ -111,6 +130,11 @@ fn every_example_runs_with_the_binary_and_writes_its_picture_here() {
             }
             None => assert!(!png.exists(), "examples/{name}.dq drew a picture"),
         }
+        let gif = dir.join(format!("{name}.gif"));
+        match ANIMATIONS.iter().find(|(n, _)| *n == name) {
+            Some(&(_, frames)) => assert_eq!(gif_frames(&gif), (frames, true), "{name}.gif"),
+            None => assert!(!gif.exists(), "examples/{name}.dq wrote a movie"),
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
@@ -175,15 +199,16 @@ fn the_gallery_shows_each_figure_script_as_it_is() {
     let gallery =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/gallery.md"))
             .unwrap();
-    for (name, _, _) in FIGURES {
+    let pictures = FIGURES.iter().map(|(name, _, _)| (*name, "png"));
+    for (name, ext) in pictures.chain(ANIMATIONS.iter().map(|(name, _)| (*name, "gif"))) {
         let script = std::fs::read_to_string(examples_dir().join(format!("{name}.dq"))).unwrap();
         assert!(
             gallery.contains(script.trim_end()),
             "docs/gallery.md does not show the current examples/{name}.dq"
         );
         assert!(
-            gallery.contains(&format!("images/{name}.png")),
-            "docs/gallery.md does not show images/{name}.png"
+            gallery.contains(&format!("images/{name}.{ext}")),
+            "docs/gallery.md does not show images/{name}.{ext}"
         );
     }
 }

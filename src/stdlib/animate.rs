@@ -3,7 +3,7 @@
 
 use super::convert::{FromValue, IntoResult};
 use super::core::builtin;
-use super::Builtin;
+use super::{Builtin, Constant};
 use crate::eval::{Machine, RtError};
 use crate::render::{Animation, Movie, PictureFlags};
 use crate::value::Value;
@@ -69,6 +69,15 @@ fn movie(m: &mut Machine, a: &AnimationRef, loops: i64, delay: f64) -> Result<i6
     Ok(0)
 }
 
+pub fn constants() -> Vec<Constant> {
+    vec![Constant {
+        name: "animationdelay",
+        ty: "real",
+        doc: "The delay of a movie's frames in ms when a.movie() is given none, as in Asymptote (50).",
+        value: Value::Real(50.0),
+    }]
+}
+
 pub fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     vec![("Animation", table())]
 }
@@ -97,6 +106,6 @@ fn table() -> Vec<Builtin> {
             }
         }),
         builtin!("void animation.add(picture pic = currentpicture)", "Add the picture as it is now as the animation's next frame (then erase() or restore() it for the next one).", m; |a: AnimationRef, pic: PictureFlags| add(m, &a, pic)),
-        builtin!("int animation.movie(int loops = 0, real delay = 50)", "Write the frames as a movie, each shown delay ms, played loops times (0: for ever), all in one fitted view at the first frame's size: to FILE.gif after the script FILE, or to the -o file (NAME.gif: animated GIF, NAME.png: APNG). Returns 0, as Asymptote's does on success.", m; |a: AnimationRef, loops: i64, delay: f64| movie(m, &a, loops, delay)),
+        builtin!("int animation.movie(int loops = 0, real delay = animationdelay)", "Write the frames as a movie, each shown delay ms, played loops times (0: for ever), all in one fitted view at the first frame's size: to FILE.gif after the script FILE, or to the -o file (NAME.gif: animated GIF, NAME.png: APNG). Returns 0, as Asymptote's does on success.", m; |a: AnimationRef, loops: i64, delay: f64| movie(m, &a, loops, delay)),
     ]
 }
