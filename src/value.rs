@@ -276,6 +276,26 @@ impl Value {
     /// Appends the value as [`Value::format_into`] does, but stops once `out` is longer than
     /// `cap` bytes and says so (`false`): a huge array is not formatted whole to find out that
     /// it is too long to print.
+    /// The value with every real in it (a number, a part of a pair, triple, dual, quat or
+    /// dualquat, an element of an array) rounded to `digits` decimal places: what `write`
+    /// prints after `digits(n)` or with `digits=n`. Other values are as they are.
+    pub fn rounded(&self, digits: u32) -> Value {
+        use crate::algebra::format::round_to_decimals;
+        let r = |x: f64| round_to_decimals(x, digits);
+        let q = |q: Quat| Quat::new(r(q.w), r(q.x), r(q.y), r(q.z));
+        match self {
+            Value::Real(x) => Value::Real(r(*x)),
+            Value::Pair(p) => Value::Pair(Vec2::new(r(p.x), r(p.y))),
+            Value::Triple(p) => Value::Triple(Vec3::new(r(p.x), r(p.y), r(p.z))),
+            Value::Dual(d) => Value::Dual(Dual::new(r(d.a), r(d.b))),
+            Value::Quat(x) => Value::Quat(q(*x)),
+            Value::DualQuat(d) => Value::DualQuat(DualQuat::new(q(d.q), q(d.qo))),
+            Value::Array(a) => Value::array(a.borrow().iter().map(|v| v.rounded(digits)).collect()),
+            Value::Cell(c) => c.borrow().rounded(digits),
+            other => other.clone(),
+        }
+    }
+
     pub fn format_bounded(&self, out: &mut String, cap: usize) -> bool {
         match self {
             Value::Array(a) => {

@@ -79,4 +79,7 @@ scripts!(
     paths2d,
     transforms2d,
     methods,
+    format_c,
+    format_digits,
+    digits_asy,
 );

@@ -131,6 +131,327 @@ pub fn write_asy_tuple(out: &mut impl Write, xs: &[f64]) -> fmt::Result {
     out.write_char(')')
 }
 
+/// `x` rounded to `digits` decimal places, for output that hides rounding noise
+/// (`write(x, digits=4)`): a value that rounds to zero is `0` (not `-0`), and a value too
+/// large to have that many decimals, or not finite, is left as it is.
+pub fn round_to_decimals(x: f64, digits: u32) -> f64 {
+    let scale = 10f64.powi(digits.min(300) as i32);
+    let scaled = x * scale;
+    // Beyond 2^52 a double has no fraction left to round.
+    if !scaled.is_finite() || scaled.abs() >= 4.5e15 {
+        return x;
+    }
+    let r = scaled.round() / scale;
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// One C conversion (`%+08.3f`): its flags, width, precision and letter.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CSpec {
+    pub left: bool,
+    pub plus: bool,
+    pub space: bool,
+    pub alternate: bool,
+    pub zero_pad: bool,
+    pub width: usize,
+    pub precision: Option<usize>,
+    pub conversion: char,
+}
+
+/// A format string as Asymptote's `format` reads it: the text before the first conversion
+/// (with `%%` made `%`), the conversion, and the text after it as it is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CFormat {
+    pub prefix: String,
+    pub spec: Option<CSpec>,
+    pub tail: String,
+    /// The prefix opens TeX math (an unescaped `$`): exponents are then written as TeX.
+    pub texify: bool,
+}
+
+/// The longest width or precision a conversion may ask for (C's own limit is the memory).
+pub const MAX_C_FIELD: usize = 1000;
+
+impl CFormat {
+    /// Parses `s`; an error says what is wrong with the conversion.
+    pub fn parse(s: &str) -> Result<CFormat, String> {
+        let mut prefix = String::new();
+        let mut texify = false;
+        let mut prev = '\0';
+        let mut chars = s.char_indices().peekable();
+        let mut start = None;
+        while let Some((i, c)) = chars.next() {
+            if c == '$' && prev != '\\' {
+                texify = true;
+            }
+            prev = c;
+            if c == '%' {
+                if let Some(&(_, '%')) = chars.peek() {
+                    chars.next();
+                    prefix.push('%');
+                    continue;
+                }
+                start = Some(i + 1);
+                break;
+            }
+            prefix.push(c);
+        }
+        let Some(start) = start else {
+            return Ok(CFormat {
+                prefix,
+                spec: None,
+                tail: String::new(),
+                texify,
+            });
+        };
+        let rest = &s[start..];
+        let mut spec = CSpec::default();
+        let bytes = rest.as_bytes();
+        let mut i = 0;
+        while let Some(&b) = bytes.get(i) {
+            match b {
+                b'-' => spec.left = true,
+                b'+' => spec.plus = true,
+                b' ' => spec.space = true,
+                b'#' => spec.alternate = true,
+                b'0' => spec.zero_pad = true,
+                _ => break,
+            }
+            i += 1;
+        }
+        let number = |i: &mut usize| -> Result<usize, String> {
+            let begin = *i;
+            while bytes.get(*i).is_some_and(u8::is_ascii_digit) {
+                *i += 1;
+            }
+            let n: usize = rest[begin..*i].parse().unwrap_or(0);
+            if n > MAX_C_FIELD {
+                return Err(format!(
+                    "a width or precision of at most {MAX_C_FIELD}, not {n}"
+                ));
+            }
+            Ok(n)
+        };
+        spec.width = number(&mut i)?;
+        if bytes.get(i) == Some(&b'.') {
+            i += 1;
+            spec.precision = Some(number(&mut i)?);
+        }
+        while bytes.get(i).is_some_and(|b| b"hlLqjzt".contains(b)) {
+            i += 1;
+        }
+        match rest[i..].chars().next() {
+            Some(c) if c.is_ascii_alphabetic() => spec.conversion = c,
+            Some('*') => return Err("`*` widths are not supported".into()),
+            Some(c) => return Err(format!("`{c}` is not a conversion")),
+            None => return Err("the conversion letter is missing after `%`".into()),
+        }
+        let tail = rest[i + 1..].to_string();
+        Ok(CFormat {
+            prefix,
+            spec: Some(spec),
+            tail,
+            texify,
+        })
+    }
+}
+
+/// Pads a converted number to the spec's width: spaces before it (after it for `-`), or
+/// zeros after its sign for `0` when `zeros` allows.
+fn pad(spec: &CSpec, sign: &str, digits: &str, zeros: bool) -> String {
+    let len = sign.len() + digits.chars().count();
+    let fill = spec.width.saturating_sub(len);
+    if spec.left {
+        format!("{sign}{digits}{}", " ".repeat(fill))
+    } else if spec.zero_pad && zeros {
+        format!("{sign}{}{digits}", "0".repeat(fill))
+    } else {
+        format!("{}{sign}{digits}", " ".repeat(fill))
+    }
+}
+
+/// `3.141593e0` (Rust) as C writes it: `3.141593e+00`.
+fn c_exponent(rust: &str, upper: bool) -> String {
+    let (m, e) = rust.split_once('e').unwrap_or((rust, "0"));
+    let e: i32 = e.parse().unwrap_or(0);
+    let sign = if e < 0 { '-' } else { '+' };
+    let letter = if upper { 'E' } else { 'e' };
+    format!("{m}{letter}{sign}{:02}", e.abs())
+}
+
+/// Removes the trailing zeros of a fraction, and the point if nothing is left after it.
+fn strip_zeros(s: &str) -> String {
+    match s.split_once(['e', 'E']) {
+        Some((m, e)) => {
+            let letter = &s[m.len()..m.len() + 1];
+            format!("{}{letter}{e}", trim_fraction(m))
+        }
+        None => trim_fraction(s).to_string(),
+    }
+}
+
+/// `x` through the C conversion `spec` (`f F e E g G`), as `printf` writes it.
+pub fn c_real(spec: &CSpec, x: f64) -> String {
+    let upper = spec.conversion.is_ascii_uppercase();
+    let sign = if x.is_sign_negative() {
+        "-"
+    } else if spec.plus {
+        "+"
+    } else if spec.space {
+        " "
+    } else {
+        ""
+    };
+    if !x.is_finite() {
+        let name = match (x.is_nan(), upper) {
+            (true, false) => "nan",
+            (true, true) => "NAN",
+            (false, false) => "inf",
+            (false, true) => "INF",
+        };
+        return pad(spec, sign, name, false);
+    }
+    let a = x.abs();
+    let p = spec.precision.unwrap_or(6);
+    let point = |s: String| {
+        if spec.alternate && !s.contains('.') {
+            match s.split_once(['e', 'E']) {
+                Some((m, e)) => format!("{m}.{}{e}", &s[m.len()..m.len() + 1]),
+                None => s + ".",
+            }
+        } else {
+            s
+        }
+    };
+    let digits = match spec.conversion.to_ascii_lowercase() {
+        'f' => point(format!("{a:.p$}")),
+        'e' => point(c_exponent(&format!("{a:.p$e}"), upper)),
+        _ => {
+            // %g: %e's exponent at precision P decides between %f and %e.
+            let p = p.max(1);
+            let e: i32 = format!("{a:.*e}", p - 1)
+                .split_once('e')
+                .and_then(|(_, e)| e.parse().ok())
+                .unwrap_or(0);
+            let s = if a != 0.0 && (e < -4 || e >= p as i32) {
+                c_exponent(&format!("{a:.*e}", p - 1), upper)
+            } else {
+                format!("{a:.*}", (p as i32 - 1 - e).max(0) as usize)
+            };
+            if spec.alternate {
+                point(s)
+            } else {
+                strip_zeros(&s)
+            }
+        }
+    };
+    pad(spec, sign, &digits, true)
+}
+
+/// `n` through the C conversion `spec` (`d i u o x X c`), as `printf` writes it (of the
+/// 64-bit value: `%x` of -1 is `ffffffffffffffff`).
+pub fn c_int(spec: &CSpec, n: i64) -> String {
+    if spec.conversion == 'c' {
+        let c = u32::try_from(n)
+            .ok()
+            .and_then(char::from_u32)
+            .unwrap_or('\u{FFFD}');
+        return pad(spec, "", &c.to_string(), false);
+    }
+    let (sign, mut digits) = match spec.conversion {
+        'o' => ("", format!("{:o}", n as u64)),
+        'x' => ("", format!("{:x}", n as u64)),
+        'X' => ("", format!("{:X}", n as u64)),
+        'u' => ("", (n as u64).to_string()),
+        _ => {
+            let sign = if n < 0 {
+                "-"
+            } else if spec.plus {
+                "+"
+            } else if spec.space {
+                " "
+            } else {
+                ""
+            };
+            (sign, n.unsigned_abs().to_string())
+        }
+    };
+    if let Some(p) = spec.precision {
+        if digits.len() < p {
+            digits = format!("{}{digits}", "0".repeat(p - digits.len()));
+        }
+    }
+    if spec.alternate && n != 0 {
+        match spec.conversion {
+            'o' if !digits.starts_with('0') => digits.insert(0, '0'),
+            'x' => digits.insert_str(0, "0x"),
+            'X' => digits.insert_str(0, "0X"),
+            _ => {}
+        }
+    }
+    pad(spec, sign, &digits, spec.precision.is_none())
+}
+
+/// What Asymptote's `format` makes of a number `printf` wrote: a sign before a number that
+/// is all zeros dropped (`-0.00` is `0`), the zeros that end a fraction dropped with a point
+/// left bare (`2.50` is `2.5`, `1.00` is `1`) unless the spec has `#`, and, in TeX math, a
+/// leading space made `\phantom{+}` and an exponent `separator10^{n}` (`1\!\times\!10^{-16}`).
+pub fn asy_number(spec: &CSpec, printed: &str, texify: bool, separator: &str) -> String {
+    const PHANTOM: &str = "\\phantom{+}";
+    let mut out = String::new();
+    let mut q = printed;
+    if texify && q.starts_with(' ') {
+        out.push_str(PHANTOM);
+        q = &q[1..];
+    }
+    if let Some(rest) = q.strip_prefix(['-', '+']) {
+        let number: String = rest
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.')
+            .collect();
+        if !number.chars().any(|c| c.is_ascii_digit() && c != '0') {
+            q = rest;
+            if (spec.plus || spec.space) && texify {
+                out.push_str(PHANTOM);
+            }
+        }
+    }
+    let run = q
+        .find(|c: char| !(c.is_whitespace() || c.is_ascii_digit() || "+-.".contains(c)))
+        .unwrap_or(q.len());
+    let (body, rest) = q.split_at(run);
+    let stripped = body.contains('.') && !spec.alternate;
+    let kept = if stripped { trim_fraction(body) } else { body };
+    // A number that is all zeros loses its TeX exponent (`0`, not `0\times 10^{0}`).
+    let zero = stripped && kept == "0";
+    out.push_str(kept);
+    let mut chars = rest.chars().peekable();
+    while let Some(c) = chars.next() {
+        if texify && (c == 'e' || c == 'E') && matches!(chars.peek(), Some('+') | Some('-')) {
+            let negative = chars.next() == Some('-');
+            let digits: String = chars.by_ref().take_while(|d| d.is_ascii_digit()).collect();
+            let digits = digits.trim_start_matches('0');
+            if !zero {
+                out.push_str(separator);
+                out.push_str("10^{");
+                if negative {
+                    out.push('-');
+                }
+                out.push_str(if digits.is_empty() { "0" } else { digits });
+                out.push('}');
+            }
+            out.extend(chars.by_ref());
+            break;
+        }
+        out.push(c);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -116,12 +116,17 @@ impl<'s> Checker<'s> {
             }
             return self.method_call(x, t, target.span, field, args, span);
         }
+        let digits = self.write_digits(callee, args);
+        let args = digits.as_ref().map_or(args, |(rest, _)| rest.as_slice());
         let suffix = self.write_suffix(callee, args);
         let args = suffix.as_ref().map_or(args, |(rest, _)| rest.as_slice());
         let mut checked: Vec<(Option<ast::Ident>, ArgVal, Span)> = args
             .iter()
             .map(|a| (a.name.clone(), self.check_arg(a), a.value.span))
             .collect();
+        if let Some((_, d)) = &digits {
+            self.round_write_args(d, &mut checked);
+        }
         if let Some((_, true)) = suffix {
             checked.push(super::asy::no_newline_arg(span));
         }

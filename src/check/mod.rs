@@ -31,6 +31,7 @@ mod scope;
 mod session;
 mod statements;
 mod talk;
+mod write_digits;
 
 pub use session::{well_known, Mark, Session};
 

@@ -106,6 +106,8 @@ pub struct Machine {
     pub default_movie: std::path::PathBuf,
     /// The pictures `save()` kept, for `restore()`.
     pub saved_pictures: Vec<Picture>,
+    /// `digits(n)`: the decimal places `write` rounds every real to.
+    pub write_digits: Option<u32>,
     /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
     pub files: crate::files::SessionFiles,
     /// Host functions, numbered after the static built-ins.
@@ -156,6 +158,7 @@ impl Machine {
             default_output: std::path::PathBuf::from("out.png"),
             default_movie: std::path::PathBuf::from("out.gif"),
             saved_pictures: Vec::new(),
+            write_digits: None,
             files: crate::files::SessionFiles::default(),
             natives: Vec::new(),
             arg_pool: Vec::new(),

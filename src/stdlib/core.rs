@@ -75,6 +75,15 @@ fn write_values(m: &mut Machine, args: &[Value]) -> Result<Value, RtError> {
         [rest @ .., Value::Void] => (rest, false),
         _ => (args, true),
     };
+    // `digits(n)`: every real rounded to n decimals.
+    let rounded: Vec<Value>;
+    let args = match m.write_digits {
+        Some(d) => {
+            rounded = args.iter().map(|v| v.rounded(d)).collect();
+            &rounded[..]
+        }
+        None => args,
+    };
     if m.asy.dialect == crate::dialect::Dialect::Asymptote {
         m.write_asy(args, newline)?;
         return Ok(Value::Void);
@@ -88,6 +97,10 @@ fn write_values(m: &mut Machine, args: &[Value]) -> Result<Value, RtError> {
 }
 
 fn string_of(m: &mut Machine, x: Value) -> Result<String, RtError> {
+    let x = match m.write_digits {
+        Some(d) => x.rounded(d),
+        None => x,
+    };
     if m.asy.dialect == crate::dialect::Dialect::Asymptote {
         return m.string_asy(&x);
     }

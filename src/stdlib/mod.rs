@@ -9,6 +9,7 @@ pub mod asy_settings;
 mod convert;
 mod core;
 mod draw;
+mod formatting;
 mod geometry;
 mod planar;
 mod talk;
@@ -162,6 +163,7 @@ pub fn builtins() -> &'static [Entry] {
 /// The library's sections, in the order of the reference.
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
+    out.extend(formatting::sections());
     out.extend(algebra::sections());
     out.extend(draw::sections());
     out.extend(geometry::sections());
@@ -257,6 +259,7 @@ fn build_constants() -> Vec<(Constant, Type)> {
         all.extend(geometry::constants());
         all.extend(arrows::constants());
         all.extend(three::constants());
+        all.extend(animate::constants());
         // LIBRARY-CONSTANTS
         all.into_iter()
             .map(|c| {
