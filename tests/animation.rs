@@ -225,6 +225,11 @@ fn a_failed_movie_writes_nothing_and_says_why() {
             "the animation has no frames",
         ),
         (
+            "animation a; a.add(); a.add(); a.movie();",
+            &[],
+            "nothing is drawn in any of the animation's 2 frames",
+        ),
+        (
             "animation a; dot((0,0)); a.add(); a.movie(delay = -1);",
             &[],
             "a frame's delay must be between 0 and 65535 ms, found -1",

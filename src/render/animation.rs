@@ -132,6 +132,12 @@ impl Animation {
         for frame in &self.frames {
             union.merge(&frame.extents);
         }
+        if union.is_empty() {
+            return Err(RenderError::picture(format!(
+                "nothing is drawn in any of the animation's {} frames",
+                self.frames.len()
+            )));
+        }
         let (w, h, fit) = union.fit(&out)?;
         let fitted = raster::at_resolution(w, h, fit, out.px_per_bp)?;
         let paint = |frame: &Frame| {

@@ -285,6 +285,11 @@ impl Extents {
         Ok(())
     }
 
+    /// Whether nothing was taken in.
+    pub(crate) fn is_empty(&self) -> bool {
+        (self.0).0.is_empty()
+    }
+
     /// Takes in the extents another gathered (the union of two pictures' ink).
     pub(crate) fn merge(&mut self, other: &Extents) {
         for (&pad, &(lo, hi)) in &(other.0).0 {
