@@ -610,3 +610,24 @@ fn a_host_method_of_a_built_in_type_takes_its_receiver_first_and_named_defaults(
         "{text}"
     );
 }
+
+#[test]
+fn a_host_chooses_where_a_movie_is_written() {
+    let dir = std::env::temp_dir().join(format!("dq-embed-movie-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("frames.png");
+    let mut dq = dq::Interpreter::new();
+    dq.set_default_movie_output(&path);
+    dq.run(
+        "m.dq",
+        "animation a; for (int k = 0; k < 3; ++k) { dot((k, 0)); a.add(); erase(); } a.movie();",
+    )
+    .unwrap();
+    let bytes = std::fs::read(&path).unwrap();
+    let reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .unwrap();
+    let control = reader.info().animation_control.unwrap();
+    assert_eq!((control.num_frames, control.num_plays), (3, 0));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
