@@ -165,7 +165,14 @@ pub fn evaluate(interp: &mut Interpreter, input: &str) -> Result<Option<Value>, 
         return interp.run("<input>", input).map(|()| None);
     }
     match interp.eval(input) {
-        Ok(v) => Ok((kind == Kind::Echo && !matches!(v, Value::Void)).then_some(v)),
+        Ok(v) => {
+            let echo = (kind == Kind::Echo && !matches!(v, Value::Void)).then_some(v);
+            // `digits(n)` rounds the echo as it rounds `write`.
+            Ok(match interp.machine().write_digits {
+                Some(d) => echo.map(|v| v.rounded(d)),
+                None => echo,
+            })
+        }
         // `{ … }` reads as an array literal and as a block: if it is no array, it is a
         // block (nothing ran, as checking failed).
         Err(d)
@@ -273,6 +280,26 @@ fn save_path(file: &str) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn digits_rounds_the_echo_as_it_rounds_write() {
+        let mut interp = Interpreter::new();
+        let echo = |i: &mut Interpreter, s: &str| evaluate(i, s).unwrap().map(|v| v.to_string());
+        assert_eq!(
+            echo(&mut interp, "pi").as_deref(),
+            Some("3.141592653589793")
+        );
+        assert_eq!(echo(&mut interp, "digits(2)"), None);
+        assert_eq!(
+            echo(&mut interp, "(pi, -1e-17)").as_deref(),
+            Some("(3.14,0)")
+        );
+        evaluate(&mut interp, "digits();").unwrap();
+        assert_eq!(
+            echo(&mut interp, "pi").as_deref(),
+            Some("3.141592653589793")
+        );
+    }
 
     #[test]
     fn the_history_lives_where_the_environment_says() {
