@@ -103,6 +103,12 @@ fn a_gif_has_every_frame_at_one_size_in_one_view_with_its_loops_and_delay() {
     for pair in gif.frames.windows(2) {
         assert_ne!(pair[0], pair[1], "consecutive frames differ");
     }
+    // The palette keeps the pens' colours exactly: pure red and black, on white.
+    for f in &gif.frames {
+        for colour in [[255, 0, 0, 255], [0, 0, 0, 255], [255, 255, 255, 255]] {
+            assert!(f.chunks_exact(4).any(|p| p == colour), "{colour:?}");
+        }
+    }
     // One view for all: the dot at O stays where it is, the red one moves by equal steps.
     let w = gif.size.0 as usize;
     let still: Vec<_> = gif

@@ -56,10 +56,6 @@ enum Format {
     Apng,
 }
 
-/// How hard the GIF encoder's quantiser works (1 best, 30 fastest): 10 is the crate's
-/// default, and on a drawing of few flat colours no better one can be seen.
-const GIF_QUANTISER_SPEED: i32 = 10;
-
 impl Animation {
     pub fn len(&self) -> usize {
         self.frames.len()
@@ -187,9 +183,10 @@ fn gif(
         };
         enc.set_repeat(repeat).map_err(|e| failed(&e))?;
         for pm in std::iter::once(Ok(first)).chain(painted) {
-            let mut pixels = rgba(&pm?);
+            let pixels = rgba(&pm?);
             guard.check()?;
-            let mut f = gif::Frame::from_rgba_speed(w, h, &mut pixels, GIF_QUANTISER_SPEED);
+            let (palette, indices) = super::quantise::quantise(&pixels);
+            let mut f = gif::Frame::from_palette_pixels(w, h, indices, palette, None);
             f.delay = delay;
             enc.write_frame(&f).map_err(|e| failed(&e))?;
         }

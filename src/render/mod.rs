@@ -50,6 +50,7 @@ mod pdf;
 pub mod pen;
 pub mod planar;
 mod prims;
+mod quantise;
 mod raster;
 mod resolution;
 mod scene;
