@@ -82,7 +82,8 @@ fn format_int(format: &str, n: i64) -> Result<String, String> {
 fn set_digits(m: &mut Machine, n: i64) -> Result<(), RtError> {
     m.write_digits = match n {
         n if n < 0 => None,
-        n => Some(u32::try_from(n.min(17)).unwrap_or(17)),
+        // Past 300 decimals no double has a digit left to round.
+        n => Some(u32::try_from(n.min(300)).unwrap_or(300)),
     };
     Ok(())
 }
@@ -106,8 +107,11 @@ fn table() -> Vec<Builtin> {
         builtin!("string format(string format, triple v)", "Each coordinate through the conversion: (x,y,z).", |f: Rc<str>, v: Vec3| components(&f, &[v.x, v.y, v.z], |p| format!("({},{},{})", p[0], p[1], p[2]))),
         builtin!("void digits(int n = -1)", "From now on write (and string) round every real they print to n decimal places, so that 1.1e-16 prints 0 (and a value that rounds to zero prints 0, not -0); digits() or a negative n prints every digit again.", m; |n: i64| set_digits(m, n)),
         builtin!("any __write_digits(any x, int digits)", "x with every real in it rounded to digits decimal places (write's digits=).", |x: Value, d: i64| {
-            let d = u32::try_from(d.clamp(0, 17)).unwrap_or(17);
-            x.rounded(d)
+            // A negative count rounds nothing, as digits(-1) does.
+            match u32::try_from(d.min(300)) {
+                Ok(d) => x.rounded(d),
+                Err(_) => x,
+            }
         }),
     ]
 }
