@@ -223,7 +223,7 @@ impl<'s> Checker<'s> {
         }
     }
 
-    pub(super) fn build_args(
+    fn build_args(
         &mut self,
         sig: &Signature,
         order: Vec<Slot>,
