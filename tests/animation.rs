@@ -203,6 +203,8 @@ a.movie();
 ";
     let (status, stderr) = run(&dir, "saved", script, &[]);
     assert_eq!(status, 0, "{stderr}");
+    // The picture restored at the end holds the dot, but the movie was the run's output.
+    assert!(!dir.join("saved.png").exists());
     let gif = decode_gif(&dir.join("saved.gif"));
     assert_eq!(gif.frames.len(), 3);
     let w = gif.size.0 as usize;
