@@ -603,6 +603,11 @@ impl Interpreter {
         self.machine.host.default_output = path.into();
     }
 
+    /// Where `a.movie()` writes (`.gif`: an animated GIF, `.png`: an APNG).
+    pub fn set_default_movie_output(&mut self, path: impl Into<std::path::PathBuf>) {
+        self.machine.host.default_movie = path.into();
+    }
+
     pub fn picture_mut(&mut self) -> &mut crate::render::Picture {
         &mut self.machine.host.picture
     }

@@ -49,6 +49,7 @@ fn kind(v: &Value) -> &'static str {
         Value::Marker(_) => "marker",
         Value::FillType(_) => "filltype",
         Value::Frame(_) => "frame",
+        Value::Animation(_) => "animation",
         Value::Cell(_) => "cell",
     }
 }

@@ -55,6 +55,8 @@ pub enum Type {
     FillType,
     /// A `frame`: in DQ, the one `legend()` makes.
     Frame,
+    /// Asymptote's `animation` (module `animate`): frames for a movie.
+    Animation,
     Array(Rc<Type>),
     Function(Rc<FunctionType>),
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
@@ -126,6 +128,7 @@ impl Type {
             "marker" => Type::Marker,
             "filltype" => Type::FillType,
             "frame" => Type::Frame,
+            "animation" => Type::Animation,
             "ScrewMotion" => Type::function(Type::DualQuat, vec![Type::DualQuat]),
             _ => return None,
         })
@@ -165,6 +168,7 @@ impl Type {
         "marker",
         "filltype",
         "frame",
+        "animation",
         "ScrewMotion",
     ];
 
@@ -256,6 +260,7 @@ impl fmt::Display for Type {
             Type::Marker => f.write_str("marker"),
             Type::FillType => f.write_str("filltype"),
             Type::Frame => f.write_str("frame"),
+            Type::Animation => f.write_str("animation"),
             Type::Array(e) => write!(f, "{e}[]"),
             Type::Function(ft) => {
                 write!(f, "{}(", ft.ret)?;

@@ -59,6 +59,8 @@ pub enum Value {
     FillType(FillType),
     /// `legend()`'s frame.
     Frame(Rc<LegendFrame>),
+    /// Shared and mutable: `a.add()` adds a frame to every name of it, as in Asymptote.
+    Animation(Rc<RefCell<crate::render::Animation>>),
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -297,6 +299,26 @@ impl Value {
     /// Appends the value as [`Value::format_into`] does, but stops once `out` is longer than
     /// `cap` bytes and says so (`false`): a huge array is not formatted whole to find out that
     /// it is too long to print.
+    /// The value with every real in it (a number, a part of a pair, triple, dual, quat or
+    /// dualquat, an element of an array) rounded to `digits` decimal places: what `write`
+    /// prints after `digits(n)` or with `digits=n`. Other values are as they are.
+    pub fn rounded(&self, digits: u32) -> Value {
+        use crate::algebra::format::round_to_decimals;
+        let r = |x: f64| round_to_decimals(x, digits);
+        let q = |q: Quat| Quat::new(r(q.w), r(q.x), r(q.y), r(q.z));
+        match self {
+            Value::Real(x) => Value::Real(r(*x)),
+            Value::Pair(p) => Value::Pair(Vec2::new(r(p.x), r(p.y))),
+            Value::Triple(p) => Value::Triple(Vec3::new(r(p.x), r(p.y), r(p.z))),
+            Value::Dual(d) => Value::Dual(Dual::new(r(d.a), r(d.b))),
+            Value::Quat(x) => Value::Quat(q(*x)),
+            Value::DualQuat(d) => Value::DualQuat(DualQuat::new(q(d.q), q(d.qo))),
+            Value::Array(a) => Value::array(a.borrow().iter().map(|v| v.rounded(digits)).collect()),
+            Value::Cell(c) => c.borrow().rounded(digits),
+            other => other.clone(),
+        }
+    }
+
     pub fn format_bounded(&self, out: &mut String, cap: usize) -> bool {
         match self {
             Value::Array(a) => {
@@ -417,6 +439,9 @@ impl Value {
             Value::Frame(f) => {
                 let _ = write!(out, "<frame of a legend of {} entries>", f.entries.len());
             }
+            Value::Animation(a) => {
+                let _ = write!(out, "<animation of {} frames>", a.borrow().len());
+            }
             Value::Cell(c) => c.borrow().format_into(out),
         }
     }
@@ -472,6 +497,7 @@ pub fn value_type(value: &Value) -> Option<crate::types::Type> {
         Value::Marker(_) => crate::types::Type::Marker,
         Value::FillType(_) => crate::types::Type::FillType,
         Value::Frame(_) => crate::types::Type::Frame,
+        Value::Animation(_) => crate::types::Type::Animation,
         Value::Array(a) => {
             let items = a.borrow();
             let first = value_type(items.first()?)?;

@@ -81,4 +81,7 @@ scripts!(
     methods,
     strings,
     graphs,
+    format_c,
+    format_digits,
+    digits_asy,
 );

@@ -302,6 +302,14 @@ impl<'s> Checker<'s> {
             Type::Marker => Value::Marker(Rc::new(crate::render::graph_legend::MarkerSpec::none())),
             Type::FillType => Value::FillType(crate::render::graph_legend::FillType::NoFill),
             Type::Frame => Value::Frame(Rc::new(crate::render::graph_legend::LegendFrame::empty())),
+            // A new one each time the declaration runs (a constant would be shared).
+            Type::Animation => {
+                let id = self.session.library.id("__new_animation");
+                return match id {
+                    Some(id) => ex(ExKind::CallBuiltin { id, args: vec![] }, span),
+                    None => ex(ExKind::Const(Value::Void), span),
+                };
+            }
             Type::Arrow => Value::Arrow(crate::render::ArrowSpec::NONE),
             Type::Projection => {
                 Value::Projection(Rc::new(crate::render::Picture::new().projection))

@@ -32,6 +32,7 @@
 //! PDF are in bp). The background is white.
 
 mod along;
+pub mod animation;
 mod arrowhead;
 pub mod axes;
 pub mod bounds;
@@ -53,6 +54,7 @@ mod pdf;
 pub mod pen;
 pub mod planar;
 mod prims;
+mod quantise;
 mod raster;
 mod resolution;
 mod scene;
@@ -67,6 +69,7 @@ pub mod transform;
 mod vector;
 mod view;
 
+pub use animation::{Animation, Movie};
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
 pub use graph_axis::{AxisAt, AxisItem};
 pub use label::{LabelAlign, LabelSpec, Position};

@@ -28,6 +28,12 @@ pub struct Host {
     pub render_slot: Option<u32>,
     /// Where `shipout()` without a name writes.
     pub default_output: std::path::PathBuf,
+    /// Where `a.movie()` writes: the `-o` file, or the script's name with `.gif`.
+    pub default_movie: std::path::PathBuf,
+    /// The pictures `save()` kept, for `restore()`.
+    pub saved_pictures: Vec<Picture>,
+    /// `digits(n)`: the decimal places `write` rounds every real to.
+    pub write_digits: Option<u32>,
     /// The sources read, which `shipout` must not overwrite, and the pictures it wrote.
     pub files: crate::files::SessionFiles,
     /// Host functions, numbered after the static built-ins.
@@ -51,6 +57,9 @@ impl Default for Host {
             picture_slot: None,
             render_slot: None,
             default_output: std::path::PathBuf::from("out.png"),
+            default_movie: std::path::PathBuf::from("out.gif"),
+            saved_pictures: Vec::new(),
+            write_digits: None,
             files: crate::files::SessionFiles::default(),
             natives: Vec::new(),
             progress,

@@ -3,11 +3,13 @@
 //! completion, and the reference in `docs/` all read this table.
 
 mod algebra;
+mod animate;
 mod arrows;
 pub mod asy_settings;
 mod convert;
 mod core;
 mod draw;
+mod formatting;
 mod geometry;
 mod graph;
 mod kinematics;
@@ -47,6 +49,7 @@ pub fn builtins() -> &'static [Entry] {
 /// The library's sections, in the order of the reference.
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
+    out.extend(formatting::sections());
     out.extend(algebra::sections());
     out.extend(draw::sections());
     out.extend(geometry::sections());
@@ -58,6 +61,7 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(palette::sections());
     out.extend(strings::sections());
     out.extend(asy_settings::sections());
+    out.extend(animate::sections());
     // LIBRARY-SECTIONS
     // The talk's library last: bound only by its import.
     out.extend(talk::sections());
@@ -133,6 +137,7 @@ fn build_constants() -> Vec<(Constant, Type)> {
         all.extend(arrows::constants());
         all.extend(three::constants());
         all.extend(graph::constants());
+        all.extend(animate::constants());
         // LIBRARY-CONSTANTS
         all.into_iter()
             .map(|c| {
