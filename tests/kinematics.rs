@@ -224,7 +224,8 @@ fn the_identity_has_its_axis_drawn_as_oz_labelled_identity() {
 }
 
 #[test]
-fn frame_is_a_function_not_asymptotes_frame_type() {
-    let e = error_of("import three; frame f;");
-    assert!(e.contains("unknown type `frame`"), "{e}");
+fn frame_the_function_and_frame_the_legend_type_live_side_by_side() {
+    let mut it = run("import graph; frame f = legend(); transform3 t = frame(rotor(pi/2, line(O, Z)));");
+    let p = triple(&mut it, "t * X");
+    assert!((p.x.abs() < 1e-15) && (p.y - 1.0).abs() < 1e-15, "{p:?}");
 }
