@@ -712,6 +712,8 @@ pub fn value_type(value: &Value) -> Option<Type> {
             }
             Type::Array(Rc::new(first))
         }
+        Value::Struct(inst) => Type::Struct(inst.ty.clone()),
+        Value::Null => Type::Null,
         Value::Cell(c) => return value_type(&c.borrow()),
     })
 }

@@ -42,6 +42,8 @@ fn kind(v: &Value) -> &'static str {
         Value::Transform3(_) => "transform3",
         Value::Axis(_) => "axis",
         Value::Ticks3(_) => "ticks3",
+        Value::Struct(_) => "struct",
+        Value::Null => "null",
         Value::Cell(_) => "cell",
     }
 }

@@ -43,6 +43,11 @@ pub enum Type {
     Ticks3,
     Array(Rc<Type>),
     Function(Rc<FunctionType>),
+    /// A user-defined struct: its instances are shared references (as in Asymptote). The
+    /// checker keeps the fields; the type itself is its identity.
+    Struct(Rc<StructType>),
+    /// The type of `null`: it widens to every struct type.
+    Null,
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
     Any,
     /// The type of an expression that already failed to check: compatible with everything so
@@ -55,6 +60,14 @@ pub enum Type {
 pub struct FunctionType {
     pub ret: Type,
     pub params: Vec<Type>,
+}
+
+/// A struct type's identity: the checker numbers every `struct` declaration it checks, so two
+/// structs of one name (in different scopes) are different types.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct StructType {
+    pub id: u32,
+    pub name: Rc<str>,
 }
 
 impl Type {
@@ -166,6 +179,7 @@ impl Type {
             // Asymptote's casts: a string is a Label, a number a position (a node time).
             (String, Label) | (Real, Position) => 1,
             (Int, Position) => 2,
+            (Null, Struct(_)) => 1,
             _ => return None,
         })
     }
@@ -232,6 +246,8 @@ impl fmt::Display for Type {
                 }
                 f.write_str(")")
             }
+            Type::Struct(s) => f.write_str(&s.name),
+            Type::Null => f.write_str("null"),
             Type::Any => f.write_str("any"),
             Type::Error => f.write_str("<error>"),
         }

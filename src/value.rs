@@ -11,7 +11,9 @@ use std::fmt::{self, Write as _};
 use std::rc::Rc;
 
 mod function;
+mod instance;
 pub use function::{code_as, Cell, Closure, FunctionCode};
+pub use instance::Instance;
 
 /// A shared, mutable array (arrays have reference semantics, as in Asymptote).
 pub type Array = Rc<RefCell<Vec<Value>>>;
@@ -46,6 +48,10 @@ pub enum Value {
     Transform3(Rc<Transform3>),
     Axis(AxisPlacement),
     Ticks3(Ticks3),
+    /// An instance of a user-defined struct, shared (reference semantics, as in Asymptote).
+    Struct(Rc<Instance>),
+    /// `null`: a struct variable that refers to no instance.
+    Null,
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -262,6 +268,8 @@ impl PartialEq for Value {
             (Axis(a), Axis(b)) => a == b,
             (Ticks3(a), Ticks3(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
+            (Struct(a), Struct(b)) => Rc::ptr_eq(a, b),
+            (Null, Null) => true,
             _ => false,
         }
     }
@@ -379,6 +387,10 @@ impl Value {
             Value::Ticks3(t) => {
                 let _ = write!(out, "{t}");
             }
+            Value::Struct(inst) => {
+                let _ = write!(out, "<{}>", inst.ty.name);
+            }
+            Value::Null => out.push_str("null"),
             Value::Cell(c) => c.borrow().format_into(out),
         }
     }

@@ -75,6 +75,32 @@ cases! {
     cast_sign => 1,
     redeclare_clash => 1,
     unknown_method => 1,
+    struct_misuse => 1,
+    struct_null_field => 1,
+}
+
+#[test]
+fn a_linked_list_of_a_million_structs_drops_without_overflowing_the_stack() {
+    let script = "struct Node { int v; Node next; }\n\
+                  Node head = null;\n\
+                  for (int i = 0; i < 1000000; ++i) { Node c; c.v = i; c.next = head; head = c; }\n\
+                  write(head.next.v);\n\
+                  head = null;\n\
+                  write(\"freed\");";
+    let (status, stdout, stderr) = dq_in(errors_dir(), &["-e", script]);
+    assert_eq!(
+        (status, stdout.as_str()),
+        (0, "999998\nfreed\n"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_struct_whose_default_makes_another_ends_at_the_recursion_limit() {
+    let script = "struct R { R r = new R; } R a;";
+    let (status, _, stderr) = dq_in(errors_dir(), &["-e", script]);
+    assert_eq!(status, 1);
+    assert!(stderr.contains("recursion too deep"), "{stderr}");
 }
 
 #[test]

@@ -80,4 +80,5 @@ scripts!(
     transforms2d,
     methods,
     strings,
+    structs,
 );

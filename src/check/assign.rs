@@ -36,6 +36,19 @@ impl<'s> Checker<'s> {
         Some((self.resolve_place(level, slot, boxed, id.span), ty))
     }
 
+    /// Whether `e` is a name of a variable of a value type (not a struct), whose fields are
+    /// stored into the variable itself.
+    fn names_plain_variable(&self, e: &Expr) -> bool {
+        let ExprKind::Name(id) = &e.kind else {
+            return false;
+        };
+        let groups = self.lookup(&id.name);
+        let var = groups
+            .first()
+            .and_then(|g| g.iter().find(|b| matches!(b.meaning, Meaning::Var { .. })));
+        var.is_none_or(|b| !matches!(b.ty, Type::Struct(_)))
+    }
+
     pub(super) fn assign(
         &mut self,
         op: Option<BinaryOp>,
@@ -117,6 +130,19 @@ impl<'s> Checker<'s> {
                 target: inner,
                 field,
             } => {
+                if !self.names_plain_variable(inner) {
+                    let (object, ot) = self.expr(inner, None);
+                    match ot {
+                        Type::Struct(st) => {
+                            return self.assign_struct_field(op, (object, st), field, value, span)
+                        }
+                        Type::Error => {
+                            let _ = self.expr(value, None);
+                            return (k(ExKind::Const(Value::Void)), Type::Error);
+                        }
+                        _ => {}
+                    }
+                }
                 let ExprKind::Name(id) = &inner.kind else {
                     self.diags.push(err(
                         target.span,
@@ -165,7 +191,7 @@ impl<'s> Checker<'s> {
     }
 
     /// `target op= value`: the operation and the right operand widened for it.
-    fn compound(
+    pub(super) fn compound(
         &mut self,
         op: BinaryOp,
         target_ty: &Type,

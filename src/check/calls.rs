@@ -150,7 +150,7 @@ impl<'s> Checker<'s> {
                             }
                             shadowing_var = true;
                         }
-                        Meaning::Type => {}
+                        Meaning::Type | Meaning::Struct { .. } => {}
                     }
                 }
                 if let Some(r) = self.try_overloads(&level_cands, &checked) {

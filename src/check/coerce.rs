@@ -80,7 +80,7 @@ impl<'s> Checker<'s> {
                 .lookup(name)
                 .iter()
                 .flatten()
-                .any(|b| matches!(b.meaning, Meaning::Type))
+                .any(|b| matches!(b.meaning, Meaning::Type | Meaning::Struct { .. }))
     }
 
     /// `(T) e` and `(T)(e)`: `e` widened to T, or converted by the function named after T
@@ -200,6 +200,8 @@ fn conversions(from: &Type, to: &Type) -> Option<Vec<Conversion>> {
         (String, Label) => vec![StringToLabel],
         (Real, Position) => vec![RealToPosition],
         (Int, Position) => vec![IntToReal, RealToPosition],
+        // `null` is already every struct's empty reference.
+        (Null, Struct(_)) => vec![],
         _ => return None,
     })
 }

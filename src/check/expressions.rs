@@ -157,9 +157,13 @@ impl<'s> Checker<'s> {
                     for _ in 0..sz.len() {
                         inner = inner.element().cloned().unwrap_or(Type::Error);
                     }
-                    let fill = match self.default_value(&inner, span).into_kind() {
-                        ExKind::Const(v) => v,
-                        _ => Value::array(vec![]),
+                    // Struct elements start null (Asymptote leaves them unset).
+                    let fill = match &inner {
+                        Type::Struct(_) => Value::Null,
+                        _ => match self.default_value(&inner, span).into_kind() {
+                            ExKind::Const(v) => v,
+                            _ => Value::array(vec![]),
+                        },
                     };
                     if matches!(inner, Type::Array(_)) && !sz.is_empty() {
                         // `new real[n][]`: each row its own empty array.
@@ -168,6 +172,7 @@ impl<'s> Checker<'s> {
                     (k(ExKind::NewArray { sizes: sz, fill }), full)
                 }
             }
+            ExprKind::New(t) => self.new_expr(t, span),
             ExprKind::Lambda(def) => {
                 let sig = self.signature_of(def, "lambda".into());
                 let c = self.function_body(def, &sig);
@@ -215,6 +220,21 @@ impl<'s> Checker<'s> {
                     } => k(ExKind::UpdateIndex {
                         array,
                         index,
+                        op,
+                        value,
+                        yield_old: !prefix,
+                    }),
+                    ExKind::UpdateStructField {
+                        object,
+                        slot,
+                        name,
+                        op,
+                        value,
+                        ..
+                    } => k(ExKind::UpdateStructField {
+                        object,
+                        slot,
+                        name,
                         op,
                         value,
                         yield_old: !prefix,
@@ -284,6 +304,19 @@ impl<'s> Checker<'s> {
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 }
                 let (x, t) = self.expr(target, None);
+                if let Type::Struct(st) = &t {
+                    return match self.struct_field(st, field) {
+                        Some((slot, ft)) => (
+                            k(ExKind::StructField {
+                                object: Box::new(x),
+                                slot,
+                                name: field.name.clone(),
+                            }),
+                            ft,
+                        ),
+                        None => (x, Type::Error),
+                    };
+                }
                 if let Type::Array(_) = t {
                     if &*field.name == "length" {
                         return (k(ExKind::ArrayLength(Box::new(x))), Type::Int);
@@ -315,6 +348,9 @@ impl<'s> Checker<'s> {
         let span = id.span;
         let groups = self.lookup(&id.name);
         let Some(first) = groups.first() else {
+            if &*id.name == "null" {
+                return (ex(ExKind::Const(Value::Null), span), Type::Null);
+            }
             self.unknown_name(id);
             return (ex(ExKind::Const(Value::Void), span), Type::Error);
         };
@@ -382,7 +418,7 @@ impl<'s> Checker<'s> {
                 let p = self.resolve_place(*level, *slot, *boxed, span);
                 ex(ExKind::Load(p), span)
             }
-            Meaning::Type => ex(ExKind::Const(Value::Void), span),
+            Meaning::Type | Meaning::Struct { .. } => ex(ExKind::Const(Value::Void), span),
         }
     }
 }

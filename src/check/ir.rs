@@ -3,7 +3,7 @@
 //! The evaluator compiles this once into closures before it runs (`src/eval/compile`).
 
 use crate::span::Span;
-use crate::types::Type;
+use crate::types::{StructType, Type};
 use crate::value::Value;
 use std::rc::Rc;
 
@@ -109,6 +109,34 @@ pub enum ExKind {
     ArrayPush(Box<Ex>, Box<Ex>),
     ArrayPop(Box<Ex>),
     ArrayAppend(Box<Ex>, Box<Ex>),
+    /// A new instance of a struct with these field values (in slot order).
+    MakeStruct {
+        ty: Rc<StructType>,
+        fields: Vec<Ex>,
+    },
+    /// `object.field` of a struct: the field's slot, and its name for the error on null.
+    StructField {
+        object: Box<Ex>,
+        slot: u32,
+        name: Rc<str>,
+    },
+    /// `object.field = value`: the instance is shared, so the store is seen through every
+    /// reference to it.
+    StoreStructField {
+        object: Box<Ex>,
+        slot: u32,
+        name: Rc<str>,
+        value: Box<Ex>,
+    },
+    /// `object.field op= value`, `object.field++`, …, evaluating the object once.
+    UpdateStructField {
+        object: Box<Ex>,
+        slot: u32,
+        name: Rc<str>,
+        op: BinOp,
+        value: Box<Ex>,
+        yield_old: bool,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -183,6 +211,7 @@ impl crate::deep_drop::Operands for Ex {
             | ExKind::Convert(_, v)
             | ExKind::CallValue { callee: v, .. }
             | ExKind::Field(v, _)
+            | ExKind::StructField { object: v, .. }
             | ExKind::ArrayLength(v)
             | ExKind::ArrayPop(v) => [Some(v), None, None],
             ExKind::Binary(_, a, b)
@@ -192,7 +221,17 @@ impl crate::deep_drop::Operands for Ex {
             | ExKind::MakePair(a, b)
             | ExKind::Index { array: a, index: b }
             | ExKind::ArrayPush(a, b)
-            | ExKind::ArrayAppend(a, b) => [Some(a), Some(b), None],
+            | ExKind::ArrayAppend(a, b)
+            | ExKind::StoreStructField {
+                object: a,
+                value: b,
+                ..
+            }
+            | ExKind::UpdateStructField {
+                object: a,
+                value: b,
+                ..
+            } => [Some(a), Some(b), None],
             ExKind::StoreIndex {
                 array,
                 index,

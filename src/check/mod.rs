@@ -30,6 +30,7 @@ mod scan;
 mod scope;
 mod session;
 mod statements;
+mod structs;
 mod talk;
 
 pub use session::{well_known, Mark, Session};

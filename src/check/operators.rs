@@ -353,6 +353,10 @@ impl<'s> Checker<'s> {
                         );
                     }
                 }
+                // References, as in Asymptote: the same instance, or both null.
+                if matches!((&lt, &rt), (Struct(_) | Null, Null) | (Null, Struct(_))) {
+                    return mk(self, bop, x, y, Bool);
+                }
                 if lt == rt {
                     return mk_on(self, bop, x, y, &lt, Bool);
                 }

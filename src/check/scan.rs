@@ -1,6 +1,8 @@
 //! Syntactic pre-scans the checker needs before it walks a function body.
 
-use crate::syntax::ast::{Expr, ExprKind, FunctionDef, Param, Stmt, StmtKind, TypeExprKind};
+use crate::syntax::ast::{
+    Expr, ExprKind, FunctionDef, Param, Stmt, StmtKind, StructDef, TypeExpr, TypeExprKind,
+};
 use std::collections::HashSet;
 use std::rc::Rc;
 
@@ -36,7 +38,9 @@ impl Walker<'_> {
         if let Some(n) = &f.name {
             self.out.insert(n.name.clone());
         }
+        self.ty(&f.ret);
         for p in &f.params {
+            self.ty(&p.ty);
             if let Some(d) = &p.default {
                 self.expr(d);
             }
@@ -45,6 +49,34 @@ impl Walker<'_> {
             self.stmt(s);
         }
         self.inside = was;
+    }
+
+    /// A struct's body runs as a function (the one that makes an instance); its type name,
+    /// named inside a nested function, refers to that function.
+    fn struct_def(&mut self, d: &StructDef) {
+        let was = std::mem::replace(&mut self.inside, true);
+        self.out.insert(d.name.name.clone());
+        for s in &d.body {
+            self.stmt(s);
+        }
+        self.inside = was;
+    }
+
+    /// The names a type mentions: a struct's, inside a nested function, is a use of it.
+    fn ty(&mut self, t: &TypeExpr) {
+        if !self.inside {
+            return;
+        }
+        match &t.kind {
+            TypeExprKind::Named(id) => {
+                self.out.insert(id.name.clone());
+            }
+            TypeExprKind::Array(inner) => self.ty(inner),
+            TypeExprKind::Function { ret, params } => {
+                self.ty(ret);
+                params.iter().for_each(|p| self.ty(p));
+            }
+        }
     }
 
     fn stmt(&mut self, s: &Stmt) {
@@ -56,7 +88,11 @@ impl Walker<'_> {
             | StmtKind::Import(_)
             | StmtKind::Include { .. } => {}
             StmtKind::Expr(e) => self.expr(e),
-            StmtKind::VarDecl { vars, .. } => {
+            StmtKind::Struct(d) => self.struct_def(d),
+            StmtKind::VarDecl { vars, ty } => {
+                if let Some(t) = ty {
+                    self.ty(t);
+                }
                 for v in vars {
                     if self.inside {
                         self.out.insert(v.name.name.clone());
@@ -145,6 +181,7 @@ impl Walker<'_> {
                     }
                 }
                 ExprKind::Lambda(f) => self.function(f),
+                ExprKind::New(t) => self.ty(t),
                 ExprKind::Unary(_, x) | ExprKind::IncDec { target: x, .. } => stack.push(x),
                 ExprKind::Binary(_, a, b)
                 | ExprKind::Assign {

@@ -30,6 +30,13 @@ pub(super) enum Meaning {
     Builtin { id: u32, sig: Rc<Signature> },
     /// A typedef.
     Type,
+    /// A struct type (the binding's type), with the variable holding the function that makes
+    /// an instance with the fields' defaults.
+    Struct {
+        level: usize,
+        slot: u32,
+        boxed: bool,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -238,7 +245,7 @@ impl<'s> Checker<'s> {
             }
             (Meaning::Function { .. }, None) => Some("a function"),
             (Meaning::Var { .. }, _) => Some("a variable"),
-            (Meaning::Type, _) => Some("a type"),
+            (Meaning::Type | Meaning::Struct { .. }, _) => Some("a type"),
             (Meaning::Builtin { .. }, _) => None,
         });
         if let Some(old) = clash {
@@ -375,7 +382,7 @@ impl<'s> Checker<'s> {
                 }
                 for group in self.lookup(&id.name) {
                     for b in group {
-                        if let Meaning::Type = b.meaning {
+                        if let Meaning::Type | Meaning::Struct { .. } = b.meaning {
                             return b.ty;
                         }
                     }

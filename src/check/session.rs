@@ -22,6 +22,8 @@ use std::rc::Rc;
 #[derive(Clone, Debug)]
 pub struct Session {
     pub(super) scopes: Vec<Scope>,
+    /// Every struct declared in the session, by id (never rolled back: an id stays unique).
+    pub(super) structs: Vec<super::structs::StructInfo>,
     /// The type of each global slot.
     pub global_types: Vec<Type>,
     pub sources: SourceMap,
@@ -160,6 +162,7 @@ impl Session {
         }
         Session {
             scopes: vec![prelude, Scope::default()],
+            structs: Vec::new(),
             global_types,
             sources: SourceMap::default(),
             file_paths: HashMap::new(),

@@ -239,6 +239,7 @@ impl<'s> Checker<'s> {
                     },
                 );
             }
+            StmtKind::Struct(def) => self.struct_decl(def, out),
             StmtKind::Import(imp) => self.import(imp, span, out),
             StmtKind::Include { path, span: pspan } => self.include(path, *pspan, span, out),
         }
@@ -267,6 +268,7 @@ impl<'s> Checker<'s> {
                 Quat::new(0.0, 0.0, 0.0, 0.0),
                 Quat::new(0.0, 0.0, 0.0, 0.0),
             )),
+            Type::Struct(st) => return self.new_instance(st, span),
             Type::Array(_) => {
                 return ex(
                     ExKind::NewArray {

@@ -99,11 +99,23 @@ pub enum StmtKind {
     },
     /// `import three;` (a module name, accepted and ignored) or `import "lib.dq";` (a file).
     Import(Import),
+    /// `struct Name { … }`: a user-defined type (see [`StructDef`]).
+    Struct(Rc<StructDef>),
     /// `include "file";`: the file's text, checked as if written here (top level only).
     Include {
         path: Rc<str>,
         span: Span,
     },
+}
+
+/// `struct Name { real x = 1; int n; }`: the body's statements, of which the checker accepts
+/// field declarations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StructDef {
+    pub name: Ident,
+    pub body: Vec<Stmt>,
+    /// The whole definition.
+    pub span: Span,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -174,6 +186,8 @@ pub enum ExprKind {
     },
     /// `new T(T1 a) { … }`
     Lambda(Rc<FunctionDef>),
+    /// `new Name`: a new instance of a struct, its fields at their defaults.
+    New(TypeExpr),
     Unary(UnaryOp, Box<Expr>),
     Binary(BinaryOp, Box<Expr>, Box<Expr>),
     /// `a = b` (`op` is `None`) or `a += b` etc.

@@ -9,6 +9,7 @@ mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;
+mod structs;
 mod unsupported;
 
 #[cfg(test)]

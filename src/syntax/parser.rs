@@ -373,7 +373,8 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
                         span,
                     )
                 }
-                NewTail::Init(_) | NewTail::Nothing if dims.is_empty() => {
+                NewTail::Nothing if dims.is_empty() => mk(ExprKind::New(base), span),
+                NewTail::Init(_) if dims.is_empty() => {
                     bad("expected `[` (an array) or `(` (a function) after `new T`")
                 }
                 tail => {
@@ -956,6 +957,7 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
     )));
     let stmt_kind = choice((
         own_token_stmt.boxed(),
+        super::structs::struct_def(ident.clone(), block_body.clone(), sp).boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
         expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),

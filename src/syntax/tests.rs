@@ -47,6 +47,7 @@ fn ex(e: &Expr) -> String {
                 .map_or(String::new(), |i| format!(" {{{}}}", list(i)))
         ),
         ExprKind::Lambda(f) => format!("(lambda {})", fun(f)),
+        ExprKind::New(t) => format!("(new {})", ty(t)),
         ExprKind::Unary(op, x) => format!("({} {})", op.symbol(), ex(x)),
         ExprKind::Binary(op, a, b) => format!("({} {} {})", op.symbol(), ex(a), ex(b)),
         ExprKind::Assign { op, target, value } => format!(
@@ -189,6 +190,7 @@ fn st(s: &Stmt) -> String {
         StmtKind::Import(Import::Module(m)) => format!("(import {})", m.name),
         StmtKind::Import(Import::File { path, .. }) => format!("(import {path:?})"),
         StmtKind::Include { path, .. } => format!("(include {path:?})"),
+        StmtKind::Struct(d) => format!("(struct {} {})", d.name.name, block(&d.body)),
     }
 }
 
@@ -510,7 +512,9 @@ fn new_arrays() {
     assert_eq!(e("new real[n][]"), "(new real[] 2 [n])");
     assert!(parse_expression("new real[][n]", 0).is_err());
     assert!(parse_expression("new real[n] {1}", 0).is_err());
-    assert!(parse_expression("new real", 0).is_err());
+    // `new T` alone is a struct instance (the checker refuses it for a type that is none).
+    assert_eq!(e("new real"), "(new real)");
+    assert!(parse_expression("new real {1}", 0).is_err());
 }
 
 #[test]
@@ -840,11 +844,14 @@ fn casts() {
 }
 
 #[test]
-fn asymptote_structs_and_operator_definitions_are_named_in_one_error() {
-    let src = "struct Interval {\n  real lo, hi;\n  void operator init(real lo) { this.lo = lo; }\n}\nreal x = 1;";
+fn structs_parse_and_operator_definitions_are_named_in_one_error() {
+    assert!(
+        errs("struct Interval {\n  real lo = 0, hi;\n};\nInterval i = new Interval;").is_empty()
+    );
+    assert!(errs("void f() { struct P { int n; } P p; }").is_empty());
     assert_eq!(
-        errs(src),
-        ["syntax error: `struct Interval`: Asymptote's structs are not available in DQ"]
+        p("struct P { real x = 1, y; P next; } P p = new P;"),
+        "(struct P {(decl real x=1 y) (decl P next)}) (decl P p=(new P))"
     );
     let src = "triple operator * (triple a, triple b) { return a; }\nreal y = 2;";
     assert_eq!(

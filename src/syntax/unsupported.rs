@@ -1,5 +1,5 @@
 //! Asymptote forms DQ does not have, recognised in the token stream so that the error names
-//! the feature (`struct`, `operator` definitions) instead of the first token the grammar did
+//! the feature (`operator` definitions) instead of the first token the grammar did
 //! not expect. The parser's own errors inside such a form only repeat it and are suppressed.
 
 use super::lexer::Token;
@@ -43,7 +43,7 @@ fn is_ident(t: &Token, name: &str) -> bool {
     matches!(t, Token::Ident(n) if &**n == name)
 }
 
-/// Every `struct NAME {` and every `operator` definition in `tokens`.
+/// Every `operator` definition in `tokens`.
 pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
     let mut out = Vec::new();
     let mut i = 0;
@@ -52,10 +52,7 @@ pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
         let next = tokens.get(i + 1).map(|(t, _)| t);
         let after_next = tokens.get(i + 2).map(|(t, _)| t);
         let prev = i.checked_sub(1).map(|p| &tokens[p].0);
-        // `struct NAME {` and `T operator OP (`: a variable of either name stays usable.
-        let is_struct = is_ident(tok, "struct")
-            && matches!(next, Some(Token::Ident(_)))
-            && after_next == Some(&Token::LBrace);
+        // `T operator OP (`: a variable named `operator` stays usable.
         let is_operator = is_ident(tok, "operator")
             && matches!(prev, Some(Token::Ident(_) | Token::RBracket))
             && !matches!(
@@ -63,25 +60,7 @@ pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
                 Some(Token::Assign | Token::Semi | Token::Comma | Token::LParen)
             )
             && after_next == Some(&Token::LParen);
-        let found = if is_struct {
-            let name = match next {
-                Some(Token::Ident(n)) => n.to_string(),
-                _ => String::new(),
-            };
-            Some(
-                Diagnostic::new(
-                    Phase::Syntax,
-                    span.to(tokens[i + 1].1),
-                    format!("`struct {name}`: Asymptote's structs are not available in DQ"),
-                )
-                .with_label("a user-defined struct")
-                .with_note(
-                    "DQ's types are built in (dual, quat, dualquat, triple, …, with their fields); \
-                     the talk's library is recognised by name: import \"…/dualquaternion.asy\" as \
-                     dualquaternion;",
-                ),
-            )
-        } else if is_operator {
+        let found = if is_operator {
             Some(
                 Diagnostic::new(
                     Phase::Syntax,

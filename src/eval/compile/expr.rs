@@ -184,6 +184,9 @@ impl Compiler {
 
     /// The rarer forms: stores into arrays and fields, closures, array literals and methods.
     fn boxed_rare(&mut self, e: &Ex) -> ValFn {
+        if let Some(f) = self.struct_node(e) {
+            return f;
+        }
         let span = e.span;
         match &e.kind {
             ExKind::StoreIndex {

@@ -17,6 +17,7 @@ mod fused;
 mod index;
 mod operand;
 mod stmt;
+mod structs;
 mod tail;
 mod typed;
 

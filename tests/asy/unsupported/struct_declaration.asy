@@ -1,4 +1,5 @@
-// A struct of the script's own, in the library's style: DQ has no user structs.
+// A struct with a constructor, in the library's style: DQ's structs have fields only, no
+// `operator init` (yet).
 struct Interval {
   real lo, hi;
 
