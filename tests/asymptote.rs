@@ -211,12 +211,7 @@ macro_rules! refused {
     };
 }
 
-refused!(
-    geometry_import,
-    struct_declaration,
-    operator_definition,
-    unknown_library,
-);
+refused!(geometry_import, operator_definition, unknown_library,);
 
 /// Every negative case is run: a new `unsupported/NAME.asy` must be added to the list.
 #[test]

@@ -77,6 +77,7 @@ cases! {
     unknown_method => 1,
     struct_misuse => 1,
     struct_null_field => 1,
+    struct_method_misuse => 1,
 }
 
 #[test]

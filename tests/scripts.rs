@@ -81,4 +81,5 @@ scripts!(
     methods,
     strings,
     structs,
+    struct_methods,
 );

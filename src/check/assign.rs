@@ -59,6 +59,14 @@ impl<'s> Checker<'s> {
         let k = |kind| ex(kind, span);
         match &target.kind {
             ExprKind::Name(id) => {
+                if let Some(Binding {
+                    meaning: Meaning::Field { st, .. },
+                    ..
+                }) = self.lookup(&id.name).first().and_then(|g| g.first())
+                {
+                    let this = self.this_value(id.span);
+                    return self.assign_struct_field(op, (this, st.clone()), id, value, span);
+                }
                 let Some((place, ty)) = self.assigned_var(id) else {
                     let _ = self.expr(value, None);
                     return (k(ExKind::Const(Value::Void)), Type::Error);

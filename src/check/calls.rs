@@ -114,6 +114,9 @@ impl<'s> Checker<'s> {
             if let Type::Array(elem) = &t {
                 return self.array_method(x, elem, field, args, span);
             }
+            if let Type::Struct(st) = &t {
+                return self.struct_method_call(x, st.clone(), target.span, field, args, span);
+            }
             return self.method_call(x, t, target.span, field, args, span);
         }
         let suffix = self.write_suffix(callee, args);
@@ -143,7 +146,7 @@ impl<'s> Checker<'s> {
                         Meaning::Function { sig, .. } | Meaning::Builtin { sig, .. } => {
                             level_cands.push((b.clone(), sig.clone()))
                         }
-                        Meaning::Var { .. } => {
+                        Meaning::Var { .. } | Meaning::Field { .. } => {
                             if let Type::Function(ft) = &b.ty {
                                 let sig = value_signature(id.name.clone(), ft);
                                 level_cands.push((b.clone(), Rc::new(sig)));
@@ -180,10 +183,37 @@ impl<'s> Checker<'s> {
         }
         // Calling the value of an expression.
         let (f, ft) = self.expr(callee, None);
+        self.call_value_checked(f, ft, callee.span, checked, span)
+    }
+
+    /// The call of a function value `f` of type `ft` (a field holding a function, say).
+    pub(super) fn call_function_value(
+        &mut self,
+        f: Ex,
+        ft: Type,
+        callee_span: Span,
+        args: &[ast::Arg],
+        span: Span,
+    ) -> (Ex, Type) {
+        let checked: Vec<(Option<ast::Ident>, ArgVal, Span)> = args
+            .iter()
+            .map(|a| (a.name.clone(), self.check_arg(a), a.value.span))
+            .collect();
+        self.call_value_checked(f, ft, callee_span, checked, span)
+    }
+
+    fn call_value_checked(
+        &mut self,
+        f: Ex,
+        ft: Type,
+        callee_span: Span,
+        checked: Vec<(Option<ast::Ident>, ArgVal, Span)>,
+        span: Span,
+    ) -> (Ex, Type) {
         let Type::Function(fty) = &ft else {
             if ft != Type::Error {
                 self.diags
-                    .push(err(callee.span, format!("a {ft} cannot be called")));
+                    .push(err(callee_span, format!("a {ft} cannot be called")));
             }
             return (f, Type::Error);
         };
@@ -212,7 +242,7 @@ impl<'s> Checker<'s> {
                 )
             }
             None => {
-                self.no_match("this function", callee.span, &[(binding, sig)], &checked);
+                self.no_match("this function", callee_span, &[(binding, sig)], &checked);
                 (f, Type::Error)
             }
         }

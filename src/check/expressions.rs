@@ -354,6 +354,13 @@ impl<'s> Checker<'s> {
             self.unknown_name(id);
             return (ex(ExKind::Const(Value::Void), span), Type::Error);
         };
+        if let Some(Binding {
+            meaning: Meaning::Field { st, slot },
+            ty,
+        }) = first.first()
+        {
+            return (self.field_of_this(st, *slot, span), ty.clone());
+        }
         // A variable shadows everything outside its scope.
         if let Some(b) = first
             .iter()
@@ -418,6 +425,7 @@ impl<'s> Checker<'s> {
                 let p = self.resolve_place(*level, *slot, *boxed, span);
                 ex(ExKind::Load(p), span)
             }
+            Meaning::Field { st, slot } => self.field_of_this(st, *slot, span),
             Meaning::Type | Meaning::Struct { .. } => ex(ExKind::Const(Value::Void), span),
         }
     }

@@ -55,6 +55,8 @@ struct FnCtx {
     /// Names that nested functions mention: variables of these names live in cells.
     boxed_names: HashSet<Rc<str>>,
     loop_depth: usize,
+    /// In a struct's constructor: its `this`, which a `return;` returns.
+    this_return: Option<Place>,
 }
 
 pub struct Checker<'s> {
@@ -118,6 +120,7 @@ impl<'s> Checker<'s> {
                 capture_map: HashMap::new(),
                 boxed_names: HashSet::new(),
                 loop_depth: 0,
+                this_return: None,
             }],
             import_stack: Vec::new(),
             included_bytes: 0,

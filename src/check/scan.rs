@@ -216,7 +216,13 @@ impl Walker<'_> {
                     }
                     stack.extend(args.iter().map(|a| &a.value));
                 }
-                ExprKind::Field { target, .. } => stack.push(target),
+                ExprKind::Field { target, field } => {
+                    // A method's name: its variable may be captured.
+                    if self.inside {
+                        self.out.insert(field.name.clone());
+                    }
+                    stack.push(target)
+                }
             }
         }
     }

@@ -37,6 +37,11 @@ pub(super) enum Meaning {
         slot: u32,
         boxed: bool,
     },
+    /// Inside a method or constructor: a field of `this`, by slot.
+    Field {
+        st: Rc<crate::types::StructType>,
+        slot: u32,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -246,7 +251,7 @@ impl<'s> Checker<'s> {
             (Meaning::Function { .. }, None) => Some("a function"),
             (Meaning::Var { .. }, _) => Some("a variable"),
             (Meaning::Type | Meaning::Struct { .. }, _) => Some("a type"),
-            (Meaning::Builtin { .. }, _) => None,
+            (Meaning::Builtin { .. } | Meaning::Field { .. }, _) => None,
         });
         if let Some(old) = clash {
             let mut d = err(

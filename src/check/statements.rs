@@ -209,6 +209,15 @@ impl<'s> Checker<'s> {
                     self.diags.push(err(span, "`return` outside a function"));
                 }
                 let ret = self.cur().ret.clone();
+                if let Some(this) = self.cur().this_return {
+                    if let Some(e) = e {
+                        self.diags
+                            .push(err(e.span, "a constructor returns no value"));
+                    }
+                    let this = ex(ExKind::Load(this), span);
+                    out.push(st(StKind::Return(Some(this))));
+                    return;
+                }
                 let value = match (e, &ret) {
                     (None, Type::Void) => None,
                     (None, t) => {

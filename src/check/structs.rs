@@ -1,19 +1,46 @@
 //! User-defined structs: the declaration (its fields and the function that makes an instance
 //! with their defaults), `new Name`, and reading and writing fields by slot.
 
+use super::calls::ArgVal;
 use super::ir::{BinOp, Ex, ExKind, FunctionIr, St, StKind};
 use super::scope::{place_of, Binding, Meaning};
 use super::{err, ex, scan, Checker, FnCtx};
+use crate::signature::{DefaultArg, ParamSig, Signature};
 use crate::syntax::ast::{self, Span, StmtKind, StructDef};
+use crate::syntax::structs::CONSTRUCTOR;
 use crate::types::{StructType, Type};
 use crate::value::Value;
 use std::collections::HashMap;
 use std::rc::Rc;
 
-/// What the checker knows of a struct: its fields in slot order.
+/// What the checker knows of a struct: its fields in slot order, and its methods.
 #[derive(Clone, Debug)]
 pub(crate) struct StructInfo {
     pub(super) fields: Vec<(Rc<str>, Type)>,
+    pub(super) methods: Vec<Method>,
+}
+
+/// A method: a function of the struct's declaring scope whose first parameter is `this`.
+#[derive(Clone, Debug)]
+pub(super) struct Method {
+    name: Rc<str>,
+    /// With `this` first.
+    sig: Rc<Signature>,
+    level: usize,
+    slot: u32,
+    boxed: bool,
+}
+
+/// The struct a function body belongs to: a method's, or (`constructor`) an `operator init`.
+pub(super) struct Receiver {
+    pub(super) st: Rc<StructType>,
+    pub(super) constructor: bool,
+}
+
+impl Receiver {
+    pub(super) fn ty(&self) -> Type {
+        Type::Struct(self.st.clone())
+    }
 }
 
 impl<'s> Checker<'s> {
@@ -28,7 +55,10 @@ impl<'s> Checker<'s> {
             id,
             name: name.name.clone(),
         });
-        self.session.structs.push(StructInfo { fields: Vec::new() });
+        self.session.structs.push(StructInfo {
+            fields: Vec::new(),
+            methods: Vec::new(),
+        });
         let ty = Type::Struct(st.clone());
         let maker_ty = Type::function(ty.clone(), vec![]);
         let level = self.level();
@@ -53,6 +83,249 @@ impl<'s> Checker<'s> {
             kind: StKind::Expr(ex(ExKind::Store(place, Box::new(maker)), span)),
             span,
         });
+        self.struct_functions(def, &st, out);
+    }
+
+    /// The methods and constructors of a struct: every signature first (a method may call one
+    /// declared below it), then the bodies, each a closure in a variable of the declaring scope.
+    fn struct_functions(&mut self, def: &StructDef, st: &Rc<StructType>, out: &mut Vec<St>) {
+        let own = Type::Struct(st.clone());
+        let mut bodies = Vec::new();
+        for s in &def.body {
+            let StmtKind::Function(f) = &s.kind else {
+                continue;
+            };
+            let Some(name) = &f.name else { continue };
+            let constructor = &*name.name == CONSTRUCTOR;
+            let mut sig = self.signature_of(f, name.name.clone());
+            let level = self.level();
+            let (sig, ty) = if constructor {
+                if sig.ret != Type::Void {
+                    self.diags
+                        .push(err(f.ret.span, "`operator init` must be declared void"));
+                }
+                sig.ret = own.clone();
+                sig.name = st.name.clone();
+                let ty = sig.function_type();
+                (Rc::new(sig), ty)
+            } else {
+                let this = ParamSig {
+                    name: "this".into(),
+                    ty: own.clone(),
+                    default: DefaultArg::Required,
+                };
+                sig.params.insert(0, this);
+                let ty = sig.function_type();
+                (Rc::new(sig), ty)
+            };
+            let boxed = self.in_cell(if constructor { &st.name } else { &name.name });
+            let slot = self.alloc_slot(&ty);
+            if constructor {
+                // `Name(args)` calls it: a function of the struct's name.
+                let ident = ast::Ident {
+                    name: st.name.clone(),
+                    span: name.span,
+                };
+                let meaning = Meaning::Function {
+                    level,
+                    slot,
+                    boxed,
+                    sig: sig.clone(),
+                };
+                self.bind(&ident, Binding { meaning, ty });
+            } else {
+                let same = |m: &Method| {
+                    m.name == name.name
+                        && m.sig
+                            .params
+                            .iter()
+                            .map(|p| &p.ty)
+                            .eq(sig.params.iter().map(|p| &p.ty))
+                };
+                if self.session.structs[st.id as usize]
+                    .methods
+                    .iter()
+                    .any(same)
+                {
+                    self.diags.push(err(
+                        name.span,
+                        format!(
+                            "`{}` is already a method of {} with these parameter types",
+                            name.name, st.name
+                        ),
+                    ));
+                }
+                self.session.structs[st.id as usize].methods.push(Method {
+                    name: name.name.clone(),
+                    sig: sig.clone(),
+                    level,
+                    slot,
+                    boxed,
+                });
+            }
+            bodies.push((f.clone(), sig, place_of(level, slot, boxed), constructor));
+        }
+        for (f, sig, place, constructor) in bodies {
+            let receiver = Receiver {
+                st: st.clone(),
+                constructor,
+            };
+            // The body declares the parameters written; the receiver adds `this`.
+            let mut written = (*sig).clone();
+            if !constructor {
+                written.params.remove(0);
+            }
+            let closure = self.function_body_as(&f, &written, Some(&receiver));
+            out.push(St {
+                kind: StKind::Declare(place, ex(ExKind::Const(Value::Void), f.span)),
+                span: f.span,
+            });
+            out.push(St {
+                kind: StKind::Expr(ex(ExKind::Store(place, Box::new(closure)), f.span)),
+                span: f.span,
+            });
+        }
+    }
+
+    /// Binds the fields of `st` in the innermost scope, for a method's body.
+    pub(super) fn bind_fields(&mut self, st: &Rc<StructType>, span: Span) {
+        let fields = self.session.structs[st.id as usize].fields.clone();
+        for (slot, (name, ty)) in fields.into_iter().enumerate() {
+            let meaning = Meaning::Field {
+                st: st.clone(),
+                slot: slot as u32,
+            };
+            self.bind(&ast::Ident { name, span }, Binding { meaning, ty });
+        }
+    }
+
+    /// `this`, in a method or constructor.
+    pub(super) fn this_value(&mut self, span: Span) -> Ex {
+        let found = self
+            .lookup("this")
+            .into_iter()
+            .flatten()
+            .find_map(|b| match b.meaning {
+                Meaning::Var { level, slot, boxed } => Some((level, slot, boxed)),
+                _ => None,
+            });
+        match found {
+            Some((level, slot, boxed)) => {
+                let p = self.resolve_place(level, slot, boxed, span);
+                ex(ExKind::Load(p), span)
+            }
+            None => {
+                self.diags.push(err(
+                    span,
+                    "internal error: a field outside its struct's methods",
+                ));
+                ex(ExKind::Const(Value::Null), span)
+            }
+        }
+    }
+
+    /// A field named alone in a method: `this.field`.
+    pub(super) fn field_of_this(&mut self, st: &StructType, slot: u32, span: Span) -> Ex {
+        let name = self.session.structs[st.id as usize]
+            .fields
+            .get(slot as usize)
+            .map_or_else(|| Rc::from("?"), |f| f.0.clone());
+        let object = Box::new(self.this_value(span));
+        ex(ExKind::StructField { object, slot, name }, span)
+    }
+
+    /// `object.name(args)` on a struct instance: a method (overloaded by the rules of any
+    /// call), or a field holding a function.
+    pub(super) fn struct_method_call(
+        &mut self,
+        object: Ex,
+        st: Rc<StructType>,
+        object_span: Span,
+        field: &ast::Ident,
+        args: &[ast::Arg],
+        span: Span,
+    ) -> (Ex, Type) {
+        let info = &self.session.structs[st.id as usize];
+        let methods: Vec<Method> = info
+            .methods
+            .iter()
+            .filter(|m| m.name == field.name)
+            .cloned()
+            .collect();
+        let function_field = info
+            .fields
+            .iter()
+            .position(|(n, t)| *n == field.name && matches!(t, Type::Function(_)));
+        if let (true, Some(slot)) = (methods.is_empty(), function_field) {
+            let ft = info.fields[slot].1.clone();
+            let value = ex(
+                ExKind::StructField {
+                    object: Box::new(object),
+                    slot: slot as u32,
+                    name: field.name.clone(),
+                },
+                field.span,
+            );
+            return self.call_function_value(value, ft, field.span, args, span);
+        }
+        if methods.is_empty() {
+            let names = info.methods.iter().map(|m| &*m.name);
+            let suggestion = crate::suggest::closest(&field.name, names).map(str::to_string);
+            let mut d = err(
+                field.span,
+                format!("{} has no method `{}`", st.name, field.name),
+            );
+            if let Some(s) = suggestion {
+                d = d.with_note(format!("did you mean `{s}`?"));
+            }
+            self.diags.push(d);
+            return (ex(ExKind::Const(Value::Void), span), Type::Error);
+        }
+        if !self.struct_in_scope(&st) {
+            self.diags.push(err(
+                field.span,
+                format!(
+                    "the methods of {0} are called only where {0} is in scope",
+                    st.name
+                ),
+            ));
+            return (ex(ExKind::Const(Value::Void), span), Type::Error);
+        }
+        let cands: Vec<(Binding, Rc<Signature>)> = methods
+            .iter()
+            .map(|m| {
+                let meaning = Meaning::Function {
+                    level: m.level,
+                    slot: m.slot,
+                    boxed: m.boxed,
+                    sig: m.sig.clone(),
+                };
+                let ty = m.sig.function_type();
+                (Binding { meaning, ty }, m.sig.clone())
+            })
+            .collect();
+        let receiver = ArgVal::Ready(object, Type::Struct(st.clone()));
+        let mut checked: Vec<(Option<ast::Ident>, ArgVal, Span)> =
+            vec![(None, receiver, object_span)];
+        for a in args {
+            let v = self.check_arg(a);
+            checked.push((a.name.clone(), v, a.value.span));
+        }
+        match self.try_overloads(&cands, &checked) {
+            Some(r) => self.finish_call(r, checked, span),
+            None => {
+                let name = format!("{}.{}", st.name, field.name);
+                self.no_match(&name, field.span, &cands, &checked);
+                (ex(ExKind::Const(Value::Void), span), Type::Error)
+            }
+        }
+    }
+
+    /// Whether the declaration of `st` is visible here (and so its methods' variables).
+    fn struct_in_scope(&self, st: &StructType) -> bool {
+        self.lookup(&st.name).into_iter().flatten().any(|b| {
+            matches!((&b.meaning, &b.ty), (Meaning::Struct { .. }, Type::Struct(t)) if t.id == st.id)
+        })
     }
 
     /// The closure that makes an instance of `st` from the field declarations of `def`.
@@ -71,17 +344,21 @@ impl<'s> Checker<'s> {
             capture_map: HashMap::new(),
             boxed_names: scan::names_in_nested_functions(&[], &def.body),
             loop_depth: 0,
+            this_return: None,
         });
         self.push_scope();
         let mut body = Vec::new();
         let mut loads = Vec::new();
         for s in &def.body {
             let StmtKind::VarDecl { ty, vars } = &s.kind else {
-                if !matches!(s.kind, StmtKind::Empty) {
+                if !matches!(s.kind, StmtKind::Empty | StmtKind::Function(_)) {
                     self.diags.push(
-                        err(s.span, "a struct body here holds field declarations only").with_note(
-                            "DQ's structs have fields with defaults (`real x = 1;`); methods, \
-                                 constructors and static members are not available yet",
+                        err(
+                            s.span,
+                            "a struct's body holds fields, methods and `operator init` only",
+                        )
+                        .with_note(
+                            "DQ's structs have no statements of their own, nor `static` members yet",
                         ),
                     );
                 }

@@ -9,7 +9,7 @@ mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;
-mod structs;
+pub mod structs;
 mod unsupported;
 
 #[cfg(test)]

@@ -958,6 +958,7 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
     let stmt_kind = choice((
         own_token_stmt.boxed(),
         super::structs::struct_def(ident.clone(), block_body.clone(), sp).boxed(),
+        super::structs::operator_init(ty.clone(), params.clone(), block_body.clone(), sp).boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
         expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),

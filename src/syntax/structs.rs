@@ -3,7 +3,7 @@
 //! `struct` is not a keyword (a variable may be named `struct`): the form is recognised by
 //! its shape, `struct` IDENT `{`.
 
-use super::ast::{Ident, Span, Stmt, StmtKind, StructDef};
+use super::ast::{FunctionDef, Ident, Param, Span, Stmt, StmtKind, StructDef, TypeExpr};
 use super::lexer::Token;
 use super::parser::{In, SyntaxError};
 use chumsky::prelude::*;
@@ -30,3 +30,36 @@ pub(super) fn struct_def<E: SyntaxError>(
             }))
         })
 }
+
+/// `void operator init(params) { … }`: a struct's constructor, a function named
+/// `operator init` (the checker accepts it only in a struct's body).
+pub(super) fn operator_init<E: SyntaxError>(
+    ty: Boxed<'static, 'static, In, TypeExpr, Ex<E>>,
+    params: Boxed<'static, 'static, In, Vec<Param>, Ex<E>>,
+    block_body: Boxed<'static, 'static, In, Vec<Stmt>, Ex<E>>,
+    sp: impl Fn(SimpleSpan) -> Span + Clone + 'static,
+) -> impl Parser<'static, In, StmtKind, Ex<E>> + Clone {
+    let sp2 = sp.clone();
+    ty.then_ignore(select! { Token::Ident(name) if &*name == "operator" => () })
+        .then(
+            select! { Token::Ident(name) if &*name == "init" => () }
+                .map_with(move |_, e| sp2(e.span())),
+        )
+        .then(params)
+        .then(block_body)
+        .map_with(move |(((ret, init_span), params), body), e| {
+            StmtKind::Function(Rc::new(FunctionDef {
+                name: Some(Ident {
+                    name: CONSTRUCTOR.into(),
+                    span: init_span,
+                }),
+                ret,
+                params,
+                body,
+                span: sp(e.span()),
+            }))
+        })
+}
+
+/// The name a constructor's definition is given: no identifier, so no other function.
+pub const CONSTRUCTOR: &str = "operator init";

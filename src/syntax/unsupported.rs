@@ -53,7 +53,9 @@ pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
         let after_next = tokens.get(i + 2).map(|(t, _)| t);
         let prev = i.checked_sub(1).map(|p| &tokens[p].0);
         // `T operator OP (`: a variable named `operator` stays usable.
+        // `void operator init(` is a struct's constructor, which DQ has.
         let is_operator = is_ident(tok, "operator")
+            && !next.is_some_and(|t| is_ident(t, "init"))
             && matches!(prev, Some(Token::Ident(_) | Token::RBracket))
             && !matches!(
                 next,
