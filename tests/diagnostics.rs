@@ -78,6 +78,7 @@ cases! {
     struct_misuse => 1,
     struct_null_field => 1,
     struct_method_misuse => 1,
+    struct_static_misuse => 1,
 }
 
 #[test]

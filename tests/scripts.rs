@@ -82,4 +82,5 @@ scripts!(
     strings,
     structs,
     struct_methods,
+    struct_statics,
 );

@@ -138,6 +138,9 @@ impl<'s> Checker<'s> {
                 target: inner,
                 field,
             } => {
+                if let Some(st) = self.struct_named(inner) {
+                    return self.assign_static(op, &st, field, value, span);
+                }
                 if !self.names_plain_variable(inner) {
                     let (object, ot) = self.expr(inner, None);
                     match ot {

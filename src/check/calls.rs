@@ -110,6 +110,9 @@ impl<'s> Checker<'s> {
             if self.qualified_access(target, field) {
                 return (ex(ExKind::Const(Value::Void), span), Type::Error);
             }
+            if let Some(st) = self.struct_named(target) {
+                return self.static_call(&st, field, args, span);
+            }
             let (x, t) = self.expr(target, None);
             if let Type::Array(elem) = &t {
                 return self.array_method(x, elem, field, args, span);
@@ -202,7 +205,7 @@ impl<'s> Checker<'s> {
         self.call_value_checked(f, ft, callee_span, checked, span)
     }
 
-    fn call_value_checked(
+    pub(super) fn call_value_checked(
         &mut self,
         f: Ex,
         ft: Type,

@@ -303,6 +303,9 @@ impl<'s> Checker<'s> {
                 if self.qualified_access(target, field) {
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 }
+                if let Some(st) = self.struct_named(target) {
+                    return self.static_member(&st, field, span);
+                }
                 let (x, t) = self.expr(target, None);
                 if let Type::Struct(st) = &t {
                     return match self.struct_field(st, field) {

@@ -113,6 +113,7 @@ impl<'s> Checker<'s> {
         if let Some(r) = receiver {
             // The fields, outside the parameters: a parameter hides a field of its name.
             self.push_scope();
+            self.bind_statics(&r.st);
             self.bind_fields(&r.st, def.span);
         }
         self.push_scope();

@@ -89,6 +89,7 @@ impl Walker<'_> {
             | StmtKind::Include { .. } => {}
             StmtKind::Expr(e) => self.expr(e),
             StmtKind::Struct(d) => self.struct_def(d),
+            StmtKind::Static(s) => self.stmt(s),
             StmtKind::VarDecl { vars, ty } => {
                 if let Some(t) = ty {
                     self.ty(t);

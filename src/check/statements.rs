@@ -249,6 +249,10 @@ impl<'s> Checker<'s> {
                 );
             }
             StmtKind::Struct(def) => self.struct_decl(def, out),
+            StmtKind::Static(_) => self.diags.push(
+                err(span, "`static` outside a struct")
+                    .with_note("a static member is declared in the body of its struct"),
+            ),
             StmtKind::Import(imp) => self.import(imp, span, out),
             StmtKind::Include { path, span: pspan } => self.include(path, *pspan, span, out),
         }

@@ -18,6 +18,8 @@ use std::rc::Rc;
 pub(crate) struct StructInfo {
     pub(super) fields: Vec<(Rc<str>, Type)>,
     pub(super) methods: Vec<Method>,
+    /// The `static` members, by name.
+    pub(super) statics: Vec<(Rc<str>, Binding)>,
 }
 
 /// A method: a function of the struct's declaring scope whose first parameter is `this`.
@@ -58,6 +60,7 @@ impl<'s> Checker<'s> {
         self.session.structs.push(StructInfo {
             fields: Vec::new(),
             methods: Vec::new(),
+            statics: Vec::new(),
         });
         let ty = Type::Struct(st.clone());
         let maker_ty = Type::function(ty.clone(), vec![]);
@@ -73,6 +76,7 @@ impl<'s> Checker<'s> {
             },
         );
         let place = place_of(level, slot, boxed);
+        self.struct_statics(def, &st, out);
         let maker = self.struct_maker(def, &st);
         // An empty cell first, so that a default may make an instance of this struct.
         out.push(St {
@@ -347,19 +351,21 @@ impl<'s> Checker<'s> {
             this_return: None,
         });
         self.push_scope();
+        self.bind_statics(st);
         let mut body = Vec::new();
         let mut loads = Vec::new();
         for s in &def.body {
             let StmtKind::VarDecl { ty, vars } = &s.kind else {
-                if !matches!(s.kind, StmtKind::Empty | StmtKind::Function(_)) {
+                if !matches!(
+                    s.kind,
+                    StmtKind::Empty | StmtKind::Function(_) | StmtKind::Static(_)
+                ) {
                     self.diags.push(
                         err(
                             s.span,
                             "a struct's body holds fields, methods and `operator init` only",
                         )
-                        .with_note(
-                            "DQ's structs have no statements of their own, nor `static` members yet",
-                        ),
+                        .with_note("a statement belongs in a method or in `operator init`"),
                     );
                 }
                 continue;
@@ -557,5 +563,217 @@ impl<'s> Checker<'s> {
                 )
             }
         }
+    }
+}
+
+/// Static members: variables and functions of the struct itself, declared in the struct's
+/// declaring scope under qualified names (`Name.x`).
+impl<'s> Checker<'s> {
+    /// Checks the `static` members of `def` where the struct is declared, each in a scope of
+    /// its own that is then taken out: their names are the struct's, not the scope's.
+    fn struct_statics(&mut self, def: &StructDef, st: &StructType, out: &mut Vec<St>) {
+        for s in &def.body {
+            let StmtKind::Static(inner) = &s.kind else {
+                continue;
+            };
+            if !matches!(inner.kind, StmtKind::VarDecl { .. } | StmtKind::Function(_)) {
+                self.diags.push(err(
+                    inner.span,
+                    "`static` applies to a variable or a function declaration",
+                ));
+                continue;
+            }
+            self.push_scope();
+            self.bind_statics(st);
+            self.stmt(inner, out);
+            // Not `pop_scope`: the slots stay taken, as the struct's for good.
+            let scope = self.session.scopes.pop().unwrap_or_default();
+            let info = &mut self.session.structs[st.id as usize];
+            for (name, bindings) in scope.names {
+                for b in bindings {
+                    if !matches!(b.meaning, Meaning::Field { .. })
+                        && !info
+                            .statics
+                            .iter()
+                            .any(|(n, old)| *n == name && same_binding(old, &b))
+                    {
+                        info.statics.push((name.clone(), b));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Binds the static members of `st` in the innermost scope (for the struct's own code).
+    pub(super) fn bind_statics(&mut self, st: &StructType) {
+        let statics = self.session.structs[st.id as usize].statics.clone();
+        for (name, b) in statics {
+            // The binding's own span is not used: lookups give its meaning.
+            let span = Span::new(0, 0, 0);
+            self.bind(&ast::Ident { name, span }, b);
+        }
+    }
+
+    /// The struct that `e` names, when it is a struct's name (as in `Name.x`).
+    pub(super) fn struct_named(&self, e: &ast::Expr) -> Option<Rc<StructType>> {
+        let ast::ExprKind::Name(id) = &e.kind else {
+            return None;
+        };
+        // The innermost scope that has the name decides (its constructors are there too).
+        let groups = self.lookup(&id.name);
+        groups.first()?.iter().find_map(|b| match b {
+            Binding {
+                meaning: Meaning::Struct { .. },
+                ty: Type::Struct(st),
+            } => Some(st.clone()),
+            _ => None,
+        })
+    }
+
+    /// The static members of `st` named `field`, or the error that there is none.
+    fn statics_named(&mut self, st: &StructType, field: &ast::Ident) -> Vec<Binding> {
+        let info = &self.session.structs[st.id as usize];
+        let found: Vec<Binding> = info
+            .statics
+            .iter()
+            .filter(|(n, _)| *n == field.name)
+            .map(|(_, b)| b.clone())
+            .collect();
+        if found.is_empty() {
+            let names = info.statics.iter().map(|(n, _)| &**n);
+            let suggestion = crate::suggest::closest(&field.name, names).map(str::to_string);
+            let mut d = err(
+                field.span,
+                format!("{} has no static member `{}`", st.name, field.name),
+            );
+            d = match suggestion {
+                Some(s) => d.with_note(format!("did you mean `{s}`?")),
+                None => d.with_note(format!(
+                    "`{}.name` reads a `static` member; a field is read from an instance",
+                    st.name
+                )),
+            };
+            self.diags.push(d);
+        }
+        found
+    }
+
+    /// `Name.x`: a static variable, or a static function as a value.
+    pub(super) fn static_member(
+        &mut self,
+        st: &StructType,
+        field: &ast::Ident,
+        span: Span,
+    ) -> (Ex, Type) {
+        let found = self.statics_named(st, field);
+        match found.as_slice() {
+            [] => (ex(ExKind::Const(Value::Void), span), Type::Error),
+            [b] => (self.function_value(b, span), b.ty.clone()),
+            _ => {
+                self.diags.push(err(
+                    field.span,
+                    format!(
+                        "`{}.{}` has {} overloads; which one is meant here is unclear",
+                        st.name,
+                        field.name,
+                        found.len()
+                    ),
+                ));
+                (ex(ExKind::Const(Value::Void), span), Type::Error)
+            }
+        }
+    }
+
+    /// `Name.f(args)`: a call of a static function, overloaded as any call.
+    pub(super) fn static_call(
+        &mut self,
+        st: &StructType,
+        field: &ast::Ident,
+        args: &[ast::Arg],
+        span: Span,
+    ) -> (Ex, Type) {
+        let found = self.statics_named(st, field);
+        if found.is_empty() {
+            return (ex(ExKind::Const(Value::Void), span), Type::Error);
+        }
+        let cands: Vec<(Binding, Rc<Signature>)> = found
+            .into_iter()
+            .filter_map(|b| match &b.meaning {
+                Meaning::Function { sig, .. } => Some((b.clone(), sig.clone())),
+                _ => None,
+            })
+            .collect();
+        let checked: Vec<(Option<ast::Ident>, ArgVal, Span)> = args
+            .iter()
+            .map(|a| (a.name.clone(), self.check_arg(a), a.value.span))
+            .collect();
+        if cands.is_empty() {
+            let (f, ft) = self.static_member(st, field, field.span);
+            return self.call_value_checked(f, ft, field.span, checked, span);
+        }
+        match self.try_overloads(&cands, &checked) {
+            Some(r) => self.finish_call(r, checked, span),
+            None => {
+                let name = format!("{}.{}", st.name, field.name);
+                self.no_match(&name, field.span, &cands, &checked);
+                (ex(ExKind::Const(Value::Void), span), Type::Error)
+            }
+        }
+    }
+
+    /// `Name.x = value` or `Name.x op= value` on a static variable.
+    pub(super) fn assign_static(
+        &mut self,
+        op: Option<ast::BinaryOp>,
+        st: &StructType,
+        field: &ast::Ident,
+        value: &ast::Expr,
+        span: Span,
+    ) -> (Ex, Type) {
+        let found = self.statics_named(st, field);
+        let var = found.iter().find_map(|b| match b.meaning {
+            Meaning::Var { level, slot, boxed } => Some((level, slot, boxed, b.ty.clone())),
+            _ => None,
+        });
+        let Some((level, slot, boxed, ty)) = var else {
+            if !found.is_empty() {
+                self.diags.push(err(
+                    field.span,
+                    format!(
+                        "`{}.{}` is a function and cannot be assigned",
+                        st.name, field.name
+                    ),
+                ));
+            }
+            let _ = self.expr(value, None);
+            return (ex(ExKind::Const(Value::Void), span), Type::Error);
+        };
+        let place = self.resolve_place(level, slot, boxed, field.span);
+        match op {
+            None => {
+                let (v, vt) = self.expr(value, Some(&ty));
+                let v = self.coerce(v, &vt, &ty, value.span, "in this assignment");
+                (ex(ExKind::Store(place, Box::new(v)), span), ty)
+            }
+            Some(op) => {
+                let (bop, v) = self.compound(op, &ty, value, span);
+                let update = ExKind::Update {
+                    place,
+                    op: bop,
+                    value: Box::new(v),
+                    yield_old: false,
+                };
+                (ex(update, span), ty)
+            }
+        }
+    }
+}
+
+/// Whether two bindings are one declaration (a redeclared static replaces the old).
+fn same_binding(a: &Binding, b: &Binding) -> bool {
+    match (&a.meaning, &b.meaning) {
+        (Meaning::Var { slot: x, .. }, Meaning::Var { slot: y, .. }) => x == y,
+        (Meaning::Function { slot: x, .. }, Meaning::Function { slot: y, .. }) => x == y,
+        _ => false,
     }
 }

@@ -101,6 +101,9 @@ pub enum StmtKind {
     Import(Import),
     /// `struct Name { … }`: a user-defined type (see [`StructDef`]).
     Struct(Rc<StructDef>),
+    /// `static T x = …;` or `static T f(…) {…}` in a struct's body: one variable or function
+    /// of the struct, not of each instance, read as `Name.x`.
+    Static(Box<Stmt>),
     /// `include "file";`: the file's text, checked as if written here (top level only).
     Include {
         path: Rc<str>,

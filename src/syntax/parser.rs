@@ -959,6 +959,7 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
         own_token_stmt.boxed(),
         super::structs::struct_def(ident.clone(), block_body.clone(), sp).boxed(),
         super::structs::operator_init(ty.clone(), params.clone(), block_body.clone(), sp).boxed(),
+        super::structs::static_member(stmt.clone()).boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),
         expr.clone().then_ignore(semi()).map(StmtKind::Expr).boxed(),

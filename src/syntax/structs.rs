@@ -31,6 +31,15 @@ pub(super) fn struct_def<E: SyntaxError>(
         })
 }
 
+/// `static` before a declaration or a function definition (`static` is an identifier too).
+pub(super) fn static_member<E: SyntaxError>(
+    stmt: impl Parser<'static, In, Stmt, Ex<E>> + Clone + 'static,
+) -> impl Parser<'static, In, StmtKind, Ex<E>> + Clone {
+    select! { Token::Ident(name) if &*name == "static" => () }
+        .ignore_then(stmt)
+        .map(|s| StmtKind::Static(Box::new(s)))
+}
+
 /// `void operator init(params) { … }`: a struct's constructor, a function named
 /// `operator init` (the checker accepts it only in a struct's body).
 pub(super) fn operator_init<E: SyntaxError>(

@@ -191,6 +191,7 @@ fn st(s: &Stmt) -> String {
         StmtKind::Import(Import::File { path, .. }) => format!("(import {path:?})"),
         StmtKind::Include { path, .. } => format!("(include {path:?})"),
         StmtKind::Struct(d) => format!("(struct {} {})", d.name.name, block(&d.body)),
+        StmtKind::Static(s) => format!("(static {})", st(s)),
     }
 }
 
@@ -852,6 +853,14 @@ fn structs_parse_and_operator_definitions_are_named_in_one_error() {
     assert_eq!(
         p("struct P { real x = 1, y; P next; } P p = new P;"),
         "(struct P {(decl real x=1 y) (decl P next)}) (decl P p=(new P))"
+    );
+    assert_eq!(
+        p("struct S { static int n = 1; static int f() { return n; } }"),
+        "(struct S {(static (decl int n=1)) (static (fn int f() {(return n)}))})"
+    );
+    assert_eq!(
+        p("int static = 1; static = 2;"),
+        "(decl int static=1) (= static 2);"
     );
     let src = "triple operator * (triple a, triple b) { return a; }\nreal y = 2;";
     assert_eq!(
