@@ -856,7 +856,7 @@ fn structs_parse_and_operator_definitions_are_named_in_one_error() {
     );
     assert_eq!(
         p("struct S { static int n = 1; static int f() { return n; } }"),
-        "(struct S {(static (decl int n=1)) (static (fn int f() {(return n)}))})"
+        "(struct S {(static (decl int n=1)) (static (fn f int () {(return n)}))})"
     );
     assert_eq!(
         p("int static = 1; static = 2;"),
