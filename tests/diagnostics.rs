@@ -79,6 +79,7 @@ cases! {
     struct_null_field => 1,
     struct_method_misuse => 1,
     struct_static_misuse => 1,
+    user_operator_misuse => 1,
 }
 
 #[test]

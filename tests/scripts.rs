@@ -83,4 +83,6 @@ scripts!(
     structs,
     struct_methods,
     struct_statics,
+    user_operators,
+    struct_typedefs,
 );

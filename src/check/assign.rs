@@ -57,6 +57,11 @@ impl<'s> Checker<'s> {
         span: Span,
     ) -> (Ex, Type) {
         let k = |kind| ex(kind, span);
+        if let Some(bop) = op {
+            if let Some(desugared) = self.compound_on_struct(bop, target, value, span) {
+                return desugared;
+            }
+        }
         match &target.kind {
             ExprKind::Name(id) => {
                 if let Some(Binding {
@@ -199,6 +204,51 @@ impl<'s> Checker<'s> {
                 (k(ExKind::Const(Value::Void)), Type::Error)
             }
         }
+    }
+
+    /// `a op= b` on a struct `a` is `a = a op b` (with the user's operator, as in Asymptote),
+    /// when `a` is a target that reads the same twice: a variable, or fields and elements of
+    /// one at plain indices.
+    fn compound_on_struct(
+        &mut self,
+        op: BinaryOp,
+        target: &Expr,
+        value: &Expr,
+        span: Span,
+    ) -> Option<(Ex, Type)> {
+        fn plain(e: &Expr) -> bool {
+            match &e.kind {
+                ExprKind::Name(_) | ExprKind::Int(_) => true,
+                ExprKind::Field { target, .. } => plain(target),
+                ExprKind::Index { target, index } => plain(target) && plain(index),
+                _ => false,
+            }
+        }
+        if !matches!(
+            target.kind,
+            ExprKind::Name(_) | ExprKind::Field { .. } | ExprKind::Index { .. }
+        ) {
+            return None;
+        }
+        // The target's type, its diagnostics left to the real check below.
+        let before = self.diags.len();
+        let (_, t) = self.expr(target, None);
+        self.diags.truncate(before);
+        if !matches!(t, Type::Struct(_)) {
+            return None;
+        }
+        if !plain(target) {
+            self.diags.push(err(
+                target.span,
+                format!("`{}=` on a struct needs a variable, a field or an element at a plain index", op.symbol()),
+            ).with_note(format!("write `x = x {} y` with the target named once in a variable", op.symbol())));
+            return Some((ex(ExKind::Const(Value::Void), span), Type::Error));
+        }
+        let combined = Expr {
+            kind: ExprKind::Binary(op, Box::new(target.clone()), Box::new(value.clone())),
+            span,
+        };
+        Some(self.assign(None, target, &combined, span))
     }
 
     /// `target op= value`: the operation and the right operand widened for it.

@@ -58,6 +58,10 @@ impl<'s> Checker<'s> {
                 x
             }
             None => {
+                let x = match self.user_cast(x, from, to) {
+                    Ok(converted) => return converted,
+                    Err(x) => x,
+                };
                 let mut d = err(span, format!("expected {to} {verb}, found {from}"));
                 d = d.with_label(format!("this is {from}"));
                 if from.widening_cost(to).is_none() && to.widening_cost(from).is_some() {
@@ -148,6 +152,10 @@ impl<'s> Checker<'s> {
                 return (self.coerce(x, &from, &to, s, "by the cast"), to);
             }
         }
+        let value = match self.user_explicit_cast(value, arg.value.span, &to, span) {
+            Ok(done) => return done,
+            Err(value) => value,
+        };
         // An explicit conversion: the one-argument functions named after the type.
         let name = to.to_string();
         let cands: Vec<_> = self

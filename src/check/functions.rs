@@ -46,6 +46,25 @@ impl<'s> Checker<'s> {
             );
             return;
         }
+        if let Some(symbol) = name.name.strip_prefix("operator") {
+            let n = def.params.len();
+            let fits = match symbol {
+                "cast" | "ecast" => n == 1,
+                "-" => n == 1 || n == 2,
+                _ => n == 2,
+            };
+            if !fits {
+                let wanted = match symbol {
+                    "cast" | "ecast" => "one parameter",
+                    "-" => "one parameter (negation) or two",
+                    _ => "two parameters",
+                };
+                self.diags.push(err(
+                    name.span,
+                    format!("`operator {symbol}` takes {wanted}, not {n}"),
+                ));
+            }
+        }
         let sig = Rc::new(self.signature_of(def, name.name.clone()));
         let level = self.level();
         let boxed = self.in_cell(&name.name);

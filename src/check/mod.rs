@@ -32,6 +32,7 @@ mod session;
 mod statements;
 mod structs;
 mod talk;
+mod user_operators;
 
 pub use session::{well_known, Mark, Session};
 

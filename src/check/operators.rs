@@ -27,6 +27,18 @@ impl<'s> Checker<'s> {
         expected: Option<&Type>,
     ) -> (Ex, Type) {
         let (v, t) = self.expr(x, expected);
+        if op == UnaryOp::Neg && t != Type::Error {
+            let operand = (v, t);
+            if let Some(done) = self.user_operator("-", &[&operand], span) {
+                return done;
+            }
+            let (v, t) = operand;
+            return self.builtin_unary(op, v, t, span);
+        }
+        self.builtin_unary(op, v, t, span)
+    }
+
+    fn builtin_unary(&mut self, op: UnaryOp, v: Ex, t: Type, span: Span) -> (Ex, Type) {
         match op {
             UnaryOp::Plus => {
                 if !negatable(&t) {
@@ -141,11 +153,16 @@ impl<'s> Checker<'s> {
         rspan: Span,
     ) -> (Ex, Type) {
         use Type::*;
+        if l.1 == Error || r.1 == Error {
+            return (l.0, Error);
+        }
+        if !self.dq_operators_only {
+            if let Some(done) = self.user_operator(op.symbol(), &[&l, &r], span) {
+                return done;
+            }
+        }
         let (x, lt) = l;
         let (y, rt) = r;
-        if lt == Error || rt == Error {
-            return (x, Error);
-        }
         let mk = |this: &mut Self, bop: BinOp, x: Ex, y: Ex, t: Type| -> (Ex, Type) {
             let e = ex(ExKind::Binary(bop, Box::new(x), Box::new(y)), span);
             (this.fold(e), t)

@@ -101,6 +101,13 @@ impl<'s> Checker<'s> {
             };
             let Some(name) = &f.name else { continue };
             let constructor = &*name.name == CONSTRUCTOR;
+            if !constructor && name.name.starts_with("operator") {
+                self.diags.push(
+                    err(name.span, "an operator is defined outside the struct")
+                        .with_note("move it after the struct: `V operator +(V a, V b) { … }`"),
+                );
+                continue;
+            }
             let mut sig = self.signature_of(f, name.name.clone());
             let level = self.level();
             let (sig, ty) = if constructor {

@@ -958,7 +958,7 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
     let stmt_kind = choice((
         own_token_stmt.boxed(),
         super::structs::struct_def(ident.clone(), block_body.clone(), sp).boxed(),
-        super::structs::operator_init(ty.clone(), params.clone(), block_body.clone(), sp).boxed(),
+        super::structs::operator_def(ty.clone(), params.clone(), block_body.clone(), sp).boxed(),
         super::structs::static_member(stmt.clone()).boxed(),
         fun_def.boxed(),
         decl.clone().then_ignore(semi()).map(|s| s.kind).boxed(),

@@ -40,27 +40,44 @@ pub(super) fn static_member<E: SyntaxError>(
         .map(|s| StmtKind::Static(Box::new(s)))
 }
 
-/// `void operator init(params) { … }`: a struct's constructor, a function named
-/// `operator init` (the checker accepts it only in a struct's body).
-pub(super) fn operator_init<E: SyntaxError>(
+/// `T operator OP(params) { … }`: a user-defined operator, a function named `operator` and
+/// the operator's symbol (`operator*`, `operatorcast`); with `init`, a struct's constructor
+/// (the checker accepts that only in a struct's body).
+pub(super) fn operator_def<E: SyntaxError>(
     ty: Boxed<'static, 'static, In, TypeExpr, Ex<E>>,
     params: Boxed<'static, 'static, In, Vec<Param>, Ex<E>>,
     block_body: Boxed<'static, 'static, In, Vec<Stmt>, Ex<E>>,
     sp: impl Fn(SimpleSpan) -> Span + Clone + 'static,
 ) -> impl Parser<'static, In, StmtKind, Ex<E>> + Clone {
     let sp2 = sp.clone();
+    let symbol = select! {
+        Token::Ident(name) if &*name == "init" => CONSTRUCTOR,
+        Token::Ident(name) if &*name == "cast" => "operatorcast",
+        Token::Ident(name) if &*name == "ecast" => "operatorecast",
+        Token::Plus => "operator+",
+        Token::Minus => "operator-",
+        Token::Star => "operator*",
+        Token::Slash => "operator/",
+        Token::Hash => "operator#",
+        Token::Percent => "operator%",
+        Token::Caret => "operator^",
+        Token::StarStar => "operator^",
+        Token::EqEq => "operator==",
+        Token::Ne => "operator!=",
+        Token::Lt => "operator<",
+        Token::Le => "operator<=",
+        Token::Gt => "operator>",
+        Token::Ge => "operator>=",
+    };
     ty.then_ignore(select! { Token::Ident(name) if &*name == "operator" => () })
-        .then(
-            select! { Token::Ident(name) if &*name == "init" => () }
-                .map_with(move |_, e| sp2(e.span())),
-        )
+        .then(symbol.map_with(move |name, e| (name, sp2(e.span()))))
         .then(params)
         .then(block_body)
-        .map_with(move |(((ret, init_span), params), body), e| {
+        .map_with(move |(((ret, (name, at)), params), body), e| {
             StmtKind::Function(Rc::new(FunctionDef {
                 name: Some(Ident {
-                    name: CONSTRUCTOR.into(),
-                    span: init_span,
+                    name: name.into(),
+                    span: at,
                 }),
                 ret,
                 params,
@@ -72,3 +89,8 @@ pub(super) fn operator_init<E: SyntaxError>(
 
 /// The name a constructor's definition is given: no identifier, so no other function.
 pub const CONSTRUCTOR: &str = "operator init";
+
+/// The name of the user-defined operator `symbol` (`operator*` for `*`).
+pub fn operator_name(symbol: &str) -> String {
+    format!("operator{symbol}")
+}

@@ -862,10 +862,14 @@ fn structs_parse_and_operator_definitions_are_named_in_one_error() {
         p("int static = 1; static = 2;"),
         "(decl int static=1) (= static 2);"
     );
-    let src = "triple operator * (triple a, triple b) { return a; }\nreal y = 2;";
+    assert_eq!(
+        p("triple operator * (triple a, triple b) { return a; }"),
+        "(fn operator* triple (triple a, triple b) {(return a)})"
+    );
+    let src = "guide operator --(pair a, pair b) { return a .. b; }\nreal y = 2;";
     assert_eq!(
         errs(src),
-        ["syntax error: `operator` definitions are Asymptote's, not available in DQ"]
+        ["syntax error: this `operator` definition is Asymptote's, not available in DQ"]
     );
     // Variables of those names are still variables.
     assert!(errs("real operator = 2; real struct = 3; real z = operator + (struct);").is_empty());

@@ -39,6 +39,27 @@ fn block_end(tokens: &[(Token, Span)], from: usize) -> usize {
     tokens.len().saturating_sub(1)
 }
 
+/// Whether `T operator X(` with this X is a definition DQ has (see `structs::operator_def`).
+fn definable(t: &Token) -> bool {
+    use Token::*;
+    matches!(
+        t,
+        Plus | Minus
+            | Star
+            | Slash
+            | Hash
+            | Percent
+            | Caret
+            | StarStar
+            | EqEq
+            | Ne
+            | Lt
+            | Le
+            | Gt
+            | Ge
+    ) || ["init", "cast", "ecast"].iter().any(|n| is_ident(t, n))
+}
+
 fn is_ident(t: &Token, name: &str) -> bool {
     matches!(t, Token::Ident(n) if &**n == name)
 }
@@ -53,9 +74,9 @@ pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
         let after_next = tokens.get(i + 2).map(|(t, _)| t);
         let prev = i.checked_sub(1).map(|p| &tokens[p].0);
         // `T operator OP (`: a variable named `operator` stays usable.
-        // `void operator init(` is a struct's constructor, which DQ has.
+        // DQ has the operators of `structs::operator_def`; only the others are named here.
         let is_operator = is_ident(tok, "operator")
-            && !next.is_some_and(|t| is_ident(t, "init"))
+            && !next.is_some_and(definable)
             && matches!(prev, Some(Token::Ident(_) | Token::RBracket))
             && !matches!(
                 next,
@@ -67,11 +88,11 @@ pub(crate) fn scan(tokens: &[(Token, Span)]) -> Vec<Unsupported> {
                 Diagnostic::new(
                     Phase::Syntax,
                     *span,
-                    "`operator` definitions are Asymptote's, not available in DQ",
+                    "this `operator` definition is Asymptote's, not available in DQ",
                 )
                 .with_label("defines an operator")
                 .with_note(
-                    "DQ's operators are built in for its types; write a named function instead",
+                    "DQ defines + - * / # % ^ == != < <= > >=, cast, ecast and init; write a named function for this one",
                 ),
             )
         } else {

@@ -1,6 +1,6 @@
-// An operator defined by the script: DQ's operators are its own.
-triple operator * (triple a, triple b) {
-  return (a.x * b.x, a.y * b.y, a.z * b.z);
+// An operator DQ does not let a script define: `--` (a path join) is DQ's own.
+guide operator --(pair a, pair b) {
+  return a .. b;
 }
 
-write((1, 2, 3) * (4, 5, 6));
+draw((0, 0) -- (1, 1));
