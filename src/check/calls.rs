@@ -133,6 +133,11 @@ impl<'s> Checker<'s> {
         }
         self.written_transforms(callee, &mut checked);
         if let ExprKind::Name(id) = &callee.kind {
+            if let Some(st) = self.method_named(&id.name) {
+                // `m(args)` in a method is `this.m(args)`.
+                let this = self.this_value(id.span);
+                return self.struct_method_call(this, st, id.span, id, args, span);
+            }
             let groups = self.lookup(&id.name);
             if groups.is_empty() {
                 self.unknown_name(id);
@@ -156,7 +161,7 @@ impl<'s> Checker<'s> {
                             }
                             shadowing_var = true;
                         }
-                        Meaning::Type | Meaning::Struct { .. } => {}
+                        Meaning::Type | Meaning::Struct { .. } | Meaning::Method { .. } => {}
                     }
                 }
                 if let Some(r) = self.try_overloads(&level_cands, &checked) {

@@ -357,12 +357,23 @@ impl<'s> Checker<'s> {
             self.unknown_name(id);
             return (ex(ExKind::Const(Value::Void), span), Type::Error);
         };
-        if let Some(Binding {
-            meaning: Meaning::Field { st, slot },
-            ty,
-        }) = first.first()
-        {
-            return (self.field_of_this(st, *slot, span), ty.clone());
+        match first.first() {
+            Some(Binding {
+                meaning: Meaning::Field { st, slot },
+                ty,
+            }) => return (self.field_of_this(st, *slot, span), ty.clone()),
+            Some(Binding {
+                meaning: Meaning::Method { .. },
+                ..
+            }) => {
+                self.diags.push(
+                    err(span, format!("`{}` is a method: call it", id.name)).with_note(
+                        "a method is no value of its own in DQ; wrap it in a function to pass it",
+                    ),
+                );
+                return (ex(ExKind::Const(Value::Void), span), Type::Error);
+            }
+            _ => {}
         }
         // A variable shadows everything outside its scope.
         if let Some(b) = first
@@ -429,7 +440,9 @@ impl<'s> Checker<'s> {
                 ex(ExKind::Load(p), span)
             }
             Meaning::Field { st, slot } => self.field_of_this(st, *slot, span),
-            Meaning::Type | Meaning::Struct { .. } => ex(ExKind::Const(Value::Void), span),
+            Meaning::Type | Meaning::Struct { .. } | Meaning::Method { .. } => {
+                ex(ExKind::Const(Value::Void), span)
+            }
         }
     }
 }

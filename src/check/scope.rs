@@ -42,6 +42,8 @@ pub(super) enum Meaning {
         st: Rc<crate::types::StructType>,
         slot: u32,
     },
+    /// Inside a method or constructor: the struct's methods of this name, called on `this`.
+    Method { st: Rc<crate::types::StructType> },
 }
 
 #[derive(Clone, Debug)]
@@ -251,7 +253,7 @@ impl<'s> Checker<'s> {
             (Meaning::Function { .. }, None) => Some("a function"),
             (Meaning::Var { .. }, _) => Some("a variable"),
             (Meaning::Type | Meaning::Struct { .. }, _) => Some("a type"),
-            (Meaning::Builtin { .. } | Meaning::Field { .. }, _) => None,
+            (Meaning::Builtin { .. } | Meaning::Field { .. } | Meaning::Method { .. }, _) => None,
         });
         if let Some(old) = clash {
             let mut d = err(

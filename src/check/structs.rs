@@ -198,8 +198,20 @@ impl<'s> Checker<'s> {
         }
     }
 
-    /// Binds the fields of `st` in the innermost scope, for a method's body.
+    /// Binds the fields and methods of `st` in the innermost scope, for a method's body.
     pub(super) fn bind_fields(&mut self, st: &Rc<StructType>, span: Span) {
+        let mut names: Vec<Rc<str>> = self.session.structs[st.id as usize]
+            .methods
+            .iter()
+            .map(|m| m.name.clone())
+            .collect();
+        names.sort();
+        names.dedup();
+        for name in names {
+            let meaning = Meaning::Method { st: st.clone() };
+            let ty = Type::Error;
+            self.bind(&ast::Ident { name, span }, Binding { meaning, ty });
+        }
         let fields = self.session.structs[st.id as usize].fields.clone();
         for (slot, (name, ty)) in fields.into_iter().enumerate() {
             let meaning = Meaning::Field {
@@ -330,6 +342,16 @@ impl<'s> Checker<'s> {
                 (ex(ExKind::Const(Value::Void), span), Type::Error)
             }
         }
+    }
+
+    /// The struct whose method `name` is, when the innermost binding of `name` is one (in the
+    /// body of a method).
+    pub(super) fn method_named(&self, name: &str) -> Option<Rc<StructType>> {
+        let groups = self.lookup(name);
+        groups.first()?.iter().find_map(|b| match &b.meaning {
+            Meaning::Method { st } => Some(st.clone()),
+            _ => None,
+        })
     }
 
     /// Whether the declaration of `st` is visible here (and so its methods' variables).

@@ -54,3 +54,16 @@ real area(real w, real h) {
   return r.area();
 }
 write(area(3, 4));
+
+// A method calls another by its name alone: `width()` is `this.width()`.
+struct Span {
+  real lo = 0, hi = 1;
+  real width() { return hi - lo; }
+  real half() { return width() / 2; }
+  real mid() { return lo + half(); }
+  bool wider(Span o) { return width() > o.width(); }
+}
+Span s;
+s.hi = 5;
+write(s.half(), s.mid());
+write(s.wider(new Span));
