@@ -668,7 +668,7 @@ pub fn runtime_diagnostic(e: RtError) -> Diagnostic {
 }
 
 /// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
-/// functions, and arrays that are empty or whose elements differ in type.
+/// functions, struct instances and `null`, and arrays that are empty or whose elements differ in type.
 ///
 /// ```
 /// use dq::{interpreter::value_type, Type, Value};
@@ -712,8 +712,8 @@ pub fn value_type(value: &Value) -> Option<Type> {
             }
             Type::Array(Rc::new(first))
         }
-        Value::Struct(inst) => Type::Struct(inst.ty.clone()),
-        Value::Null => Type::Null,
+        // A struct is a type of the script that declared it: a host cannot declare one.
+        Value::Struct(_) | Value::Null => return None,
         Value::Cell(c) => return value_type(&c.borrow()),
     })
 }

@@ -154,7 +154,7 @@ impl<'s> Checker<'s> {
         }
         let value = match self.user_explicit_cast(value, arg.value.span, &to, span) {
             Ok(done) => return done,
-            Err(value) => value,
+            Err(value) => *value,
         };
         // An explicit conversion: the one-argument functions named after the type.
         let name = to.to_string();

@@ -52,6 +52,15 @@ impl<'s> Checker<'s> {
     pub(super) fn struct_decl(&mut self, def: &Rc<StructDef>, out: &mut Vec<St>) {
         let name = &def.name;
         let span = def.span;
+        if Type::from_name(&name.name).is_some() {
+            self.diags.push(err(
+                name.span,
+                format!(
+                    "`{}` is a built-in type; a struct needs a name of its own",
+                    name.name
+                ),
+            ));
+        }
         let id = self.session.structs.len() as u32;
         let st = Rc::new(StructType {
             id,

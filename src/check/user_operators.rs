@@ -109,17 +109,17 @@ impl<'s> Checker<'s> {
         value_span: Span,
         to: &Type,
         span: Span,
-    ) -> Result<(Ex, Type), ArgVal> {
+    ) -> Result<(Ex, Type), Box<ArgVal>> {
         let mut cands = self.user_functions(&operator_name("ecast"));
         cands.extend(self.user_functions(&operator_name("cast")));
         cands.retain(|(_, sig)| sig.ret == *to && sig.params.len() == 1);
         if cands.is_empty() {
-            return Err(value);
+            return Err(Box::new(value));
         }
         let mut args: Args = vec![(None, value, value_span)];
         match self.try_overloads(&cands, &args) {
             Some(chosen) => Ok(self.finish_call(chosen, args, span)),
-            None => Err(args.swap_remove(0).1),
+            None => Err(Box::new(args.swap_remove(0).1)),
         }
     }
 }
