@@ -715,7 +715,28 @@ impl<'a> Gen<'a> {
                 self.statement(0, 2);
             }
         }
+        self.struct_use();
         self.out
+    }
+
+    /// A struct at the end (its decisions after all others, so the program before it is the
+    /// one the same decisions always made): an instance made, its fields written, updated and
+    /// read, one shared through a second variable.
+    fn struct_use(&mut self) {
+        self.line(0, "struct Cell { real value = 1; int count; Cell next; }");
+        let name = self.fresh("c");
+        let e = self.expr(Ty::Real, 2);
+        self.line(0, &format!("Cell {name} = new Cell;"));
+        self.line(0, &format!("{name}.value = {e};"));
+        let k = self.int_literal();
+        self.line(0, &format!("{name}.count += {k};"));
+        let shared = self.fresh("c");
+        self.line(0, &format!("Cell {shared} = {name};"));
+        self.line(0, &format!("{shared}.next = new Cell;"));
+        self.line(
+            0,
+            &format!("write({name}.value * {name}.count + {name}.next.value);"),
+        );
     }
 }
 
