@@ -97,6 +97,7 @@ impl std::fmt::Display for DisplayLiteral<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self.0 {
             Value::Str(s) => write!(f, "\"{s}\""),
+            Value::Real(x) if *x == f64::NEG_INFINITY => f.write_str("-infinity"),
             v => write!(f, "{v}"),
         }
     }

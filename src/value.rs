@@ -2,6 +2,9 @@
 //! operation); strings, arrays, functions and drawing objects are shared behind `Rc`.
 
 use crate::algebra::{Dual, DualQuat, Quat, Vec2, Vec3};
+use crate::render::graph::{ScaleKind, TickModifier, TicksSpec};
+use crate::render::graph_legend::{FillType, LegendFrame, MarkerSpec};
+use crate::render::Join;
 use crate::render::{
     ArrowSpec, AxisPlacement, LabelSpec, Path2, Path3, Pen, PictureFlags, Position, Projection,
     Surface, Ticks3, Transform3,
@@ -12,7 +15,7 @@ use std::rc::Rc;
 
 mod function;
 mod instance;
-pub use function::{code_as, Cell, Closure, FunctionCode};
+pub use function::{Cell, Closure, UserCode};
 pub use instance::Instance;
 
 /// A shared, mutable array (arrays have reference semantics, as in Asymptote).
@@ -48,6 +51,16 @@ pub enum Value {
     Transform3(Rc<Transform3>),
     Axis(AxisPlacement),
     Ticks3(Ticks3),
+    /// graph's 2-D ticks.
+    Ticks(Rc<TicksSpec>),
+    TickModifier(TickModifier),
+    /// graph's `interpolate`: `operator --` (straight) or `operator ..` (smooth).
+    Interpolate(Join),
+    ScaleT(ScaleKind),
+    Marker(Rc<MarkerSpec>),
+    FillType(FillType),
+    /// `legend()`'s frame.
+    Frame(Rc<LegendFrame>),
     /// An instance of a user-defined struct, shared (reference semantics, as in Asymptote).
     Struct(Rc<Instance>),
     /// `null`: a struct variable that refers to no instance.
@@ -267,6 +280,13 @@ impl PartialEq for Value {
             (Transform3(a), Transform3(b)) => a == b,
             (Axis(a), Axis(b)) => a == b,
             (Ticks3(a), Ticks3(b)) => a == b,
+            (Ticks(a), Ticks(b)) => a == b,
+            (TickModifier(a), TickModifier(b)) => a == b,
+            (Interpolate(a), Interpolate(b)) => a == b,
+            (ScaleT(a), ScaleT(b)) => a == b,
+            (Marker(a), Marker(b)) => a == b,
+            (FillType(a), FillType(b)) => a == b,
+            (Frame(a), Frame(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
             (Struct(a), Struct(b)) => Rc::ptr_eq(a, b),
             (Null, Null) => true,
@@ -387,6 +407,24 @@ impl Value {
             Value::Ticks3(t) => {
                 let _ = write!(out, "{t}");
             }
+            Value::Ticks(_) => out.push_str("<ticks>"),
+            Value::TickModifier(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Interpolate(j) => out.push_str(match j {
+                Join::Straight => "operator --",
+                Join::Smooth => "operator ..",
+            }),
+            Value::ScaleT(s) => {
+                let _ = write!(out, "{s}");
+            }
+            Value::Marker(_) => out.push_str("<marker>"),
+            Value::FillType(t) => {
+                let _ = write!(out, "{t}");
+            }
+            Value::Frame(f) => {
+                let _ = write!(out, "<frame of a legend of {} entries>", f.entries.len());
+            }
             Value::Struct(inst) => {
                 let _ = write!(out, "<{}>", inst.ty.name);
             }
@@ -402,6 +440,64 @@ impl fmt::Display for Value {
         self.format_into(&mut s);
         f.write_str(&s)
     }
+}
+
+/// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
+/// functions, struct instances and `null`, and arrays that are empty or whose elements differ in type.
+///
+/// ```
+/// use dq::{interpreter::value_type, Type, Value};
+/// assert_eq!(value_type(&Value::Real(1.0)), Some(Type::Real));
+/// assert_eq!(value_type(&vec![1i64].into()).unwrap().to_string(), "int[]");
+/// assert_eq!(value_type(&Value::array(vec![])), None);
+/// ```
+pub fn value_type(value: &Value) -> Option<crate::types::Type> {
+    Some(match value {
+        Value::Void | Value::Function(_) => return None,
+        Value::Bool(_) => crate::types::Type::Bool,
+        Value::Int(_) => crate::types::Type::Int,
+        Value::Real(_) => crate::types::Type::Real,
+        Value::Pair(_) => crate::types::Type::Pair,
+        Value::Triple(_) => crate::types::Type::Triple,
+        Value::Dual(_) => crate::types::Type::Dual,
+        Value::Quat(_) => crate::types::Type::Quat,
+        Value::DualQuat(_) => crate::types::Type::DualQuat,
+        Value::Str(_) => crate::types::Type::String,
+        Value::Pen(_) => crate::types::Type::Pen,
+        Value::Path(_) => crate::types::Type::Path,
+        Value::Path3(_) => crate::types::Type::Path3,
+        Value::Surface(_) => crate::types::Type::Surface,
+        Value::Projection(_) => crate::types::Type::Projection,
+        Value::Light(_) => crate::types::Type::Light,
+        Value::Arrow(_) => crate::types::Type::Arrow,
+        Value::Cycle => crate::types::Type::Cycle,
+        Value::Label(_) => crate::types::Type::Label,
+        Value::Position(_) => crate::types::Type::Position,
+        Value::Picture(_) => crate::types::Type::Picture,
+        Value::Transform3(_) => crate::types::Type::Transform3,
+        Value::Axis(_) => crate::types::Type::AxisPlacement,
+        Value::Ticks3(_) => crate::types::Type::Ticks3,
+        Value::Ticks(_) => crate::types::Type::Ticks,
+        Value::TickModifier(_) => crate::types::Type::TickModifier,
+        Value::Interpolate(_) => crate::types::Type::Interpolate,
+        Value::ScaleT(_) => crate::types::Type::ScaleT,
+        Value::Marker(_) => crate::types::Type::Marker,
+        Value::FillType(_) => crate::types::Type::FillType,
+        Value::Frame(_) => crate::types::Type::Frame,
+        Value::Array(a) => {
+            let items = a.borrow();
+            let first = value_type(items.first()?)?;
+            for v in items.iter().skip(1) {
+                if value_type(v)? != first {
+                    return None;
+                }
+            }
+            crate::types::Type::Array(Rc::new(first))
+        }
+        // A struct is a type of the script that declared it: a host cannot declare one.
+        Value::Struct(_) | Value::Null => return None,
+        Value::Cell(c) => return value_type(&c.borrow()),
+    })
 }
 
 #[cfg(test)]

@@ -167,6 +167,41 @@ fn every_way_of_writing_fib_computes_it() {
     assert_eq!(output(source), "6765 6765 6765 6765 6765 6765 6765\n");
 }
 
+/// A body's locals of each plain type, each declaration one closure with what follows it (a
+/// call of one int argument inside it), between other statements; an error in a declared
+/// call keeps its span.
+#[test]
+fn plain_locals_declared_in_a_body_of_every_type() {
+    let source = "int twice(int n) { return 2 * n; }\n\
+        real f(real x) {\n\
+          real y = x * x;\n\
+          write(y);\n\
+          bool big = y > 10;\n\
+          int k = twice(3);\n\
+          dualquat q = point((1, 2, 3)) * point((4, 5, 6));\n\
+          write(q);\n\
+          if (big) return y + k;\n\
+          return -y - k;\n\
+        }\n\
+        write(f(4), f(1));\n\
+        write(point((1, 2, 3)) * point((4, 5, 6)));\n";
+    let out = output(source);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 6, "{out}");
+    assert_eq!(
+        (lines[0], lines[2], lines[4]),
+        ("16", "1", "22 -7"),
+        "{out}"
+    );
+    // The local holds what the same product computes at top level.
+    assert_eq!((lines[1], lines[3]), (lines[5], lines[5]), "{out}");
+    let (msg, at) = failure(
+        "int boom(int n) { return 1 # n; }\nint g(int n) { int a = boom(n); return a + 1; }\nwrite(g(0));",
+    );
+    assert!(msg.contains("division by zero"), "{msg}");
+    assert_eq!(at, "1 # n");
+}
+
 #[test]
 fn early_returns_in_every_position() {
     // Each function is written out in Rust below; both are asked for the same inputs.
@@ -434,6 +469,35 @@ fn a_long_chain_of_early_returns_runs_on_a_small_thread() {
     assert_eq!(out.unwrap(), "0 9998 -1\n");
 }
 
+/// 5,000 declarations in a body nest 5,000 closures deep (each runs what follows it): they
+/// run, and are freed, on a small thread.
+#[test]
+fn a_long_run_of_declarations_runs_on_a_small_thread() {
+    let body: String = (1..5000)
+        .map(|i| format!("  int v{i} = v{} + {i};\n", i - 1))
+        .collect();
+    let program =
+        format!("int f(int n) {{\n  int v0 = n;\n{body}  return v4999;\n}}\nwrite(f(0), f(7));\n");
+    let out = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || {
+            let mut dq = Interpreter::new();
+            dq.capture_output();
+            dq.set_limits(Limits {
+                max_memory: None,
+                ..Limits::default()
+            });
+            dq.run("decls.dq", &program)
+                .map_err(|d| dq.render(&d, false))?;
+            Ok::<_, String>(dq.take_output())
+        })
+        .unwrap()
+        .join()
+        .expect("the compiled declarations overflowed a 256 KiB stack");
+    // v4999 = n + (1 + 2 + … + 4999).
+    assert_eq!(out.unwrap(), "12497500 12497507\n");
+}
+
 #[test]
 fn sum_adds_ints_and_reals_in_place_and_reports_an_overflow() {
     assert_eq!(
@@ -457,4 +521,57 @@ fn a_push_in_its_slot_keeps_to_the_array_length_limit() {
     );
     assert_eq!(msg, "array of 6 elements exceeds the limit of 5");
     assert_eq!(at, "a.push(i)");
+}
+
+// ----- the IR's plain types -----
+
+/// The closure kinds compiling and running `source` made.
+fn kinds_made(source: &str) -> std::collections::BTreeSet<&'static str> {
+    dq::eval::census::start();
+    let mut dq = interpreter();
+    let result = dq.run("t.dq", source);
+    let made = dq::eval::census::take();
+    if let Err(d) = result {
+        panic!("{}", dq.render(&d, false));
+    }
+    made
+}
+
+#[test]
+fn a_conditional_of_any_plain_type_runs_plain_wherever_its_value_goes() {
+    // The checker keeps each node's plain type in the IR (`Ex::plain`), so a conditional of
+    // variables (whose form says nothing of their type) runs unboxed for every type the
+    // compiler holds plain, not only ints, even stored, declared or passed in a boxed place.
+    for (ty, a, b, kind, printed) in [
+        ("int", "3", "4", "int Ternary", "3 4"),
+        ("real", "1.5", "2.25", "real Ternary", "1.5 2.25"),
+        ("bool", "true", "false", "bool Ternary", "true false"),
+        (
+            "dualquat",
+            "dualquat(quat(1, 0, 0, 0), quat(0, 1, 2, 3))",
+            "dualquat(quat(0, 1, 0, 0), quat(0, 0, 0, 0))",
+            "dualquat Ternary",
+            "",
+        ),
+    ] {
+        let source = format!(
+            "{ty} a = {a}; {ty} b = {b}; bool c = true;\n\
+             {ty} r = c ? a : b; {ty} s; s = !c ? a : b;\n\
+             {}",
+            if printed.is_empty() {
+                "write(r == a && s == b);".to_string()
+            } else {
+                "write(r, s);".to_string()
+            }
+        );
+        let made = kinds_made(&source);
+        assert!(made.contains(kind), "{ty}: {made:?}");
+        assert!(!made.contains("boxed Ternary"), "{ty}: {made:?}");
+        let expected = if printed.is_empty() { "true" } else { printed };
+        assert_eq!(output(&source), format!("{expected}\n"), "{ty}");
+    }
+    // A conditional of a type held boxed stays boxed, and gives the same values.
+    let source = "pair a = (1, 2); pair b = (3, 4); bool c = false; pair r = c ? a : b; write(r);";
+    assert!(kinds_made(source).contains("boxed Ternary"));
+    assert_eq!(output(source), "(3,4)\n");
 }

@@ -80,6 +80,7 @@ scripts!(
     transforms2d,
     methods,
     strings,
+    graphs,
     structs,
     struct_methods,
     struct_statics,

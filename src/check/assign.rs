@@ -172,10 +172,17 @@ impl<'s> Checker<'s> {
                 let Some((f, ft)) = field_of(&ty, &field.name)
                     .filter(|(f, _)| !matches!(f, Field::DualComponent(_) | Field::DualParameter))
                 else {
-                    self.diags.push(err(
+                    let e = err(
                         field.span,
                         format!("{ty} has no assignable field `{}`", field.name),
-                    ));
+                    );
+                    // asy: "virtual field is read-only".
+                    let e = if ty == Type::Transform {
+                        e.with_note(super::expressions::fields_note(&ty))
+                    } else {
+                        e
+                    };
+                    self.diags.push(e);
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 };
                 if op.is_some() {
@@ -282,7 +289,9 @@ impl<'s> Checker<'s> {
             ));
         }
         match e.into_kind() {
-            ExKind::Binary(bop, l, r) | ExKind::Unboxed(_, bop, l, r)
+            ExKind::Binary(bop, l, r)
+            | ExKind::Unboxed(_, bop, l, r)
+            | ExKind::Inline(_, bop, l, r)
                 if matches!(l.kind, ExKind::Const(Value::Void)) =>
             {
                 (bop, *r)

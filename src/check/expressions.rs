@@ -1,6 +1,6 @@
 //! Expressions: the depth limit, literals, tuples, arrays, names as values, indexing and fields.
 
-use super::ir::{Ex, ExKind, Field};
+use super::ir::{Ex, ExKind, Field, PlainType};
 use super::scope::{Binding, Meaning};
 use super::{err, ex, Checker};
 use crate::syntax::ast::{self, BinaryOp, Expr, ExprKind, Span};
@@ -34,7 +34,10 @@ impl<'s> Checker<'s> {
             )
         };
         self.depth -= 1;
-        r
+        let (mut x, t) = r;
+        // The IR keeps the type the node's result has, where the evaluator holds it plain.
+        x.plain = PlainType::of(&t);
+        (x, t)
     }
 
     fn expr_inner(&mut self, e: &Expr, expected: Option<&Type>) -> (Ex, Type) {
@@ -325,6 +328,11 @@ impl<'s> Checker<'s> {
                         return (k(ExKind::ArrayLength(Box::new(x))), Type::Int);
                     }
                 }
+                if t == Type::Transform {
+                    if let Some(call) = self.transform_field(x.clone(), &field.name, span) {
+                        return (call, Type::Real);
+                    }
+                }
                 match field_of(&t, &field.name).or_else(|| self.talk_field(&t, &field.name)) {
                     Some((f, ft)) => {
                         if let ExKind::Const(v) = &x.kind {
@@ -447,6 +455,31 @@ impl<'s> Checker<'s> {
     }
 }
 
+/// The fields a value of type `t` has, for completion.
+pub fn field_names(t: &Type) -> Vec<&'static str> {
+    const NAMES: [&str; 14] = [
+        "x",
+        "y",
+        "z",
+        "w",
+        "a",
+        "b",
+        "q",
+        "qo",
+        "Q0",
+        "Q1",
+        "Q2",
+        "Q3",
+        "keepAspect",
+        "length",
+    ];
+    let array = matches!(t, Type::Array(_));
+    NAMES
+        .into_iter()
+        .filter(|n| field_of(t, n).is_some() || (array && *n == "length"))
+        .collect()
+}
+
 pub(super) fn field_of(t: &Type, name: &str) -> Option<(Field, Type)> {
     use Type::*;
     Some(match (t, name) {
@@ -472,7 +505,7 @@ pub(super) fn field_of(t: &Type, name: &str) -> Option<(Field, Type)> {
     })
 }
 
-fn fields_note(t: &Type) -> String {
+pub(super) fn fields_note(t: &Type) -> String {
     match t {
         Type::Pair => "a pair has .x and .y".into(),
         Type::Triple => "a triple has .x, .y and .z".into(),
@@ -481,6 +514,7 @@ fn fields_note(t: &Type) -> String {
         Type::DualQuat => "a dualquat has .q, .qo (quats) and .Q0 … .Q3 (duals)".into(),
         Type::Array(_) => "an array has .length, .push(x), .pop() and .append(b)".into(),
         Type::Picture => "a picture has .keepAspect".into(),
+        Type::Transform => "a transform has .x, .y, .xx, .xy, .yx and .yy (read only)".into(),
         other => format!("{other} has no fields"),
     }
 }

@@ -23,12 +23,38 @@ pub enum Place {
     GlobalCell(u32),
 }
 
-pub use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, UnOp, Unboxed};
+pub use crate::operator::{BinOp, Conversion, ElemOp, ElemShape, Field, Inline, UnOp, Unboxed};
 
 #[derive(Clone, Debug)]
 pub struct Ex {
     pub kind: ExKind,
     pub span: Span,
+    /// The node's result type when it is one the evaluator holds plain, as the checker typed
+    /// it: the compiler runs, passes, stores and returns such a result without a value around
+    /// it (`None` where the checker made the node without a type at hand; the compiler then
+    /// reads what the node's form says, see `Repr::of`).
+    pub plain: Option<PlainType>,
+}
+
+/// A result type the evaluator holds plain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlainType {
+    Int,
+    Real,
+    DualQuat,
+    Bool,
+}
+
+impl PlainType {
+    pub fn of(t: &Type) -> Option<PlainType> {
+        match t {
+            Type::Int => Some(PlainType::Int),
+            Type::Real => Some(PlainType::Real),
+            Type::DualQuat => Some(PlainType::DualQuat),
+            Type::Bool => Some(PlainType::Bool),
+            _ => None,
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -69,6 +95,9 @@ pub enum ExKind {
     /// evaluator runs it (and such operands beneath it) on plain numbers, the hot path of
     /// loops and recursion.
     Unboxed(Unboxed, BinOp, Box<Ex>, Box<Ex>),
+    /// An arithmetic operation on two operands of one inline type (dual, quat, pair, …) that
+    /// runs on values, its operand type kept so that the evaluator decides the operation once.
+    Inline(Inline, BinOp, Box<Ex>, Box<Ex>),
     And(Box<Ex>, Box<Ex>),
     Or(Box<Ex>, Box<Ex>),
     Ternary(Box<Ex>, Box<Ex>, Box<Ex>),
@@ -216,6 +245,7 @@ impl crate::deep_drop::Operands for Ex {
             | ExKind::ArrayPop(v) => [Some(v), None, None],
             ExKind::Binary(_, a, b)
             | ExKind::Unboxed(_, _, a, b)
+            | ExKind::Inline(_, _, a, b)
             | ExKind::And(a, b)
             | ExKind::Or(a, b)
             | ExKind::MakePair(a, b)
@@ -253,6 +283,7 @@ impl crate::deep_drop::Operands for Ex {
         Ex {
             kind: ExKind::Const(Value::Void),
             span: span_of.span,
+            plain: None,
         }
     }
 }

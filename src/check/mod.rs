@@ -34,6 +34,7 @@ mod structs;
 mod talk;
 mod user_operators;
 
+pub use expressions::field_names;
 pub use session::{well_known, Mark, Session};
 
 use crate::diagnostic::{Diagnostic, Phase};
@@ -103,7 +104,11 @@ fn err(span: Span, msg: impl Into<String>) -> Diagnostic {
 }
 
 fn ex(kind: ExKind, span: Span) -> Ex {
-    Ex { kind, span }
+    Ex {
+        kind,
+        span,
+        plain: None,
+    }
 }
 
 impl<'s> Checker<'s> {

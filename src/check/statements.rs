@@ -310,6 +310,13 @@ impl<'s> Checker<'s> {
                 values: (0.0, 0.0),
             }),
             Type::Ticks3 => Value::Ticks3(crate::render::Ticks3::None),
+            Type::Ticks => Value::Ticks(Rc::new(crate::render::graph::TicksSpec::none())),
+            Type::TickModifier => Value::TickModifier(crate::render::graph::TickModifier::None),
+            Type::Interpolate => Value::Interpolate(crate::render::Join::Straight),
+            Type::ScaleT => Value::ScaleT(crate::render::graph::ScaleKind::Linear),
+            Type::Marker => Value::Marker(Rc::new(crate::render::graph_legend::MarkerSpec::none())),
+            Type::FillType => Value::FillType(crate::render::graph_legend::FillType::NoFill),
+            Type::Frame => Value::Frame(Rc::new(crate::render::graph_legend::LegendFrame::empty())),
             Type::Arrow => Value::Arrow(crate::render::ArrowSpec::NONE),
             Type::Projection => {
                 Value::Projection(Rc::new(crate::render::Picture::new().projection))
@@ -318,6 +325,7 @@ impl<'s> Checker<'s> {
                 nu: 0,
                 nv: 0,
                 points: vec![],
+                colors: Default::default(),
             })),
             _ => Value::Void,
         };

@@ -46,6 +46,9 @@ impl Runtime for Machine {
     fn sync_picture(&mut self) {
         Machine::sync_picture(self)
     }
+    fn global_mut(&mut self, slot: u32) -> Option<&mut Value> {
+        self.globals.get_mut(slot as usize)
+    }
     fn host(&self) -> &Host {
         &self.host
     }

@@ -36,8 +36,12 @@ mod arrowhead;
 pub mod axes;
 pub mod bounds;
 mod bsp;
+mod clip;
 mod depth;
 mod encode;
+pub mod graph;
+mod graph_axis;
+pub mod graph_legend;
 mod hidden;
 pub mod intersect;
 pub mod label;
@@ -54,6 +58,7 @@ mod resolution;
 mod scene;
 mod screen;
 mod seams;
+mod shading;
 pub mod shapes;
 mod strokes;
 mod svg;
@@ -63,6 +68,7 @@ mod vector;
 mod view;
 
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
+pub use graph_axis::{AxisAt, AxisItem};
 pub use label::{LabelAlign, LabelSpec, Position};
 pub use output::exit_removing_partial_files;
 pub use path::{Cubic2, Cubic3, Join, Path2, Path3};
@@ -255,6 +261,13 @@ enum Item2 {
     Fill(Path2, Pen),
     Dot(Vec2, Pen),
     Label(String, Vec2, Vec2, Pen),
+    /// `clip(g)`: what is drawn before it kept only inside the cyclic g (see `clip`).
+    Clip(Path2),
+    /// graph's `xaxis`/`yaxis`, drawn once the picture's bounds and scale are known.
+    Axis(Box<AxisItem>),
+    /// A legend's frame and a path's markers, sized in bp: drawn with the axes.
+    Legend(Box<graph_legend::PlacedFrame>),
+    Marks(Box<graph_legend::Marks>),
 }
 
 /// A picture: drawing commands collected for output.
@@ -280,6 +293,8 @@ pub struct Picture {
     guard: Guard,
     /// The TeX commands met in labels that are not typeset, each once, not yet taken.
     unsupported_tex: Vec<String>,
+    /// graph's `scale(x, y)` and `xlimits`/`ylimits`.
+    pub graph: graph::GraphState,
 }
 
 impl Default for Picture {
@@ -306,6 +321,7 @@ impl Picture {
             progress: Progress::default(),
             guard: Guard::default(),
             unsupported_tex: Vec::new(),
+            graph: Default::default(),
         }
     }
     /// The TeX commands met in labels since the last call that labels do not typeset (they
@@ -352,6 +368,8 @@ impl Picture {
     }
     /// Remove all content (size and projection stay).
     pub fn clear(&mut self) {
+        // As asy's erase: the scales, limits and legend go too.
+        self.graph = Default::default();
         self.items2.clear();
         self.items3.clear();
     }
@@ -609,10 +627,14 @@ impl Picture {
                 Item2::Label(_, at, _, pen) => {
                     ("a label", bounds::point2(*at).and(bounds::pen(pen)))
                 }
+                Item2::Clip(path) => ("a clip", bounds::path2(path)),
+                Item2::Axis(a) => ("an axis", bounds::pen(&a.pen)),
+                Item2::Legend(f) => ("a legend", bounds::point2(f.at)),
+                Item2::Marks(m) => ("marks", bounds::pen(&m.marker.pen)),
             };
             checked.map_err(|e| named(k, "2-D", what, e))?;
         }
-        Ok(())
+        self.check_clips()
     }
 }
 
@@ -892,6 +914,9 @@ fn surface_prims(
         .collect();
     let seen = proj.iter().any(Option::is_some);
     let idx = |i: usize, j: usize| i * (s.nv + 1) + j;
+    let colors = s.colors.borrow();
+    let colored = !colors.is_empty() && colors.len() == s.nu * s.nv;
+    let split = shading::split_for(s.nu * s.nv);
     if pen.visible() {
         for i in 0..s.nu {
             guard.check()?;
@@ -902,16 +927,23 @@ fn surface_prims(
                     continue;
                 };
                 let w: Vec<Vec3> = ids.iter().map(|&k| s.points[k]).collect();
-                let c = if style.lit {
+                let shade = if style.lit {
                     let n = (w[2] - w[0]).cross(w[3] - w[1]);
                     let k = match n.try_unit() {
                         Some(n) => n.dot(light).abs(),
                         None => 1.0,
                     };
-                    base.scaled(0.2 + 0.8 * k)
+                    0.2 + 0.8 * k
                 } else {
-                    base
+                    1.0
                 };
+                if colored {
+                    let corners = [q[0], q[1], q[2], q[3]];
+                    let c = colors[i * s.nv + j].map(Rgb::clamped);
+                    shading::blended_face(&corners, c, shade, alpha, split, out);
+                    continue;
+                }
+                let c = if style.lit { base.scaled(shade) } else { base };
                 let depth = q.iter().map(|p| p.1).sum::<f64>() / 4.0;
                 out.push((
                     depth,

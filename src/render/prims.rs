@@ -20,6 +20,9 @@ impl Picture {
         output: hidden::Output,
     ) -> Result<(Vec<Prim>, Vec<Prim>), RenderError> {
         self.check_items()?;
+        if let Some(resolved) = self.resolve_axes()? {
+            return resolved.primitives(output);
+        }
         let guard = &self.guard;
         let frame = self.view().frame();
         let diag = scene_diagonal(&self.items3);
@@ -230,6 +233,14 @@ impl Picture {
                     prims2.push(label_prim(s, *at, *align, pen, guard)?);
                 }
             }
+            Item2::Clip(path) => {
+                let pts = flatten2(path, guard)?;
+                if pts.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
+                    prims2.push(Prim::Clip { pts });
+                }
+            }
+            // Replaced by what it draws before the items are built (`resolve_axes`).
+            Item2::Axis(_) | Item2::Legend(_) | Item2::Marks(_) => {}
         }
         Ok(prims2)
     }

@@ -9,6 +9,9 @@ mod convert;
 mod core;
 mod draw;
 mod geometry;
+mod graph;
+mod kinematics;
+mod palette;
 mod planar;
 mod strings;
 mod talk;
@@ -48,8 +51,11 @@ fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     out.extend(draw::sections());
     out.extend(geometry::sections());
     out.extend(planar::sections());
+    out.extend(graph::sections());
     out.extend(arrows::sections());
     out.extend(three::sections());
+    out.extend(kinematics::sections());
+    out.extend(palette::sections());
     out.extend(strings::sections());
     out.extend(asy_settings::sections());
     // LIBRARY-SECTIONS
@@ -126,6 +132,7 @@ fn build_constants() -> Vec<(Constant, Type)> {
         all.extend(geometry::constants());
         all.extend(arrows::constants());
         all.extend(three::constants());
+        all.extend(graph::constants());
         // LIBRARY-CONSTANTS
         all.into_iter()
             .map(|c| {
@@ -211,7 +218,13 @@ impl<'a> Tokens<'a> {
         self.rest = self.rest.trim_start();
         let s = self.rest;
         let first = s.chars().next()?;
-        let len = if first == '"' {
+        // graph's defaults `-infinity` and `operator --` are one token each.
+        let whole = ["-infinity", "operator --", "operator .."]
+            .into_iter()
+            .find(|w| s.starts_with(w));
+        let len = if let Some(w) = whole {
+            w.len()
+        } else if first == '"' {
             s[1..].find('"').map_or(s.len(), |i| i + 2)
         } else if first.is_ascii_digit()
             || first == '-'
@@ -362,6 +375,9 @@ fn parse_default(tok: &str) -> Result<DefaultArg, String> {
     if tok == "true" || tok == "false" {
         return Ok(DefaultArg::Value(Value::Bool(tok == "true")));
     }
+    if tok == "-infinity" {
+        return Ok(DefaultArg::Value(Value::Real(f64::NEG_INFINITY)));
+    }
     if tok.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.') {
         if let Ok(n) = tok.parse::<i64>() {
             return Ok(DefaultArg::Value(Value::Int(n)));
@@ -479,11 +495,13 @@ mod tests {
                     argument_of(&p.ty, n, &mut program)
                 })
                 .collect();
+            // The shortest prefix holding every required parameter (graph's `xequals(pic, L,
+            // x, …)` has one after defaulted ones, as in Asymptote).
             let required = sig
                 .params
                 .iter()
-                .take_while(|p| p.default == DefaultArg::Required)
-                .count();
+                .rposition(|p| p.default == DefaultArg::Required)
+                .map_or(0, |i| i + 1);
             let mut arities = vec![required, args.len()];
             // A function-typed result is declared through a typedef.
             let ret = match &sig.ret {

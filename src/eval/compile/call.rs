@@ -9,7 +9,7 @@ use crate::algebra::DualQuat;
 use crate::check::ir::{Ex, ExKind, FunctionIr, Place};
 use crate::eval::{Cell, Closure, Machine, RtError};
 use crate::syntax::ast::Span;
-use crate::value::{code_as, FunctionCode, Value};
+use crate::value::{UserCode, Value};
 use std::rc::Rc;
 
 /// A user function, compiled.
@@ -20,12 +20,6 @@ pub struct Code {
     /// Whether the frame needs preparing on entry (defaults to fill, parameters to box).
     prepare: bool,
     body: Body,
-}
-
-impl FunctionCode for Code {
-    fn name(&self) -> &str {
-        &self.func.name
-    }
 }
 
 /// A function body, by the type of its result.
@@ -99,7 +93,7 @@ impl Returns for Value {
 }
 
 /// Compiles a function: its defaults and its body, for the result type it declares.
-pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
+pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<UserCode> {
     let ret = Repr::of_type(&func.ret);
     let mut c = Compiler::new(ret);
     let defaults = func
@@ -115,12 +109,13 @@ pub(super) fn function(func: &Rc<FunctionIr>) -> Rc<Code> {
         Repr::Bool => Body::Bool(c.body(&func.body)),
         Repr::Value => Body::Value(c.body(&func.body)),
     };
-    Rc::new(Code {
+    let code = Code {
         func: func.clone(),
         prepare: !func.defaults.is_empty() || !func.boxed_params.is_empty(),
         defaults,
         body,
-    })
+    };
+    Rc::new(UserCode::new(func.name.clone(), code))
 }
 
 /// An argument of a call: pushed onto the value stack (an int written straight into its
@@ -171,6 +166,26 @@ impl Compiler {
         }
     }
 
+    /// A call of one `int` argument, to be run inside another closure (see [`CallOneInt`]).
+    pub(super) fn call_one_int(&mut self, e: &Ex) -> Option<CallOneInt> {
+        let ExKind::CallValue { callee, args, .. } = &e.kind else {
+            return None;
+        };
+        let [Some(arg)] = args.as_slice() else {
+            return None;
+        };
+        if Repr::of(arg) != Repr::Int {
+            return None;
+        }
+        let callee = self.callee(callee);
+        let arg = self.int(arg);
+        Some(CallOneInt {
+            callee,
+            arg,
+            span: e.span,
+        })
+    }
+
     /// A call of a function value, its result of type `T` (a user function of that type
     /// returns it plain).
     pub(super) fn call<T: Returns>(
@@ -183,20 +198,10 @@ impl Compiler {
         let args: Vec<Arg> = args.iter().map(|a| self.argument(a)).collect();
         // The common call of one int argument, without the loop.
         let args = match <[Arg; 1]>::try_from(args) {
-            Ok([Arg::Int(a)]) => {
+            Ok([Arg::Int(arg)]) => {
                 made!("call one int");
-                return Box::new(move |m| {
-                    let closure = callee(m)?;
-                    let n = a(m)?;
-                    let base = m.frames.stack.len();
-                    m.frames.stack.push_int(n);
-                    match &*closure {
-                        Closure::User { code, captures } => {
-                            invoke(m, code, captures, base, span, T::run)
-                        }
-                        _ => call_other::<T>(m, &closure, &[true], base, span),
-                    }
-                });
+                let call = CallOneInt { callee, arg, span };
+                return Box::new(move |m| call.run(m));
             }
             Ok([other]) => vec![other],
             Err(args) => args,
@@ -255,6 +260,29 @@ impl Compiler {
             m.arg_pool.push(buf);
             result.map_err(|err| err.at(span))
         }))
+    }
+}
+
+/// A call of one `int` argument (`fib(n - 1)`), its argument written straight into the
+/// callee's slot. Its own closure, or inlined into the closure of a statement that uses it
+/// (`int a = fib(n - 1);`), which saves a closure call a call.
+pub(super) struct CallOneInt {
+    callee: Compiled<Rc<Closure>>,
+    arg: Compiled<i64>,
+    span: Span,
+}
+
+impl CallOneInt {
+    #[inline(always)]
+    pub(super) fn run<T: Returns>(&self, m: &mut Machine) -> Result<T, RtError> {
+        let closure = (self.callee)(m)?;
+        let n = (self.arg)(m)?;
+        let base = m.frames.stack.len();
+        m.frames.stack.push_int(n);
+        match &*closure {
+            Closure::User { code, captures } => invoke(m, code, captures, base, self.span, T::run),
+            _ => call_other::<T>(m, &closure, &[true], base, self.span),
+        }
     }
 }
 
@@ -323,14 +351,14 @@ fn call_other<T: Returns>(
 #[inline(always)]
 pub(in crate::eval) fn invoke<R>(
     m: &mut Machine,
-    code: &Rc<dyn FunctionCode>,
+    code: &UserCode,
     captures: &Rc<[Cell]>,
     base: usize,
     span: Span,
     run: fn(&Body, &mut Machine) -> Result<R, RtError>,
 ) -> Result<R, RtError> {
     // Only this compiler makes function code (see `crate::value::function`).
-    let Some(code) = code_as::<Code>(code) else {
+    let Some(code) = code.get::<Code>() else {
         m.frames.stack.truncate(base);
         return Err(RtError::new("internal error: a function of another evaluator").at(span));
     };
