@@ -79,6 +79,12 @@ impl<'s> Checker<'s> {
                                 self.diags
                                     .push(err(e.span, "cannot declare a variable of type void"));
                             }
+                            if t.1 == Type::Null {
+                                self.diags.push(
+                                    err(e.span, "`var` cannot infer a struct type from `null`")
+                                        .with_note("name the type: `Node n = null;`"),
+                                );
+                            }
                             t
                         }
                         (None, None) => {
