@@ -50,6 +50,8 @@ fn kind(v: &Value) -> &'static str {
         Value::FillType(_) => "filltype",
         Value::Frame(_) => "frame",
         Value::Animation(_) => "animation",
+        Value::Struct(_) => "struct",
+        Value::Null => "null",
         Value::Cell(_) => "cell",
     }
 }

@@ -14,7 +14,9 @@ use std::fmt::{self, Write as _};
 use std::rc::Rc;
 
 mod function;
+mod instance;
 pub use function::{Cell, Closure, UserCode};
+pub use instance::Instance;
 
 /// A shared, mutable array (arrays have reference semantics, as in Asymptote).
 pub type Array = Rc<RefCell<Vec<Value>>>;
@@ -61,6 +63,10 @@ pub enum Value {
     Frame(Rc<LegendFrame>),
     /// Shared and mutable: `a.add()` adds a frame to every name of it, as in Asymptote.
     Animation(Rc<RefCell<crate::render::Animation>>),
+    /// An instance of a user-defined struct, shared (reference semantics, as in Asymptote).
+    Struct(Rc<Instance>),
+    /// `null`: a struct variable that refers to no instance.
+    Null,
     /// A variable shared with closures; only ever inside a frame slot, never a result.
     #[doc(hidden)]
     Cell(Rc<RefCell<Value>>),
@@ -284,6 +290,8 @@ impl PartialEq for Value {
             (FillType(a), FillType(b)) => a == b,
             (Frame(a), Frame(b)) => a == b,
             (Cell(a), Cell(b)) => Rc::ptr_eq(a, b),
+            (Struct(a), Struct(b)) => Rc::ptr_eq(a, b),
+            (Null, Null) => true,
             _ => false,
         }
     }
@@ -442,6 +450,10 @@ impl Value {
             Value::Animation(a) => {
                 let _ = write!(out, "<animation of {} frames>", a.borrow().len());
             }
+            Value::Struct(inst) => {
+                let _ = write!(out, "<{}>", inst.ty.name);
+            }
+            Value::Null => out.push_str("null"),
             Value::Cell(c) => c.borrow().format_into(out),
         }
     }
@@ -456,7 +468,7 @@ impl fmt::Display for Value {
 }
 
 /// The DQ type of a value, as [`Interpreter::set_global_value`] infers it: `None` for `void`,
-/// functions, and arrays that are empty or whose elements differ in type.
+/// functions, struct instances and `null`, and arrays that are empty or whose elements differ in type.
 ///
 /// ```
 /// use dq::{interpreter::value_type, Type, Value};
@@ -508,6 +520,8 @@ pub fn value_type(value: &Value) -> Option<crate::types::Type> {
             }
             crate::types::Type::Array(Rc::new(first))
         }
+        // A struct is a type of the script that declared it: a host cannot declare one.
+        Value::Struct(_) | Value::Null => return None,
         Value::Cell(c) => return value_type(&c.borrow()),
     })
 }

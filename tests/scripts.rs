@@ -84,4 +84,9 @@ scripts!(
     format_c,
     format_digits,
     digits_asy,
+    structs,
+    struct_methods,
+    struct_statics,
+    user_operators,
+    struct_typedefs,
 );

@@ -36,6 +36,19 @@ impl<'s> Checker<'s> {
         Some((self.resolve_place(level, slot, boxed, id.span), ty))
     }
 
+    /// Whether `e` is a name of a variable of a value type (not a struct), whose fields are
+    /// stored into the variable itself.
+    fn names_plain_variable(&self, e: &Expr) -> bool {
+        let ExprKind::Name(id) = &e.kind else {
+            return false;
+        };
+        let groups = self.lookup(&id.name);
+        let var = groups
+            .first()
+            .and_then(|g| g.iter().find(|b| matches!(b.meaning, Meaning::Var { .. })));
+        var.is_none_or(|b| !matches!(b.ty, Type::Struct(_)))
+    }
+
     pub(super) fn assign(
         &mut self,
         op: Option<BinaryOp>,
@@ -44,8 +57,21 @@ impl<'s> Checker<'s> {
         span: Span,
     ) -> (Ex, Type) {
         let k = |kind| ex(kind, span);
+        if let Some(bop) = op {
+            if let Some(desugared) = self.compound_on_struct(bop, target, value, span) {
+                return desugared;
+            }
+        }
         match &target.kind {
             ExprKind::Name(id) => {
+                if let Some(Binding {
+                    meaning: Meaning::Field { st, .. },
+                    ..
+                }) = self.lookup(&id.name).first().and_then(|g| g.first())
+                {
+                    let this = self.this_value(id.span);
+                    return self.assign_struct_field(op, (this, st.clone()), id, value, span);
+                }
                 let Some((place, ty)) = self.assigned_var(id) else {
                     let _ = self.expr(value, None);
                     return (k(ExKind::Const(Value::Void)), Type::Error);
@@ -117,6 +143,22 @@ impl<'s> Checker<'s> {
                 target: inner,
                 field,
             } => {
+                if let Some(st) = self.struct_named(inner) {
+                    return self.assign_static(op, &st, field, value, span);
+                }
+                if !self.names_plain_variable(inner) {
+                    let (object, ot) = self.expr(inner, None);
+                    match ot {
+                        Type::Struct(st) => {
+                            return self.assign_struct_field(op, (object, st), field, value, span)
+                        }
+                        Type::Error => {
+                            let _ = self.expr(value, None);
+                            return (k(ExKind::Const(Value::Void)), Type::Error);
+                        }
+                        _ => {}
+                    }
+                }
                 let ExprKind::Name(id) = &inner.kind else {
                     self.diags.push(err(
                         target.span,
@@ -171,8 +213,53 @@ impl<'s> Checker<'s> {
         }
     }
 
+    /// `a op= b` on a struct `a` is `a = a op b` (with the user's operator, as in Asymptote),
+    /// when `a` is a target that reads the same twice: a variable, or fields and elements of
+    /// one at plain indices.
+    fn compound_on_struct(
+        &mut self,
+        op: BinaryOp,
+        target: &Expr,
+        value: &Expr,
+        span: Span,
+    ) -> Option<(Ex, Type)> {
+        fn plain(e: &Expr) -> bool {
+            match &e.kind {
+                ExprKind::Name(_) | ExprKind::Int(_) => true,
+                ExprKind::Field { target, .. } => plain(target),
+                ExprKind::Index { target, index } => plain(target) && plain(index),
+                _ => false,
+            }
+        }
+        if !matches!(
+            target.kind,
+            ExprKind::Name(_) | ExprKind::Field { .. } | ExprKind::Index { .. }
+        ) {
+            return None;
+        }
+        // The target's type, its diagnostics left to the real check below.
+        let before = self.diags.len();
+        let (_, t) = self.expr(target, None);
+        self.diags.truncate(before);
+        if !matches!(t, Type::Struct(_)) {
+            return None;
+        }
+        if !plain(target) {
+            self.diags.push(err(
+                target.span,
+                format!("`{}=` on a struct needs a variable, a field or an element at a plain index", op.symbol()),
+            ).with_note(format!("write `x = x {} y` with the target named once in a variable", op.symbol())));
+            return Some((ex(ExKind::Const(Value::Void), span), Type::Error));
+        }
+        let combined = Expr {
+            kind: ExprKind::Binary(op, Box::new(target.clone()), Box::new(value.clone())),
+            span,
+        };
+        Some(self.assign(None, target, &combined, span))
+    }
+
     /// `target op= value`: the operation and the right operand widened for it.
-    fn compound(
+    pub(super) fn compound(
         &mut self,
         op: BinaryOp,
         target_ty: &Type,

@@ -110,9 +110,15 @@ impl<'s> Checker<'s> {
             if self.qualified_access(target, field) {
                 return (ex(ExKind::Const(Value::Void), span), Type::Error);
             }
+            if let Some(st) = self.struct_named(target) {
+                return self.static_call(&st, field, args, span);
+            }
             let (x, t) = self.expr(target, None);
             if let Type::Array(elem) = &t {
                 return self.array_method(x, elem, field, args, span);
+            }
+            if let Type::Struct(st) = &t {
+                return self.struct_method_call(x, st.clone(), target.span, field, args, span);
             }
             return self.method_call(x, t, target.span, field, args, span);
         }
@@ -132,6 +138,11 @@ impl<'s> Checker<'s> {
         }
         self.written_transforms(callee, &mut checked);
         if let ExprKind::Name(id) = &callee.kind {
+            if let Some(st) = self.method_named(&id.name) {
+                // `m(args)` in a method is `this.m(args)`.
+                let this = self.this_value(id.span);
+                return self.struct_method_call(this, st, id.span, id, args, span);
+            }
             let groups = self.lookup(&id.name);
             if groups.is_empty() {
                 self.unknown_name(id);
@@ -148,14 +159,14 @@ impl<'s> Checker<'s> {
                         Meaning::Function { sig, .. } | Meaning::Builtin { sig, .. } => {
                             level_cands.push((b.clone(), sig.clone()))
                         }
-                        Meaning::Var { .. } => {
+                        Meaning::Var { .. } | Meaning::Field { .. } => {
                             if let Type::Function(ft) = &b.ty {
                                 let sig = value_signature(id.name.clone(), ft);
                                 level_cands.push((b.clone(), Rc::new(sig)));
                             }
                             shadowing_var = true;
                         }
-                        Meaning::Type => {}
+                        Meaning::Type | Meaning::Struct { .. } | Meaning::Method { .. } => {}
                     }
                 }
                 if let Some(r) = self.try_overloads(&level_cands, &checked) {
@@ -185,10 +196,37 @@ impl<'s> Checker<'s> {
         }
         // Calling the value of an expression.
         let (f, ft) = self.expr(callee, None);
+        self.call_value_checked(f, ft, callee.span, checked, span)
+    }
+
+    /// The call of a function value `f` of type `ft` (a field holding a function, say).
+    pub(super) fn call_function_value(
+        &mut self,
+        f: Ex,
+        ft: Type,
+        callee_span: Span,
+        args: &[ast::Arg],
+        span: Span,
+    ) -> (Ex, Type) {
+        let checked: Vec<(Option<ast::Ident>, ArgVal, Span)> = args
+            .iter()
+            .map(|a| (a.name.clone(), self.check_arg(a), a.value.span))
+            .collect();
+        self.call_value_checked(f, ft, callee_span, checked, span)
+    }
+
+    pub(super) fn call_value_checked(
+        &mut self,
+        f: Ex,
+        ft: Type,
+        callee_span: Span,
+        checked: Vec<(Option<ast::Ident>, ArgVal, Span)>,
+        span: Span,
+    ) -> (Ex, Type) {
         let Type::Function(fty) = &ft else {
             if ft != Type::Error {
                 self.diags
-                    .push(err(callee.span, format!("a {ft} cannot be called")));
+                    .push(err(callee_span, format!("a {ft} cannot be called")));
             }
             return (f, Type::Error);
         };
@@ -217,7 +255,7 @@ impl<'s> Checker<'s> {
                 )
             }
             None => {
-                self.no_match("this function", callee.span, &[(binding, sig)], &checked);
+                self.no_match("this function", callee_span, &[(binding, sig)], &checked);
                 (f, Type::Error)
             }
         }

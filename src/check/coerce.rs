@@ -59,6 +59,10 @@ impl<'s> Checker<'s> {
                 x
             }
             None => {
+                let x = match self.user_cast(x, from, to) {
+                    Ok(converted) => return converted,
+                    Err(x) => x,
+                };
                 let mut d = err(span, format!("expected {to} {verb}, found {from}"));
                 d = d.with_label(format!("this is {from}"));
                 if from.widening_cost(to).is_none() && to.widening_cost(from).is_some() {
@@ -81,7 +85,7 @@ impl<'s> Checker<'s> {
                 .lookup(name)
                 .iter()
                 .flatten()
-                .any(|b| matches!(b.meaning, Meaning::Type))
+                .any(|b| matches!(b.meaning, Meaning::Type | Meaning::Struct { .. }))
     }
 
     /// `(T) e` and `(T)(e)`: `e` widened to T, or converted by the function named after T
@@ -149,6 +153,10 @@ impl<'s> Checker<'s> {
                 return (self.coerce(x, &from, &to, s, "by the cast"), to);
             }
         }
+        let value = match self.user_explicit_cast(value, arg.value.span, &to, span) {
+            Ok(done) => return done,
+            Err(value) => *value,
+        };
         // An explicit conversion: the one-argument functions named after the type.
         let name = to.to_string();
         let cands: Vec<_> = self
@@ -201,6 +209,8 @@ fn conversions(from: &Type, to: &Type) -> Option<Vec<Conversion>> {
         (String, Label) => vec![StringToLabel],
         (Real, Position) => vec![RealToPosition],
         (Int, Position) => vec![IntToReal, RealToPosition],
+        // `null` is already every struct's empty reference.
+        (Null, Struct(_)) => vec![],
         _ => return None,
     })
 }

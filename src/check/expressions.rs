@@ -160,9 +160,13 @@ impl<'s> Checker<'s> {
                     for _ in 0..sz.len() {
                         inner = inner.element().cloned().unwrap_or(Type::Error);
                     }
-                    let fill = match self.default_value(&inner, span).into_kind() {
-                        ExKind::Const(v) => v,
-                        _ => Value::array(vec![]),
+                    // Struct elements start null (Asymptote leaves them unset).
+                    let fill = match &inner {
+                        Type::Struct(_) => Value::Null,
+                        _ => match self.default_value(&inner, span).into_kind() {
+                            ExKind::Const(v) => v,
+                            _ => Value::array(vec![]),
+                        },
                     };
                     if matches!(inner, Type::Array(_)) && !sz.is_empty() {
                         // `new real[n][]`: each row its own empty array.
@@ -171,6 +175,7 @@ impl<'s> Checker<'s> {
                     (k(ExKind::NewArray { sizes: sz, fill }), full)
                 }
             }
+            ExprKind::New(t) => self.new_expr(t, span),
             ExprKind::Lambda(def) => {
                 let sig = self.signature_of(def, "lambda".into());
                 let c = self.function_body(def, &sig);
@@ -218,6 +223,21 @@ impl<'s> Checker<'s> {
                     } => k(ExKind::UpdateIndex {
                         array,
                         index,
+                        op,
+                        value,
+                        yield_old: !prefix,
+                    }),
+                    ExKind::UpdateStructField {
+                        object,
+                        slot,
+                        name,
+                        op,
+                        value,
+                        ..
+                    } => k(ExKind::UpdateStructField {
+                        object,
+                        slot,
+                        name,
                         op,
                         value,
                         yield_old: !prefix,
@@ -286,7 +306,23 @@ impl<'s> Checker<'s> {
                 if self.qualified_access(target, field) {
                     return (k(ExKind::Const(Value::Void)), Type::Error);
                 }
+                if let Some(st) = self.struct_named(target) {
+                    return self.static_member(&st, field, span);
+                }
                 let (x, t) = self.expr(target, None);
+                if let Type::Struct(st) = &t {
+                    return match self.struct_field(st, field) {
+                        Some((slot, ft)) => (
+                            k(ExKind::StructField {
+                                object: Box::new(x),
+                                slot,
+                                name: field.name.clone(),
+                            }),
+                            ft,
+                        ),
+                        None => (x, Type::Error),
+                    };
+                }
                 if let Type::Array(_) = t {
                     if &*field.name == "length" {
                         return (k(ExKind::ArrayLength(Box::new(x))), Type::Int);
@@ -323,9 +359,30 @@ impl<'s> Checker<'s> {
         let span = id.span;
         let groups = self.lookup(&id.name);
         let Some(first) = groups.first() else {
+            if &*id.name == "null" {
+                return (ex(ExKind::Const(Value::Null), span), Type::Null);
+            }
             self.unknown_name(id);
             return (ex(ExKind::Const(Value::Void), span), Type::Error);
         };
+        match first.first() {
+            Some(Binding {
+                meaning: Meaning::Field { st, slot },
+                ty,
+            }) => return (self.field_of_this(st, *slot, span), ty.clone()),
+            Some(Binding {
+                meaning: Meaning::Method { .. },
+                ..
+            }) => {
+                self.diags.push(
+                    err(span, format!("`{}` is a method: call it", id.name)).with_note(
+                        "a method is no value of its own in DQ; wrap it in a function to pass it",
+                    ),
+                );
+                return (ex(ExKind::Const(Value::Void), span), Type::Error);
+            }
+            _ => {}
+        }
         // A variable shadows everything outside its scope.
         if let Some(b) = first
             .iter()
@@ -390,7 +447,10 @@ impl<'s> Checker<'s> {
                 let p = self.resolve_place(*level, *slot, *boxed, span);
                 ex(ExKind::Load(p), span)
             }
-            Meaning::Type => ex(ExKind::Const(Value::Void), span),
+            Meaning::Field { st, slot } => self.field_of_this(st, *slot, span),
+            Meaning::Type | Meaning::Struct { .. } | Meaning::Method { .. } => {
+                ex(ExKind::Const(Value::Void), span)
+            }
         }
     }
 }

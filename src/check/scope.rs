@@ -30,6 +30,20 @@ pub(super) enum Meaning {
     Builtin { id: u32, sig: Rc<Signature> },
     /// A typedef.
     Type,
+    /// A struct type (the binding's type), with the variable holding the function that makes
+    /// an instance with the fields' defaults.
+    Struct {
+        level: usize,
+        slot: u32,
+        boxed: bool,
+    },
+    /// Inside a method or constructor: a field of `this`, by slot.
+    Field {
+        st: Rc<crate::types::StructType>,
+        slot: u32,
+    },
+    /// Inside a method or constructor: the struct's methods of this name, called on `this`.
+    Method { st: Rc<crate::types::StructType> },
 }
 
 #[derive(Clone, Debug)]
@@ -238,8 +252,8 @@ impl<'s> Checker<'s> {
             }
             (Meaning::Function { .. }, None) => Some("a function"),
             (Meaning::Var { .. }, _) => Some("a variable"),
-            (Meaning::Type, _) => Some("a type"),
-            (Meaning::Builtin { .. }, _) => None,
+            (Meaning::Type | Meaning::Struct { .. }, _) => Some("a type"),
+            (Meaning::Builtin { .. } | Meaning::Field { .. } | Meaning::Method { .. }, _) => None,
         });
         if let Some(old) = clash {
             let mut d = err(
@@ -375,7 +389,7 @@ impl<'s> Checker<'s> {
                 }
                 for group in self.lookup(&id.name) {
                     for b in group {
-                        if let Meaning::Type = b.meaning {
+                        if let Meaning::Type | Meaning::Struct { .. } = b.meaning {
                             return b.ty;
                         }
                     }

@@ -79,6 +79,12 @@ impl<'s> Checker<'s> {
                                 self.diags
                                     .push(err(e.span, "cannot declare a variable of type void"));
                             }
+                            if t.1 == Type::Null {
+                                self.diags.push(
+                                    err(e.span, "`var` cannot infer a struct type from `null`")
+                                        .with_note("name the type: `Node n = null;`"),
+                                );
+                            }
                             t
                         }
                         (None, None) => {
@@ -209,6 +215,15 @@ impl<'s> Checker<'s> {
                     self.diags.push(err(span, "`return` outside a function"));
                 }
                 let ret = self.cur().ret.clone();
+                if let Some(this) = self.cur().this_return {
+                    if let Some(e) = e {
+                        self.diags
+                            .push(err(e.span, "a constructor returns no value"));
+                    }
+                    let this = ex(ExKind::Load(this), span);
+                    out.push(st(StKind::Return(Some(this))));
+                    return;
+                }
                 let value = match (e, &ret) {
                     (None, Type::Void) => None,
                     (None, t) => {
@@ -239,6 +254,11 @@ impl<'s> Checker<'s> {
                     },
                 );
             }
+            StmtKind::Struct(def) => self.struct_decl(def, out),
+            StmtKind::Static(_) => self.diags.push(
+                err(span, "`static` outside a struct")
+                    .with_note("a static member is declared in the body of its struct"),
+            ),
             StmtKind::Import(imp) => self.import(imp, span, out),
             StmtKind::Include { path, span: pspan } => self.include(path, *pspan, span, out),
         }
@@ -267,6 +287,7 @@ impl<'s> Checker<'s> {
                 Quat::new(0.0, 0.0, 0.0, 0.0),
                 Quat::new(0.0, 0.0, 0.0, 0.0),
             )),
+            Type::Struct(st) => return self.new_instance(st, span),
             Type::Array(_) => {
                 return ex(
                     ExKind::NewArray {

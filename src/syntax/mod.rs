@@ -9,6 +9,7 @@ mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;
+pub mod structs;
 mod unsupported;
 
 #[cfg(test)]
