@@ -4,23 +4,7 @@
 
 use crate::types::Type;
 
-/// An implicit widening, inserted by the checker.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Conversion {
-    IntToReal,
-    RealToDual,
-    RealToQuat,
-    DualToDualQuat,
-    QuatToDualQuat,
-    TripleToQuat,
-    /// The talk's library's cast of a Quaternion to a triple (its point: vec(q)/w, or vec(q)
-    /// when |w| < realEpsilon); implicit only after an import of quaternion.asy.
-    QuatToPoint,
-    PairToPath,
-    TripleToPath3,
-    StringToLabel,
-    RealToPosition,
-}
+pub use crate::types::Conversion;
 
 /// A binary operation whose operand types the checker has settled. Arithmetic ops apply to
 /// two operands of the same type; the others say what they mix.

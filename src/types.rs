@@ -86,6 +86,24 @@ pub struct StructType {
     pub name: Rc<str>,
 }
 
+/// An implicit widening, inserted by the checker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Conversion {
+    IntToReal,
+    RealToDual,
+    RealToQuat,
+    DualToDualQuat,
+    QuatToDualQuat,
+    TripleToQuat,
+    /// The talk's library's cast of a Quaternion to a triple (its point: vec(q)/w, or vec(q)
+    /// when |w| < realEpsilon); implicit only after an import of quaternion.asy.
+    QuatToPoint,
+    PairToPath,
+    TripleToPath3,
+    StringToLabel,
+    RealToPosition,
+}
+
 impl Type {
     pub fn array(elem: Type) -> Type {
         Type::Array(Rc::new(elem))
@@ -185,35 +203,50 @@ impl Type {
         "ScrewMotion",
     ];
 
-    /// The cost of widening a value of type `self` to `to` implicitly, or `None` if it cannot
-    /// be. Costs rank overloads: an exact match is 0 and each step adds one.
-    /// int → real → dual → dualquat, real → quat → dualquat, dual → dualquat; a triple becomes a
-    /// pure quaternion only where a quat or dualquat is expected; a pair is a one-point path and
-    /// a triple a one-point path3.
-    pub fn widening_cost(&self, to: &Type) -> Option<u32> {
+    /// The implicit widening steps from `self` to `to`, or `None` if it cannot be widened: the
+    /// one table behind both the checker's conversions and the overload costs
+    /// ([`Type::widening_cost`]). int → real → dual → dualquat, real → quat → dualquat,
+    /// dual → dualquat; a triple becomes a pure quaternion only where a quat or dualquat is
+    /// expected; a pair is a one-point path and a triple a one-point path3.
+    pub fn widening(&self, to: &Type) -> Option<&'static [Conversion]> {
+        use Conversion::*;
         use Type::*;
-        if self == to || *self == Error || *to == Error {
-            return Some(0);
-        }
-        if *to == Any {
-            return (*self != Void).then_some(8);
-        }
         Some(match (self, to) {
-            (Int, Real) => 1,
-            (Int, Dual) | (Int, Quat) => 2,
-            (Int, DualQuat) => 3,
-            (Real, Dual) | (Real, Quat) => 1,
-            (Real, DualQuat) => 2,
-            (Dual, DualQuat) | (Quat, DualQuat) => 1,
-            (Triple, Quat) => 1,
-            (Triple, DualQuat) => 2,
-            (Pair, Path) | (Triple, Path3) => 1,
+            (a, b) if a == b => &[],
+            (Int, Real) => &[IntToReal],
+            (Int, Dual) => &[IntToReal, RealToDual],
+            (Int, Quat) => &[IntToReal, RealToQuat],
+            (Int, DualQuat) => &[IntToReal, RealToDual, DualToDualQuat],
+            (Real, Dual) => &[RealToDual],
+            (Real, Quat) => &[RealToQuat],
+            (Real, DualQuat) => &[RealToDual, DualToDualQuat],
+            (Dual, DualQuat) => &[DualToDualQuat],
+            (Quat, DualQuat) => &[QuatToDualQuat],
+            (Triple, Quat) => &[TripleToQuat],
+            (Triple, DualQuat) => &[TripleToQuat, QuatToDualQuat],
+            (Pair, Path) => &[PairToPath],
+            (Triple, Path3) => &[TripleToPath3],
             // Asymptote's casts: a string is a Label, a number a position (a node time).
-            (String, Label) | (Real, Position) => 1,
-            (Int, Position) => 2,
-            (Null, Struct(_)) => 1,
+            (String, Label) => &[StringToLabel],
+            (Real, Position) => &[RealToPosition],
+            (Int, Position) => &[IntToReal, RealToPosition],
+            // `null` is already every struct's empty reference: no step, and no cost.
+            (Null, Struct(_)) => &[],
             _ => return None,
         })
+    }
+
+    /// The cost of widening a value of type `self` to `to` implicitly, or `None` if it cannot
+    /// be: the number of its steps ([`Type::widening`]), which ranks overloads (an exact match
+    /// is 0). `any` (of `write`) takes every value at a cost above any widening.
+    pub fn widening_cost(&self, to: &Type) -> Option<u32> {
+        if self == to || *self == Type::Error || *to == Type::Error {
+            return Some(0);
+        }
+        if *to == Type::Any {
+            return (*self != Type::Void).then_some(8);
+        }
+        self.widening(to).map(|steps| steps.len() as u32)
     }
 
     /// The type both operands of an arithmetic operator widen to, if any: the smallest type in

@@ -36,7 +36,7 @@ impl<'s> Checker<'s> {
             }
             _ => x,
         };
-        let steps = conversions(from, to).or_else(|| {
+        let steps = from.widening(to).map(<[Conversion]>::to_vec).or_else(|| {
             self.talk_cast_cost(from, to)
                 .map(|_| vec![Conversion::QuatToPoint])
         });
@@ -185,34 +185,6 @@ impl<'s> Checker<'s> {
         );
         failed
     }
-}
-
-/// The widening steps from one type to another.
-fn conversions(from: &Type, to: &Type) -> Option<Vec<Conversion>> {
-    use Conversion::*;
-    use Type::*;
-    Some(match (from, to) {
-        (a, b) if a == b => vec![],
-        (Int, Real) => vec![IntToReal],
-        (Int, Dual) => vec![IntToReal, RealToDual],
-        (Int, Quat) => vec![IntToReal, RealToQuat],
-        (Int, DualQuat) => vec![IntToReal, RealToDual, DualToDualQuat],
-        (Real, Dual) => vec![RealToDual],
-        (Real, Quat) => vec![RealToQuat],
-        (Real, DualQuat) => vec![RealToDual, DualToDualQuat],
-        (Dual, DualQuat) => vec![DualToDualQuat],
-        (Quat, DualQuat) => vec![QuatToDualQuat],
-        (Triple, Quat) => vec![TripleToQuat],
-        (Triple, DualQuat) => vec![TripleToQuat, QuatToDualQuat],
-        (Pair, Path) => vec![PairToPath],
-        (Triple, Path3) => vec![TripleToPath3],
-        (String, Label) => vec![StringToLabel],
-        (Real, Position) => vec![RealToPosition],
-        (Int, Position) => vec![IntToReal, RealToPosition],
-        // `null` is already every struct's empty reference.
-        (Null, Struct(_)) => vec![],
-        _ => return None,
-    })
 }
 
 /// Like [`Type::widening_cost`], but an array literal converts element by element.

@@ -32,6 +32,8 @@ mod session;
 mod statements;
 mod structs;
 mod talk;
+#[cfg(test)]
+mod tests;
 mod user_operators;
 mod write_digits;
 
