@@ -252,3 +252,28 @@ fn definitions_are_found_in_the_script_and_across_imports() {
     c.stop();
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_struct_variable_completes_to_its_fields_and_methods() {
+    let mut c = Client::start();
+    let uri = "file:///tmp/dq-lsp-struct.dq";
+    let text = "struct Link {\n  real length = 1;\n  dualquat motion() { return translator(length, X); }\n}\nLink l;\nwrite(l.);\n";
+    let d = c.open(uri, text);
+    // `l.` alone does not parse: the diagnostic is there, and completion still works.
+    assert!(!d["diagnostics"].as_array().unwrap().is_empty(), "{d}");
+    let items = c.at("textDocument/completion", uri, 5, 8);
+    let labels: Vec<&str> = items
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["label"].as_str().unwrap())
+        .collect();
+    assert_eq!(labels, vec!["length", "motion"], "{items}");
+    let syms = c.request(
+        "textDocument/documentSymbol",
+        json!({"textDocument": {"uri": uri}}),
+    );
+    assert_eq!(syms[0]["name"], "Link", "{syms}");
+    assert_eq!(syms[0]["kind"], 23, "a struct: {syms}");
+    c.stop();
+}

@@ -11,6 +11,7 @@ pub enum DeclKind {
     Function,
     Parameter,
     Typedef,
+    Struct,
 }
 
 /// A name the script declares.
@@ -30,6 +31,8 @@ pub struct Decl {
     pub scope: (usize, usize),
     /// Whether it is declared at the top level of its file.
     pub top_level: bool,
+    /// The struct it is a member of (a field or method declared in its body).
+    pub member_of: Option<Rc<str>>,
 }
 
 /// Every declaration of a program, outermost first.
@@ -89,6 +92,7 @@ fn walk(s: &Stmt, source: &str, scope: (usize, usize), top: bool, out: &mut Vec<
                     params: Vec::new(),
                     scope: (v.name.span.start as usize, scope.1),
                     top_level: top,
+                    member_of: None,
                 });
             }
         }
@@ -102,7 +106,40 @@ fn walk(s: &Stmt, source: &str, scope: (usize, usize), top: bool, out: &mut Vec<
             params: Vec::new(),
             scope,
             top_level: top,
+            member_of: None,
         }),
+        StmtKind::Struct(def) => {
+            let own = (def.span.start as usize, def.span.end as usize);
+            out.push(Decl {
+                name: def.name.name.clone(),
+                kind: DeclKind::Struct,
+                at: (def.name.span.start as usize, def.name.span.end as usize),
+                text: format!("struct {}", def.name.name),
+                ty: None,
+                params: Vec::new(),
+                scope,
+                top_level: top,
+                member_of: None,
+            });
+            let first = out.len();
+            for t in &def.body {
+                walk(t, source, own, false, out);
+            }
+            // The body's own declarations (not those inside its methods) are its members.
+            let direct: Vec<(usize, usize)> = def
+                .body
+                .iter()
+                .map(|t| (t.span.start as usize, t.span.end as usize))
+                .collect();
+            for d in &mut out[first..] {
+                let declared_directly = direct.iter().any(|&(a, b)| a <= d.at.0 && d.at.1 <= b)
+                    && matches!(d.kind, DeclKind::Variable | DeclKind::Function)
+                    && d.scope.1 == own.1;
+                if declared_directly {
+                    d.member_of = Some(def.name.name.clone());
+                }
+            }
+        }
         StmtKind::Block(stmts) => {
             for t in stmts {
                 walk(t, source, own, false, out);
@@ -136,6 +173,7 @@ fn walk(s: &Stmt, source: &str, scope: (usize, usize), top: bool, out: &mut Vec<
                 params: Vec::new(),
                 scope: own,
                 top_level: false,
+                member_of: None,
             });
             walk(body, source, own, false, out);
         }
@@ -166,6 +204,7 @@ fn function(
             params: params.clone(),
             scope,
             top_level: top,
+            member_of: None,
         });
     }
     for (p, text) in def.params.iter().zip(params) {
@@ -178,6 +217,7 @@ fn function(
             params: Vec::new(),
             scope: own,
             top_level: false,
+            member_of: None,
         });
     }
     for s in &def.body {
@@ -191,7 +231,12 @@ pub fn resolve<'a>(decls: &'a [Decl], name: &str, offset: usize) -> Option<&'a D
     decls
         .iter()
         .filter(|d| &*d.name == name && d.scope.0 <= offset && offset <= d.scope.1)
-        .filter(|d| d.kind == DeclKind::Function || d.kind == DeclKind::Typedef || d.at.0 <= offset)
+        .filter(|d| {
+            matches!(
+                d.kind,
+                DeclKind::Function | DeclKind::Typedef | DeclKind::Struct
+            ) || d.at.0 <= offset
+        })
         .min_by_key(|d| (d.scope.1 - d.scope.0, std::cmp::Reverse(d.at.0)))
 }
 
@@ -264,6 +309,21 @@ mod tests {
         assert_eq!((outer.kind, outer.at.0), (DeclKind::Variable, 5));
         // y is not visible after the function.
         assert!(resolve(&d, "y", src.len() - 2).is_none());
+    }
+
+    #[test]
+    fn a_struct_s_fields_and_methods_are_its_members_and_its_locals_are_not() {
+        let src =
+            "struct P {\n  real x = 1;\n  real norm() { real s = x * x; return s; }\n}\nP p;\n";
+        let d = decls(src);
+        let members: Vec<&str> = d
+            .iter()
+            .filter(|d| d.member_of.as_deref() == Some("P"))
+            .map(|d| &*d.name)
+            .collect();
+        assert_eq!(members, vec!["x", "norm"]);
+        let p = resolve(&d, "P", src.len() - 3).unwrap();
+        assert_eq!((p.kind, p.text.as_str()), (DeclKind::Struct, "struct P"));
     }
 
     #[test]

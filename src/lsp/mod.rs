@@ -435,6 +435,7 @@ impl Server {
                     kind: match d.kind {
                         DeclKind::Function => SymbolKind::FUNCTION,
                         DeclKind::Typedef => SymbolKind::TYPE_PARAMETER,
+                        DeclKind::Struct => SymbolKind::STRUCT,
                         DeclKind::Variable | DeclKind::Parameter => SymbolKind::VARIABLE,
                     },
                     tags: None,
@@ -511,6 +512,7 @@ fn kind_name(k: DeclKind) -> &'static str {
         DeclKind::Function => "a function of this script",
         DeclKind::Parameter => "a parameter",
         DeclKind::Typedef => "a type of this script",
+        DeclKind::Struct => "a struct of this script",
     }
 }
 
@@ -518,6 +520,7 @@ fn decl_kind(k: DeclKind) -> CompletionItemKind {
     match k {
         DeclKind::Function => CompletionItemKind::FUNCTION,
         DeclKind::Typedef => CompletionItemKind::CLASS,
+        DeclKind::Struct => CompletionItemKind::STRUCT,
         DeclKind::Variable | DeclKind::Parameter => CompletionItemKind::VARIABLE,
     }
 }
@@ -554,9 +557,28 @@ fn parameter_names(callee: &str) -> Vec<String> {
 /// What may follow `x.`: the fields and methods of x's type when x is a declared variable, or
 /// those of every type.
 fn members(s: &Spot, dot: usize) -> Vec<CompletionItem> {
-    let ty = word_at(s.text, dot)
+    let declared = word_at(s.text, dot)
         .and_then(|(a, b)| resolve(&s.decls, &s.text[a..b], a))
-        .and_then(|d| d.ty.as_deref().and_then(type_named));
+        .and_then(|d| d.ty.clone());
+    // A variable of one of the script's structs: its fields and methods.
+    if let Some(name) = &declared {
+        let own: Vec<CompletionItem> = s
+            .decls
+            .iter()
+            .filter(|d| d.member_of.as_deref() == Some(name.as_str()))
+            .map(|d| {
+                let kind = match d.kind {
+                    DeclKind::Function => CompletionItemKind::METHOD,
+                    _ => CompletionItemKind::FIELD,
+                };
+                item(d.name.to_string(), kind, Some(d.text.clone()))
+            })
+            .collect();
+        if !own.is_empty() {
+            return own;
+        }
+    }
+    let ty = declared.as_deref().and_then(type_named);
     let known = ty.is_some();
     let types: Vec<Type> = match ty {
         Some(t) => vec![t],
