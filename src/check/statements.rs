@@ -294,7 +294,7 @@ impl<'s> Checker<'s> {
                 name: "YZZero",
                 values: (0.0, 0.0),
             }),
-            Type::Ticks3 => Value::Ticks3(crate::render::Ticks3::None),
+            Type::Ticks3 => Value::Ticks3(crate::render::Ticks3(None)),
             Type::Ticks => Value::Ticks(Rc::new(crate::render::graph::TicksSpec::none())),
             Type::TickModifier => Value::TickModifier(crate::render::graph::TickModifier::None),
             Type::Interpolate => Value::Interpolate(crate::render::Join::Straight),

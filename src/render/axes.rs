@@ -1,12 +1,16 @@
 //! graph3's axes as Asymptote draws them: `xaxis3(pic, L, axis, xmin, xmax, p, ticks,
 //! arrow, above)` and the others, the placements (`YZZero`, `YZEquals(y, z)`, …), the
-//! ticks (`NoTicks3` only) and where an axis label goes.
+//! ticks (drawn by `axes_ticks.rs` once the scale is known) and where an axis label goes.
 
+use super::axes_ticks::{AxisLabel3, AxisTicks3};
+use super::graph::TicksSpec;
 use super::label::{LabelAlign, LabelSpec, Position};
 use super::pathtime::Measured;
+use super::Item3;
 use super::{ArrowSpec, Axis, Join, Path3, Pen, Picture};
 use crate::algebra::Vec3;
 use std::fmt;
+use std::rc::Rc;
 
 /// Where an axis runs: the values of the two other coordinates, in x, y, z order (for the
 /// x axis y and z; for the y axis x and z; for the z axis x and y), as graph3's
@@ -29,23 +33,18 @@ impl fmt::Display for AxisPlacement {
     }
 }
 
-/// graph3's tick styles. DQ draws axes without ticks; the others are named so that an axis
-/// asking for them says so.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Ticks3 {
-    None,
-    In,
-    Out,
-    InOut,
-}
+/// graph3's `ticks3`: `NoTicks3` (None), or `InTicks`/`OutTicks`/`InOutTicks`/`Ticks3(sign)`
+/// with their arguments; the spec's sign is graph3's (-1 in, 1 out, 0 both).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ticks3(pub Option<Rc<TicksSpec>>);
 
 impl fmt::Display for Ticks3 {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Ticks3::None => "NoTicks3",
-            Ticks3::In => "InTicks",
-            Ticks3::Out => "OutTicks",
-            Ticks3::InOut => "InOutTicks",
+        f.write_str(match &self.0 {
+            None => "NoTicks3",
+            Some(t) if t.sign < 0 => "InTicks",
+            Some(t) if t.sign > 0 => "OutTicks",
+            Some(_) => "InOutTicks",
         })
     }
 }
@@ -58,6 +57,7 @@ pub struct AxisSpec<'a> {
     pub range: (f64, f64),
     pub pen: &'a Pen,
     pub arrow: ArrowSpec,
+    pub ticks: &'a Ticks3,
 }
 
 impl Axis {
@@ -96,6 +96,11 @@ pub fn default_label_dir(axis: Axis, normal: Vec3) -> Vec3 {
 }
 
 impl Picture {
+    /// The projection's normal (camera − target), which graph3's default directions use.
+    fn normal(&self) -> Vec3 {
+        let p = &self.projection;
+        (p.camera - p.target).try_unit().unwrap_or(Vec3::Z)
+    }
     /// graph3's `xaxis3` and the others: the axis from min to max where the placement puts
     /// it, with its label at the label's position (default the end), aligned as given or
     /// away from the axis ([`default_label_dir`] for the current projection).
@@ -107,25 +112,52 @@ impl Picture {
         let b = base + dir * spec.range.1;
         let path = Path3::from_nodes(vec![a, b], Join::Straight);
         self.draw_path3(&path, spec.pen, spec.arrow);
-        if spec.label.text.is_empty() {
-            return;
-        }
-        let m = Measured::new3(&path);
-        let t = spec
-            .label
-            .position
-            .unwrap_or(Position::relative(1.0))
-            .time_on(&m);
-        let Some(at) = m.point(t) else { return };
-        let align = match spec.label.align {
-            Some(a) => LabelAlign::Page(a),
-            None => {
-                let p = &self.projection;
-                let normal = (p.camera - p.target).try_unit().unwrap_or(Vec3::Z);
-                LabelAlign::Toward(default_label_dir(spec.axis, normal))
-            }
+        let tick_dir = default_label_dir(spec.axis, self.normal());
+        let label_at = if spec.label.text.is_empty() {
+            None
+        } else {
+            let m = Measured::new3(&path);
+            let t = spec
+                .label
+                .position
+                .unwrap_or(Position::relative(1.0))
+                .time_on(&m);
+            m.point(t)
         };
         let pen = spec.label.pen_or(spec.pen);
+        if let Some(ticks) = &spec.ticks.0 {
+            // With the default alignment the label goes past the tick labels, which are
+            // placed with the ticks once the scale is known.
+            let label = match (label_at, spec.label.align) {
+                (Some(at), None) if pen.visible() => {
+                    self.note_unsupported_tex(&spec.label.text);
+                    Some(AxisLabel3 {
+                        text: spec.label.text.clone(),
+                        at,
+                        pen: self.resolved(&pen),
+                    })
+                }
+                _ => None,
+            };
+            let moved = label.is_some();
+            self.items3.push(Item3::Axis(Box::new(AxisTicks3 {
+                axis: spec.axis,
+                base,
+                range: spec.range,
+                dir: tick_dir,
+                spec: ticks.clone(),
+                pen: self.resolved(spec.pen),
+                label,
+            })));
+            if moved {
+                return;
+            }
+        }
+        let Some(at) = label_at else { return };
+        let align = match spec.label.align {
+            Some(a) => LabelAlign::Page(a),
+            None => LabelAlign::Toward(tick_dir),
+        };
         self.label3_aligned(&spec.label.text, at, align, &pen);
     }
 }

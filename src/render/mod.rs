@@ -35,6 +35,7 @@ mod along;
 pub mod animation;
 mod arrowhead;
 pub mod axes;
+mod axes_ticks;
 pub mod bounds;
 mod bsp;
 mod clip;
@@ -255,6 +256,8 @@ enum Item3 {
     Dot(Vec3, Pen),
     Label(String, Vec3, LabelAlign, Pen),
     Surface(Surface, Pen, Option<Pen>, bool),
+    /// graph3's ticks of an axis, placed once the picture's scale is known.
+    Axis(Box<axes_ticks::AxisTicks3>),
 }
 
 #[derive(Clone, Debug)]
@@ -611,6 +614,12 @@ impl Picture {
                 Item3::Label(_, at, _, pen) => {
                     ("a label", bounds::point3(*at).and(bounds::pen(pen)))
                 }
+                Item3::Axis(t) => (
+                    "an axis' ticks",
+                    bounds::point3(t.point(t.range.0))
+                        .and(bounds::point3(t.point(t.range.1)))
+                        .and(bounds::pen(&t.pen)),
+                ),
                 Item3::Surface(s, pen, mesh, _) => (
                     "a surface",
                     bounds::surface(s)
@@ -722,6 +731,10 @@ fn scene_diagonal(items: &[Item3]) -> f64 {
             Item3::Path(p, _, _) => p.nodes.iter().for_each(|&q| add(q)),
             Item3::Dot(q, _) | Item3::Label(_, q, _, _) => add(*q),
             Item3::Surface(s, _, _, _) => s.points.iter().for_each(|&q| add(q)),
+            Item3::Axis(t) => {
+                add(t.point(t.range.0));
+                add(t.point(t.range.1));
+            }
         }
     }
     let d = (hi - lo).norm();

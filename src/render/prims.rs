@@ -173,6 +173,15 @@ impl Picture {
                     b.labels.push((z, label_prim(s, q, align, pen, guard)?));
                 }
             }
+            Item3::Axis(t) => {
+                // The ticks need the scale: without it (the first fit) only the label.
+                for item in t.items(heads_bp, frame, diag) {
+                    let built = self.item_prims3(&item, scene, heads_bp)?;
+                    b.seen |= built.seen;
+                    b.prims.extend(built.prims);
+                    b.labels.extend(built.labels);
+                }
+            }
             Item3::Surface(s, pen, mesh, lit) => {
                 let faces = SurfaceStyle {
                     pen,
@@ -248,7 +257,7 @@ impl Picture {
 
 /// Whether an item is a path with arrow heads (drawn again once the scale is known).
 fn has_heads3(item: &Item3) -> bool {
-    matches!(item, Item3::Path(_, _, a) if a.kind != Arrow::None)
+    matches!(item, Item3::Path(_, _, a) if a.kind != Arrow::None) || matches!(item, Item3::Axis(_))
 }
 
 fn has_heads2(item: &Item2) -> bool {

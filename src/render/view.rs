@@ -100,6 +100,10 @@ fn scene_box(items: &[Item3]) -> Option<(Vec3, Vec3)> {
             }
             Item3::Dot(q, _) | Item3::Label(_, q, _, _) => add(*q),
             Item3::Surface(s, _, _, _) => s.points.iter().for_each(|&q| add(q)),
+            Item3::Axis(t) => {
+                add(t.point(t.range.0));
+                add(t.point(t.range.1));
+            }
         }
     }
     (lo.x <= hi.x).then_some((lo, hi))

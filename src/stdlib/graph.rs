@@ -347,7 +347,7 @@ fn axis2(m: &mut dyn Runtime, vertical: bool, args: AxisArgs) -> Result<(), RtEr
 
 /// `Ticks(…)`, `LeftTicks(…)`, `RightTicks(…)`: the arguments checked.
 #[allow(clippy::too_many_arguments)]
-fn ticks(
+pub(super) fn ticks(
     name: &str,
     sign: i32,
     format: LabelSpec,

@@ -11,8 +11,10 @@ use super::{Builtin, Constant};
 use crate::algebra::{Vec2, Vec3};
 use crate::render::pathtime::Measured;
 use crate::render::{
-    bounds, ArrowSpec, Axis, AxisPlacement, AxisSpec, Join, LabelSpec, Path2, Path3, Pen,
-    PictureFlags, Position, Surface, Ticks3, Transform3,
+    bounds,
+    graph::{TickModifier, TicksSpec},
+    ArrowSpec, Axis, AxisPlacement, AxisSpec, Join, LabelSpec, Path2, Path3, Pen, PictureFlags,
+    Position, Surface, Ticks3, Transform3,
 };
 use crate::runtime::{RtError, Runtime};
 use crate::value::Value;
@@ -65,7 +67,7 @@ impl FromValue for AxisPlacement {
 impl FromValue for Ticks3 {
     fn from_value(v: &Value) -> Result<Self, RtError> {
         match v {
-            Value::Ticks3(t) => Ok(*t),
+            Value::Ticks3(t) => Ok(t.clone()),
             _ => Err(RtError::new("internal error: a built-in expected ticks3")),
         }
     }
@@ -415,11 +417,6 @@ fn axis3(
             "{name}: DQ draws on currentpicture only; a picture of your own is not supported"
         )));
     }
-    if ticks != Ticks3::None {
-        return Err(RtError::new(format!(
-            "{name}: `{ticks}` (ticked axes) is not supported by DQ; use ticks=NoTicks3"
-        )));
-    }
     let (lo, hi) = range;
     if !(lo.is_finite() && hi.is_finite())
         || lo.abs() > bounds::MAX_COORD
@@ -447,8 +444,47 @@ fn axis3(
         range,
         pen: p,
         arrow,
+        ticks: &ticks,
     });
     Ok(())
+}
+
+/// graph3's ticks3 of graph's tick arguments (checked by graph's `Ticks`), with graph3's
+/// sign (-1 in, 1 out, 0 both).
+#[allow(clippy::too_many_arguments)]
+fn ticks3(
+    name: &str,
+    sign: i32,
+    format: LabelSpec,
+    labels: (bool, bool),
+    counts: (i64, i64),
+    steps: (f64, f64),
+    ends: (bool, bool),
+    modify: TickModifier,
+    sizes: (f64, f64),
+    extend: bool,
+    pens: (Pen, Pen),
+    given: Option<(Vec<f64>, Vec<f64>)>,
+) -> Result<Value, RtError> {
+    let made = super::graph::ticks(
+        name, sign, format, labels, counts, steps, ends, modify, sizes, extend, pens, given,
+    )?;
+    match made {
+        Value::Ticks(t) => Ok(Value::Ticks3(Ticks3(Some(t)))),
+        _ => Err(RtError::new("internal error: graph's ticks made no ticks")),
+    }
+}
+
+/// `Ticks3(sign, …)`'s sign: -1, 0 or 1.
+fn ticks3_sign(sign: i64) -> Result<i32, RtError> {
+    match sign {
+        -1 => Ok(-1),
+        0 => Ok(0),
+        1 => Ok(1),
+        _ => Err(RtError::new(format!(
+            "Ticks3: sign = {sign} must be -1 (InTicks), 0 (InOutTicks) or 1 (OutTicks)"
+        ))),
+    }
 }
 
 fn placement(name: &'static str, a: f64, b: f64) -> Result<Value, RtError> {
@@ -591,9 +627,19 @@ fn table() -> Vec<Builtin> {
         builtin!("axis Bounds(int type = 0, int type2 = 0)", "graph3's axes along the picture's bounds: not supported by DQ (an error saying so); place axes with YZEquals and the others.", |_t: i64, _t2: i64| Err::<Value, _>(RtError::new(
             "`Bounds` (axes along the picture's bounds) is not supported by DQ; place the axis with YZEquals(y, z), XZEquals or XYEquals"
         ))),
-        builtin!("ticks3 Ticks3(int sign = 1)", "graph3's ticks: not supported by DQ (an error saying so); use NoTicks3.", |_s: i64| Err::<Value, _>(RtError::new(
-            "`Ticks3` (ticked axes) is not supported by DQ; use ticks=NoTicks3"
-        ))),
+        builtin!("ticks3 InTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "graph3's ticks pointing back from the side the tick labels are on (graph3's sign -1), labelled: spacing, N, n, Step, step, Size, size and format as Ticks.", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InTicks", -1, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), TickModifier::None, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 InTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, tickmodifier modify, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InTicks with a tickmodifier (InTicks(NoZero) leaves out the tick at 0).", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, md: TickModifier, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InTicks", -1, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), md, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 InTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InTicks at the values Ticks (labelled), none between.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InTicks", -1, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, Vec::new())))),
+        builtin!("ticks3 InTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real[] ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InTicks at the values Ticks (labelled) and minor ones at ticks.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, small: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InTicks", -1, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, small)))),
+        builtin!("ticks3 OutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "graph3's ticks pointing to the side the tick labels are on (sign 1), labelled; arguments as InTicks.", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("OutTicks", 1, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), TickModifier::None, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 OutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, tickmodifier modify, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "OutTicks with a tickmodifier (OutTicks(NoZero) leaves out the tick at 0).", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, md: TickModifier, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("OutTicks", 1, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), md, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 OutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "OutTicks at the values Ticks (labelled), none between.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("OutTicks", 1, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, Vec::new())))),
+        builtin!("ticks3 OutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real[] ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "OutTicks at the values Ticks (labelled) and minor ones at ticks.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, small: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("OutTicks", 1, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, small)))),
+        builtin!("ticks3 InOutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "graph3's ticks across the axis (sign 0), labelled; arguments as InTicks.", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InOutTicks", 0, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), TickModifier::None, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 InOutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, tickmodifier modify, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InOutTicks with a tickmodifier (InOutTicks(NoZero) leaves out the tick at 0).", |f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, md: TickModifier, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InOutTicks", 0, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), md, (big_size, small_size), ext, (pt, ps), None)),
+        builtin!("ticks3 InOutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InOutTicks at the values Ticks (labelled), none between.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InOutTicks", 0, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, Vec::new())))),
+        builtin!("ticks3 InOutTicks(Label format = \"\", bool beginlabel = true, bool endlabel = true, real[] Ticks, real[] ticks, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "InOutTicks at the values Ticks (labelled) and minor ones at ticks.", |f: LabelSpec, bl: bool, el: bool, big: Vec<f64>, small: Vec<f64>, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| ticks3("InOutTicks", 0, f, (bl, el), (0, 0), (0.0, 0.0), (true, true), TickModifier::None, (big_size, small_size), ext, (pt, ps), Some((big, small)))),
+        builtin!("ticks3 Ticks3(int sign, Label format = \"\", bool beginlabel = true, bool endlabel = true, int N = 0, int n = 0, real Step = 0, real step = 0, bool begin = true, bool end = true, real Size = 0, real size = 0, bool extend = false, pen pTick = nullpen, pen ptick = nullpen)", "graph3's ticks with the sign given: -1 as InTicks, 1 as OutTicks, 0 as InOutTicks.", |sign: i64, f: LabelSpec, bl: bool, el: bool, big_n: i64, small_n: i64, big_step: f64, small_step: f64, b: bool, e: bool, big_size: f64, small_size: f64, ext: bool, pt: Pen, ps: Pen| { let sign = ticks3_sign(sign)?; ticks3("Ticks3", sign, f, (bl, el), (big_n, small_n), (big_step, small_step), (b, e), TickModifier::None, (big_size, small_size), ext, (pt, ps), None) }),
         // ----- picture settings -----
         builtin!("void defaultpen(pen p)", "Make what p sets the default of every pen from now on (defaultpen(fontsize(10)) gives 10 bp labels).", m; |p: Pen| {
             checked("defaultpen", bounds::pen(&p))?;
@@ -658,20 +704,19 @@ pub fn constants() -> Vec<Constant> {
             name: "NoTicks3",
             ty: "ticks3",
             doc: "An axis without ticks.",
-            value: Value::Ticks3(Ticks3::None),
+            value: Value::Ticks3(Ticks3(None)),
         },
     ];
-    for (name, t) in [
-        ("InTicks", Ticks3::In),
-        ("OutTicks", Ticks3::Out),
-        ("InOutTicks", Ticks3::InOut),
+    for (name, sign, doc) in [
+        ("InTicks", -1, "graph3's ticks pointing away from the tick labels, labelled, spaced as asy chooses (InTicks(…) takes arguments)."),
+        ("OutTicks", 1, "graph3's ticks pointing toward the tick labels, labelled, spaced as asy chooses."),
+        ("InOutTicks", 0, "graph3's ticks across the axis, labelled, spaced as asy chooses."),
     ] {
         out.push(Constant {
             name,
             ty: "ticks3",
-            doc:
-                "graph3's ticks: named so that an axis asking for them says DQ does not draw them.",
-            value: Value::Ticks3(t),
+            doc,
+            value: Value::Ticks3(Ticks3(Some(Rc::new(TicksSpec::sided(sign))))),
         });
     }
     for name in ["YZZero", "XZZero", "XYZero"] {
