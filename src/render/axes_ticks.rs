@@ -98,8 +98,10 @@ impl AxisTicks3 {
                 &TickRange {
                     a: from,
                     b: to,
-                    tick_min: from,
-                    tick_max: to,
+                    // xaxis3 with both ends autoscales them for the ticks (in asy once
+                    // the picture has something drawn; without, asy draws one tick).
+                    tick_min: bounds.min,
+                    tick_max: bounds.max,
                     divisor: &bounds.divisor,
                     fits: &fits,
                 },
