@@ -396,6 +396,12 @@ fn table() -> Vec<Builtin> {
             }
             Ok::<_, RtError>(())
         }),
+        builtin!("void axes3(string xlabel = \"$x$\", string ylabel = \"$y$\", string zlabel = \"$z$\", triple min, triple max, pen p = currentpen, arrowbar arrow = None)", "graph3's axes3: the three axes from min to max (each its coordinates), labelled, without an arrow unless asked.", m; |x: Rc<str>, y: Rc<str>, z: Rc<str>, lo: Vec3, hi: Vec3, p: Pen, ar: ArrowSpec| {
+            for (axis, l, ends) in [(Axis::X, x, (lo.x, hi.x)), (Axis::Y, y, (lo.y, hi.y)), (Axis::Z, z, (lo.z, hi.z))] {
+                axis3(m, axis, &l, ends, &p, ar)?;
+            }
+            Ok::<_, RtError>(())
+        }),
         // ----- pens -----
         builtin!(
             "pen rgb(real r, real g, real b)",

@@ -12,7 +12,7 @@ use crate::algebra::{Vec2, Vec3};
 use crate::render::pathtime::Measured;
 use crate::render::{
     bounds,
-    graph::{TickModifier, TicksSpec},
+    graph::{TickModifier, TicksSpec, MAX_TICKS},
     ArrowSpec, Axis, AxisPlacement, AxisSpec, Join, LabelSpec, Path2, Path3, Pen, PictureFlags,
     Position, Surface, Ticks3, Transform3,
 };
@@ -428,6 +428,20 @@ fn axis3(
             bounds::show(lo),
             bounds::show(hi)
         )));
+    }
+    if let Some(t) = &ticks.0 {
+        for (what, step) in [("Step", t.big_step), ("step", t.small_step)] {
+            let count = (hi - lo).abs() / step;
+            if step > 0.0 && count > MAX_TICKS as f64 {
+                return Err(RtError::new(format!(
+                    "{name}: {what} = {} makes {} ticks on the axis from {} to {}; at most {MAX_TICKS}",
+                    bounds::show(step),
+                    count.ceil(),
+                    bounds::show(lo),
+                    bounds::show(hi)
+                )));
+            }
+        }
     }
     let (a, b) = placement.values;
     checked(
