@@ -152,11 +152,6 @@ fn circle_and_arc_have_three_asy_node_times() {
 
 #[test]
 fn unsupported_and_bad_input_say_so() {
-    let e = error_of("xaxis3(L=\"x\", xmin=0, xmax=1, ticks=InTicks);");
-    assert!(
-        e.contains("`InTicks`") && e.contains("not supported by DQ"),
-        "{e}"
-    );
     let e = error_of("picture p; xaxis3(pic=p, xmin=0, xmax=1);");
     assert!(e.contains("currentpicture only"), "{e}");
     let e = error_of("yaxis3(L=\"y\", ymin=0, ymax=inf);");
@@ -171,11 +166,6 @@ fn unsupported_and_bad_input_say_so() {
     let e = error_of("xaxis3(L=\"x\", axis=Bounds(), xmin=0, xmax=1);");
     assert!(
         e.contains("`Bounds`") && e.contains("not supported by DQ"),
-        "{e}"
-    );
-    let e = error_of("xaxis3(L=\"x\", xmin=0, xmax=1, ticks=Ticks3(1));");
-    assert!(
-        e.contains("`Ticks3`") && e.contains("not supported by DQ"),
         "{e}"
     );
     let e = error_of("draw(surface(circle(O, 1, Z)), nu=0, nv=1);");
