@@ -141,7 +141,10 @@ fn in_ticks_point_away_from_the_labels_and_in_out_ticks_both_ways() {
     assert!((axis - axis_in).abs() < 30.0);
     for &(_, x0, x1) in &ticks {
         let (left, right) = (axis - f64::from(x0), f64::from(x1) - axis);
-        assert!((left - 20.0).abs() <= 3.0 && (right - 20.0).abs() <= 3.0, "{ticks:?}");
+        assert!(
+            (left - 20.0).abs() <= 3.0 && (right - 20.0).abs() <= 3.0,
+            "{ticks:?}"
+        );
     }
 }
 
@@ -169,11 +172,16 @@ fn labels_sit_beyond_the_ticks_and_the_axis_label_past_them() {
     let z = pixels(&pm, blue);
     assert!(!z.is_empty());
     let z_right = z.iter().map(|p| p.0).max().unwrap();
-    assert!(z_right <= leftmost, "z label to {z_right}, tick labels from {leftmost}");
+    assert!(
+        z_right <= leftmost,
+        "z label to {z_right}, tick labels from {leftmost}"
+    );
     let z_rows: Vec<u32> = z.iter().map(|p| p.1).collect();
     let top_label = groups[0].0;
     assert!(
-        z_rows.iter().any(|&r| (f64::from(r) - top_label).abs() < 12.0),
+        z_rows
+            .iter()
+            .any(|&r| (f64::from(r) - top_label).abs() < 12.0),
         "z label at rows {:?}, top tick label at {top_label}",
         (z_rows.iter().min(), z_rows.iter().max())
     );
@@ -186,11 +194,23 @@ fn axes3_between_two_triples_draws_each_axis_between_their_coordinates() {
          axes3(\"\", \"\", \"\", (0, -1, -2), (0, 3, 1), red+1bp);",
     );
     let px = pixels(&pm, red);
-    let (x0, x1) = (px.iter().map(|p| p.0).min().unwrap(), px.iter().map(|p| p.0).max().unwrap());
-    let (y0, y1) = (px.iter().map(|p| p.1).min().unwrap(), px.iter().map(|p| p.1).max().unwrap());
+    let (x0, x1) = (
+        px.iter().map(|p| p.0).min().unwrap(),
+        px.iter().map(|p| p.0).max().unwrap(),
+    );
+    let (y0, y1) = (
+        px.iter().map(|p| p.1).min().unwrap(),
+        px.iter().map(|p| p.1).max().unwrap(),
+    );
     // y from -1 to 3 across the page, z from -2 to 1 up it (plus the pen's width).
-    assert!((f64::from(x1 - x0 + 1) - 4.0 * CM_PX).abs() <= 3.0, "{x0}..{x1}");
-    assert!((f64::from(y1 - y0 + 1) - 3.0 * CM_PX).abs() <= 3.0, "{y0}..{y1}");
+    assert!(
+        (f64::from(x1 - x0 + 1) - 4.0 * CM_PX).abs() <= 3.0,
+        "{x0}..{x1}"
+    );
+    assert!(
+        (f64::from(y1 - y0 + 1) - 3.0 * CM_PX).abs() <= 3.0,
+        "{y0}..{y1}"
+    );
 }
 
 #[test]
@@ -202,7 +222,10 @@ fn bad_tick_arguments_are_errors_that_say_why() {
     let e = error_of("import graph3; xaxis3(xmin=0, xmax=1, ticks=InTicks(Step=1e-9));");
     assert!(e.contains("at most 10000"), "{e}");
     let e = error_of("import graph3; yaxis3(ymin=0, ymax=1, ticks=InOutTicks(extend=true));");
-    assert!(e.contains("extend=true") && e.contains("not supported"), "{e}");
+    assert!(
+        e.contains("extend=true") && e.contains("not supported"),
+        "{e}"
+    );
     let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(N=-1));");
     assert!(e.contains("N = -1"), "{e}");
     let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(Size=inf));");

@@ -242,3 +242,110 @@ pub struct AxisLabel3 {
     pub at: Vec3,
     pub pen: Pen,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 1 cm in bp (asy's `unitsize(1cm)`).
+    const CM: f64 = 72.0 / 2.54;
+
+    fn axis(axis: Axis, range: (f64, f64), spec: TicksSpec) -> AxisTicks3 {
+        AxisTicks3 {
+            axis,
+            base: Vec3::ZERO,
+            range,
+            dir: -Vec3::Z,
+            spec: Rc::new(spec),
+            pen: Pen::default(),
+            label: None,
+        }
+    }
+
+    /// An axis' projected unit direction for `orthographic(5, 4, 2)` (up Z): the page's
+    /// right is −n × Z ∝ (−4, 5, 0), its up (−4, 5, 0) × −n ∝ (−10, −8, 41).
+    fn page_dir(v: Vec3) -> Vec2 {
+        let right = Vec3::new(-4.0, 5.0, 0.0);
+        let up = Vec3::new(-10.0, -8.0, 41.0);
+        Vec2::new(v.dot(right) / right.norm(), v.dot(up) / up.norm())
+            .try_unit()
+            .unwrap()
+    }
+
+    fn labels(a: &AxisTicks3, length_bp: f64, dir: Vec2) -> Vec<String> {
+        a.values(length_bp, dir).2
+    }
+
+    fn texts(v: &[&str]) -> Vec<String> {
+        v.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn tick_labels_are_asys_for_axes_of_one_centimetre_a_unit() {
+        // asy 2.85, unitsize(1cm), orthographic(5, 4, 2), each axis alone after an invisible
+        // (-3,-2,-2)--(10,3,3) (without something drawn asy draws one tick).
+        let x = axis(Axis::X, (0.0, 10.0), TicksSpec::sided(1));
+        let want: Vec<String> = (0..=10).map(|i| format!("${i}$")).collect();
+        assert_eq!(labels(&x, 10.0 * CM, page_dir(Vec3::X)), want);
+        let y = axis(Axis::Y, (0.0, 1.0), TicksSpec::sided(1));
+        assert_eq!(
+            labels(&y, CM, page_dir(Vec3::Y)),
+            texts(&["$0$", "$0.5$", "$1$"])
+        );
+        let z = axis(Axis::Z, (-2.0, 3.0), TicksSpec::sided(-1));
+        let want: Vec<String> = (-2..=3).map(|i| format!("${i}$")).collect();
+        assert_eq!(labels(&z, 5.0 * CM, Vec2::new(0.0, 1.0)), want);
+        // InOutTicks(NoZero) on [-3, 7]: the ends autoscaled to [-5, 10], major ticks 5
+        // apart, so only 5 is left (0 is omitted), minor ones a unit apart.
+        let spec = TicksSpec {
+            modify: super::super::graph::TickModifier::NoZero,
+            ..TicksSpec::sided(0)
+        };
+        let x = axis(Axis::X, (-3.0, 7.0), spec);
+        let (major, minor, texts_) = x.values(10.0 * CM, page_dir(Vec3::X));
+        assert_eq!(major, vec![5.0]);
+        assert_eq!(texts_, texts(&["$5$"]));
+        assert_eq!(minor, vec![-3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0, 6.0, 7.0]);
+    }
+
+    #[test]
+    fn a_longer_axis_gets_finer_ticks_where_asy_switches() {
+        // asy 2.85, size(300) and size(350), orthographic(5, 4, 2): the z axis on [-1, 1]
+        // measured 154 and 181 px on the page (1 px a bp), foreshortened by
+        // √(1 − (2/√45)²), so 161 and 190 bp long; asy labels it every 0.5, then every 0.2.
+        let z = axis(Axis::Z, (-1.0, 1.0), TicksSpec::sided(0));
+        let up = Vec2::new(0.0, 1.0);
+        assert_eq!(
+            labels(&z, 161.0, up),
+            texts(&["$-1$", "$-0.5$", "$0$", "$0.5$", "$1$"])
+        );
+        let fine = labels(&z, 190.0, up);
+        assert_eq!(fine.len(), 11, "{fine:?}");
+        assert_eq!(fine[1], "$-0.8$");
+    }
+
+    #[test]
+    fn given_steps_and_formats_are_kept() {
+        // OutTicks(Step=0.0005, "$%.4f$") on [0, 0.001]: the format given, which asy's
+        // `format` writes without trailing zeros (as graph's 2-D labels, tested there).
+        let spec = TicksSpec {
+            big_step: 0.0005,
+            format: "$%.4f$".into(),
+            ..TicksSpec::sided(1)
+        };
+        let y = axis(Axis::Y, (0.0, 0.001), spec);
+        assert_eq!(
+            labels(&y, CM, page_dir(Vec3::Y)),
+            texts(&["$0$", "$0.0005$", "$0.001$"])
+        );
+        // "%": ticks without labels.
+        let spec = TicksSpec {
+            format: "%".into(),
+            ..TicksSpec::sided(1)
+        };
+        let x = axis(Axis::X, (0.0, 2.0), spec);
+        assert!(labels(&x, 5.0 * CM, page_dir(Vec3::X))
+            .iter()
+            .all(String::is_empty));
+    }
+}
