@@ -338,6 +338,15 @@ mod tests {
             labels(&y, CM, page_dir(Vec3::Y)),
             texts(&["$0$", "$0.0005$", "$0.001$"])
         );
+        // Values given: those on the axis, in order; minor ones unlabelled.
+        let spec = TicksSpec {
+            given: Some((vec![2.0, 0.0, 5.0, 0.5], vec![1.0, -1.0])),
+            ..TicksSpec::sided(1)
+        };
+        let x = axis(Axis::X, (0.0, 2.0), spec);
+        let (major, minor, texts_) = x.values(5.0 * CM, page_dir(Vec3::X));
+        assert_eq!((major, minor), (vec![0.0, 0.5, 2.0], vec![1.0]));
+        assert_eq!(texts_, texts(&["$0$", "$0.5$", "$2$"]));
         // "%": ticks without labels.
         let spec = TicksSpec {
             format: "%".into(),
