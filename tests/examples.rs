@@ -24,6 +24,7 @@ const FIGURES: &[(&str, u32, u32)] = &[
     ("graph_derivative", 400, 240),
     ("graph_axes", 400, 260),
     ("graph_log", 360, 240),
+    ("ticked_axes", 400, 320),
 ];
 
 /// The animated examples and how many frames each writes to NAME.gif.
