@@ -228,6 +228,9 @@ fn bad_tick_arguments_are_errors_that_say_why() {
     );
     let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(N=-1));");
     assert!(e.contains("N = -1"), "{e}");
+    // A hundred million minor ticks would exhaust the memory.
+    let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(N=10000, n=10000));");
+    assert!(e.contains("minor ticks; at most 10000"), "{e}");
     let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(Size=inf));");
     assert!(e.contains("Size = inf"), "{e}");
 }

@@ -389,6 +389,13 @@ pub(super) fn ticks(
             )));
         }
     }
+    if big_n.saturating_mul(small_n) > crate::render::graph::MAX_TICKS {
+        return Err(RtError::new(format!(
+            "{name}: N = {big_n} intervals of n = {small_n} make {} minor ticks; at most {}",
+            big_n.saturating_mul(small_n),
+            crate::render::graph::MAX_TICKS
+        )));
+    }
     for (what, x) in [("Step", big_step), ("step", small_step)] {
         if !(x.is_finite() && x >= 0.0) {
             return Err(RtError::new(format!(
