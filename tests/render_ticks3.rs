@@ -234,3 +234,19 @@ fn bad_tick_arguments_are_errors_that_say_why() {
     let e = error_of("import graph3; zaxis3(zmin=0, zmax=1, ticks=OutTicks(Size=inf));");
     assert!(e.contains("Size = inf"), "{e}");
 }
+
+#[test]
+fn ticks_at_given_values_are_where_the_values_are() {
+    let pm = z_axis("OutTicks(\"%\", new real[] {0, 0.5, 2, 9}, pTick=red+1bp)");
+    let ticks = row_groups(&pixels(&pm, red));
+    // 9 is off the axis; from the top: 2, 0.5, 0.
+    assert_eq!(ticks.len(), 3, "{ticks:?}");
+    assert!(
+        (ticks[1].0 - ticks[0].0 - 1.5 * CM_PX).abs() < 1.0,
+        "{ticks:?}"
+    );
+    assert!(
+        (ticks[2].0 - ticks[1].0 - 0.5 * CM_PX).abs() < 1.0,
+        "{ticks:?}"
+    );
+}
