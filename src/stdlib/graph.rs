@@ -347,7 +347,7 @@ fn axis2(m: &mut dyn Runtime, vertical: bool, args: AxisArgs) -> Result<(), RtEr
 
 /// `Ticks(…)`, `LeftTicks(…)`, `RightTicks(…)`: the arguments checked.
 #[allow(clippy::too_many_arguments)]
-fn ticks(
+pub(super) fn ticks(
     name: &str,
     sign: i32,
     format: LabelSpec,
@@ -388,6 +388,13 @@ fn ticks(
                 crate::render::graph::MAX_TICKS
             )));
         }
+    }
+    if big_n.saturating_mul(small_n) > crate::render::graph::MAX_TICKS {
+        return Err(RtError::new(format!(
+            "{name}: N = {big_n} intervals of n = {small_n} make {} minor ticks; at most {}",
+            big_n.saturating_mul(small_n),
+            crate::render::graph::MAX_TICKS
+        )));
     }
     for (what, x) in [("Step", big_step), ("step", small_step)] {
         if !(x.is_finite() && x >= 0.0) {
