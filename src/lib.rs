@@ -22,7 +22,8 @@
 //! 7. [`check`], whose IR ([`check::ir`]) the evaluator runs;
 //! 8. [`eval`] and [`stdlib`], side by side: neither imports the other;
 //! 9. [`interpreter`], [`repl`] and [`lsp`], which make the library once
-//!    ([`stdlib::library`]) and hand it to the checker's session and the machine.
+//!    ([`stdlib::library`]) and hand it to the checker's session and the machine; [`fmt`],
+//!    the formatter, which the language server uses.
 
 pub mod algebra;
 pub mod check;
@@ -31,6 +32,7 @@ pub mod diagnostic;
 pub mod dialect;
 pub mod eval;
 pub mod files;
+pub mod fmt;
 pub mod guard;
 pub mod interpreter;
 pub mod lsp;

@@ -24,6 +24,7 @@ motions they describe.
   dq FILE.dq -o OUT.png the same, picture to OUT.png (OUT.svg: as SVG; OUT.pdf: as PDF)
   dq FILE.dq --render 4 the same, the PNG at 4 pixels per bp (default 2)
   dq check FILE.dq      report every error in FILE.dq; run nothing
+  dq fmt FILE.dq        format FILE.dq in place (--check: only name it if it would change)
   dq -e 'CODE'          run CODE as a script
   dq -                  read the script from standard input
   dq                    the interactive REPL (also `dq repl`)
@@ -192,6 +193,16 @@ enum Command {
         /// The script to check (`-` reads standard input).
         file: PathBuf,
     },
+    /// Format scripts in place: a statement a line, four-space indentation, comments kept.
+    /// A script that does not parse is left untouched.
+    Fmt {
+        /// Name the files that would change and exit 1, changing nothing.
+        #[arg(long)]
+        check: bool,
+        /// The scripts (`-` reads standard input and writes standard output).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
     /// The interactive REPL.
     Repl,
     /// A language server over standard input and output, for editors (diagnostics as you
@@ -347,6 +358,12 @@ fn run(cli: Cli) -> ExitCode {
                 Err(d) => report(&interp, &d),
             }
         }
+        (Some(Command::Fmt { check, files }), _, _) => ExitCode::from(dq::fmt::command::run(
+            files,
+            *check,
+            interp.limits().max_source,
+            std::io::stderr().is_terminal(),
+        )),
         (Some(Command::Lsp), _, _) => match dq::lsp::run() {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {

@@ -31,7 +31,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("runtime", &["runtime"]),
     ("checker", &["check"]),
     ("evaluator and library", &["eval", "stdlib"]),
-    ("hosts", &["interpreter", "repl", "lsp", "<root>"]),
+    ("hosts", &["interpreter", "repl", "lsp", "fmt", "<root>"]),
 ];
 
 fn layer_of(module: &str) -> Option<usize> {
