@@ -3,7 +3,8 @@
 //! is checked on every change, imports found beside the file), and answers hover (signature
 //! and doc from the built-in table, or the declaration as written), completion (names,
 //! fields and methods after `.`, parameter names inside a call), signature help, go to
-//! definition (across `import "file"`) and document symbols.
+//! definition (across `import "file"`), document symbols and formatting (through `dq fmt`'s
+//! formatter, as one edit of the whole document).
 
 mod document;
 mod position;
@@ -19,7 +20,7 @@ use lsp_types::notification::{
     PublishDiagnostics,
 };
 use lsp_types::request::{
-    Completion, DocumentSymbolRequest, GotoDefinition, HoverRequest, Request as _,
+    Completion, DocumentSymbolRequest, Formatting, GotoDefinition, HoverRequest, Request as _,
     SignatureHelpRequest,
 };
 use lsp_types::{
@@ -59,6 +60,7 @@ pub fn serve(connection: &Connection) -> Result<(), String> {
         }),
         definition_provider: Some(OneOf::Left(true)),
         document_symbol_provider: Some(OneOf::Left(true)),
+        document_formatting_provider: Some(OneOf::Left(true)),
         ..ServerCapabilities::default()
     };
     let caps = serde_json::to_value(capabilities).map_err(|e| e.to_string())?;
@@ -236,6 +238,12 @@ impl Server {
                     Err(e) => Err(e.to_string()),
                 }
             }
+            Formatting::METHOD => {
+                match serde_json::from_value::<lsp_types::DocumentFormattingParams>(req.params) {
+                    Ok(p) => Ok(self.formatting(&p.text_document.uri)),
+                    Err(e) => Err(e.to_string()),
+                }
+            }
             other => {
                 return Response::new_err(
                     id,
@@ -270,6 +278,22 @@ impl Server {
             decls: parse_decls(text),
         };
         Ok(answer(self, &spot))
+    }
+
+    /// The whole document formatted, as one edit; no edit when it is formatted already,
+    /// and none (`null`) when it does not parse (its diagnostics say why).
+    fn formatting(&self, uri: &Uri) -> serde_json::Value {
+        let Some(text) = self.docs.get(uri.as_str()) else {
+            return serde_json::Value::Null;
+        };
+        match crate::fmt::format_source(text, 0) {
+            Ok(new) if new == *text => serde_json::json!([]),
+            Ok(new) => to_json(vec![lsp_types::TextEdit {
+                range: LineIndex::new(text).range(0, text.len()),
+                new_text: new,
+            }]),
+            Err(_) => serde_json::Value::Null,
+        }
     }
 
     fn hover(&self, s: &Spot) -> serde_json::Value {
