@@ -103,6 +103,25 @@ fn is_operand_end(t: &Token) -> bool {
     )
 }
 
+/// A keyword that is not a value: `do ++i`, `return -x` keep their space.
+fn is_keyword(t: &Token) -> bool {
+    matches!(
+        t,
+        Token::If
+            | Token::Else
+            | Token::While
+            | Token::Do
+            | Token::For
+            | Token::Return
+            | Token::Typedef
+            | Token::Using
+            | Token::Import
+            | Token::Include
+            | Token::New
+            | Token::Var
+    )
+}
+
 fn is_operator(t: &Token) -> bool {
     matches!(
         t,
@@ -243,7 +262,7 @@ impl<'a> Layout<'a> {
             self.line_start = false;
         } else if self.space_before(p, role) {
             self.out.push(' ');
-            if !matches!(p.kind, Kind::Token(_)) {
+            if p.kind == Kind::LineComment {
                 // A trailing comment keeps its column if the code before it still fits.
                 let line = self.out.rsplit('\n').next().unwrap_or("");
                 let col = line.chars().count();
@@ -301,7 +320,7 @@ impl<'a> Layout<'a> {
         if role == Role::Binary || prev_role == Role::Binary || role == Role::OperatorName {
             return true;
         }
-        if matches!(prev, Token::Comma | Token::Semi) {
+        if matches!(prev, Token::Comma | Token::Semi) || is_keyword(prev) {
             return true;
         }
         if matches!(prev_role, Role::Unary | Role::Tight | Role::OperatorName)

@@ -140,6 +140,19 @@ fn named_arguments_stay_tight_and_trailing_comments_keep_their_column() {
 }
 
 #[test]
+fn odd_corners_keep_their_meaning() {
+    assert_eq!(
+        fmt("int i = 0; do ++i; while (i < 3);\nwhile (false) ;\nwrite(a(i)   -1, !true, i--, 2*-i);\nint a(int n) { /* empty */ }"),
+        "int i = 0;\ndo ++i;\nwhile (i < 3);\nwhile (false);\nwrite(a(i) - 1, !true, i--, 2 * -i);\nint a(int n) { /* empty */ }\n"
+    );
+    // A block comment inside a line is not aligned to its old column.
+    assert_eq!(
+        fmt("int i = 0;        if (i == 0) /* c */ write(i);"),
+        "int i = 0;\nif (i == 0) /* c */ write(i);\n"
+    );
+}
+
+#[test]
 fn operator_values_stay_one_token() {
     assert_eq!(
         fmt("path p = graph(sin, 0, 1, operator ..);"),
