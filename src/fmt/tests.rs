@@ -111,11 +111,19 @@ fn every_example_and_test_script_formats_idempotently() {
         let once = match format_source(&src, 0) {
             Ok(t) => t,
             // Scripts that test syntax errors are refused, as they should be.
-            Err(FmtError::Syntax(_)) => continue,
+            Err(FmtError::Syntax(_)) if p.parent().is_some_and(|d| d.ends_with("errors")) => {
+                continue
+            }
             Err(e) => panic!("{}: {e:?}", p.display()),
         };
         let twice = format_source(&once, 0).unwrap_or_else(|e| panic!("{}: {e:?}", p.display()));
         assert_eq!(once, twice, "{} is not formatted idempotently", p.display());
+        assert_eq!(
+            comments(&src),
+            comments(&once),
+            "{} lost or changed a comment",
+            p.display()
+        );
         formatted += 1;
     }
     assert!(
@@ -123,6 +131,22 @@ fn every_example_and_test_script_formats_idempotently() {
         "{formatted} of {}",
         files.len()
     );
+}
+
+/// The comments of a source, each line without its trailing white space.
+fn comments(src: &str) -> Vec<String> {
+    super::pieces::pieces(src, 0)
+        .unwrap()
+        .iter()
+        .filter(|p| !matches!(p.kind, super::pieces::Kind::Token(_)))
+        .map(|p| {
+            p.text
+                .split('\n')
+                .map(str::trim_end)
+                .collect::<Vec<_>>()
+                .join("\n")
+        })
+        .collect()
 }
 
 #[test]
