@@ -206,7 +206,7 @@ enum Command {
     /// The interactive REPL.
     Repl,
     /// A language server over standard input and output, for editors (diagnostics as you
-    /// type, hover, completion, signature help, go to definition, document symbols).
+    /// type, hover, completion, signature help, go to definition, document symbols, formatting).
     Lsp,
 }
 

@@ -105,3 +105,24 @@ fn a_dash_formats_standard_input_to_standard_output() {
     assert!(out.status.success());
     assert_eq!(String::from_utf8_lossy(&out.stdout), TIDY);
 }
+
+#[test]
+fn a_symbolic_link_stays_and_the_file_it_names_is_formatted() {
+    let dir = temp_dir("link");
+    let real = dir.join("real.dq");
+    let link = dir.join("link.dq");
+    std::fs::write(&real, MESSY).unwrap();
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let out = dq().arg("fmt").arg(&link).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert_eq!(std::fs::read_to_string(&real).unwrap(), TIDY);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
