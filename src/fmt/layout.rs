@@ -87,20 +87,31 @@ fn trim_end_spaces(s: &mut String) {
     s.truncate(keep);
 }
 
+/// Whether a value can end with `t`, so that a `-` after it is binary and a `(` after it
+/// calls. A word that is not a statement keyword counts (`x`, `true`, and words later
+/// versions of the lexer may make keywords, such as `this` or `null`).
 fn is_operand_end(t: &Token) -> bool {
+    let word = || {
+        t.to_string()
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_alphabetic() || c == '_')
+            && !is_keyword(t)
+    };
     matches!(
         t,
-        Token::Ident(_)
-            | Token::Number(_)
+        Token::Number(_)
             | Token::Str(_)
-            | Token::True
-            | Token::False
-            | Token::Cycle
             | Token::RParen
             | Token::RBracket
             | Token::PlusPlus
             | Token::MinusMinus
-    )
+    ) || word()
+}
+
+/// `operator`, whether an identifier or (in a lexer that knows user operators) a keyword.
+fn is_operator_keyword(t: &Token) -> bool {
+    t.to_string() == "operator"
 }
 
 /// A keyword that is not a value: `do ++i`, `return -x` keep their space.
@@ -181,7 +192,7 @@ impl<'a> Layout<'a> {
     /// The role `t` takes after the previous token.
     fn role(&self, t: &Token) -> Role {
         let prev = self.prev_token();
-        if matches!(prev, Some((Token::Ident(n), _)) if &**n == "operator") && is_operator(t) {
+        if prev.is_some_and(|(p, _)| is_operator_keyword(p)) && is_operator(t) {
             return Role::OperatorName;
         }
         let after_operand = prev.is_some_and(|(p, r)| {
