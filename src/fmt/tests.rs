@@ -197,3 +197,33 @@ fn structs_and_user_operators_lay_out_like_any_code() {
          this.x = x;\n    }\n}\nFrame operator *(Frame a, Frame b) {\n    return new Frame;\n}\n"
     );
 }
+
+#[test]
+fn every_docs_snippet_that_parses_formats_idempotently() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let mut docs: Vec<_> = std::fs::read_dir(format!("{root}/docs"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .collect();
+    docs.push(format!("{root}/README.md").into());
+    let mut formatted = 0;
+    for doc in &docs {
+        let text = std::fs::read_to_string(doc).unwrap();
+        for block in text.split("```asy").skip(1) {
+            // The info string's rest of line, then the body up to the closing fence.
+            let body = block.split_once('\n').map_or("", |b| b.1);
+            let snippet = body.split("```").next().unwrap_or("");
+            let Ok(once) = format_source(snippet, 0) else {
+                continue; // a fragment, or a snippet showing an error
+            };
+            let twice = format_source(&once, 0)
+                .unwrap_or_else(|e| panic!("{}: {e:?}\n{once}", doc.display()));
+            assert_eq!(once, twice, "{}: not idempotent:\n{snippet}", doc.display());
+            assert_eq!(comments(snippet), comments(&once), "{}", doc.display());
+            formatted += 1;
+        }
+    }
+    assert!(formatted > 20, "only {formatted} snippets");
+}
