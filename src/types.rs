@@ -61,6 +61,9 @@ pub enum Type {
     Function(Rc<FunctionType>),
     /// Accepts any value: only in the signatures of generic built-ins such as `write`.
     Any,
+    /// The type variable `T` of a generic built-in's signature (`T[] reverse(T[] a)`): each
+    /// call binds it from its arguments (src/check/generic.rs); no value has this type.
+    Var,
     /// The type of an expression that already failed to check: compatible with everything so
     /// that one mistake is reported once.
     Error,
@@ -85,6 +88,27 @@ impl Type {
         match self {
             Type::Array(e) => Some(e),
             _ => None,
+        }
+    }
+    /// Whether the type variable `T` occurs in this type.
+    pub fn has_var(&self) -> bool {
+        match self {
+            Type::Var => true,
+            Type::Array(e) => e.has_var(),
+            Type::Function(f) => f.ret.has_var() || f.params.iter().any(Type::has_var),
+            _ => false,
+        }
+    }
+    /// This type with `T` replaced by `t`.
+    pub fn substitute_var(&self, t: &Type) -> Type {
+        match self {
+            Type::Var => t.clone(),
+            Type::Array(e) if e.has_var() => Type::array(e.substitute_var(t)),
+            Type::Function(f) if self.has_var() => Type::function(
+                f.ret.substitute_var(t),
+                f.params.iter().map(|p| p.substitute_var(t)).collect(),
+            ),
+            other => other.clone(),
         }
     }
     pub fn is_numeric(&self) -> bool {
@@ -273,6 +297,7 @@ impl fmt::Display for Type {
                 f.write_str(")")
             }
             Type::Any => f.write_str("any"),
+            Type::Var => f.write_str("T"),
             Type::Error => f.write_str("<error>"),
         }
     }

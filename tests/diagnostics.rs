@@ -75,6 +75,8 @@ cases! {
     cast_sign => 1,
     redeclare_clash => 1,
     unknown_method => 1,
+    array_generic => 1,
+    array_empty_max => 1,
 }
 
 #[test]

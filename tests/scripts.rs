@@ -84,4 +84,5 @@ scripts!(
     format_c,
     format_digits,
     digits_asy,
+    arrays,
 );

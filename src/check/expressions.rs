@@ -358,6 +358,16 @@ impl<'s> Checker<'s> {
             _ => None,
         };
         match chosen {
+            Some(b) if b.ty.has_var() => {
+                self.diags.push(err(
+                    span,
+                    format!(
+                        "the generic built-in `{}` can only be called, not taken as a value",
+                        id.name
+                    ),
+                ));
+                (ex(ExKind::Const(Value::Void), span), Type::Error)
+            }
             Some(b) => (self.function_value(&b, span), b.ty),
             None => {
                 let mut d = err(

@@ -20,6 +20,7 @@ mod calls;
 mod coerce;
 mod expressions;
 mod functions;
+mod generic;
 mod import;
 pub mod ir;
 mod methods;

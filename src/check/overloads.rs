@@ -43,6 +43,16 @@ impl<'s> Checker<'s> {
         let mut tied: Vec<Rc<Signature>> = Vec::new();
         for (b, sig) in cands {
             let talk = self.is_talk(b);
+            let generic;
+            let sig = if sig.params.iter().any(|p| p.ty.has_var()) {
+                let Some(concrete) = self.instantiate(sig, args) else {
+                    continue;
+                };
+                generic = concrete;
+                &generic
+            } else {
+                sig
+            };
             if let Some((order, cost)) = self.match_signature(sig, args, talk) {
                 match &best {
                     Some((_, _, _, c)) if *c < cost => {}
@@ -302,6 +312,9 @@ impl<'s> Checker<'s> {
                             ),
                         )
                         .with_note(format!("`{name}` is declared as {}", listed(sig)));
+                        if sig.params.iter().any(|p| p.ty.has_var()) {
+                            d = d.with_note(super::generic::GENERIC_NOTE);
+                        }
                         self.diags.push(d);
                         return;
                     }
@@ -310,6 +323,12 @@ impl<'s> Checker<'s> {
         }
         for (_, sig) in cands.iter().take(MAX_LISTED_CANDIDATES) {
             d = d.with_note(format!("candidate: {}", listed(sig)));
+        }
+        if cands
+            .iter()
+            .any(|(_, s)| s.params.iter().any(|p| p.ty.has_var()))
+        {
+            d = d.with_note(super::generic::GENERIC_NOTE);
         }
         if cands.len() > MAX_LISTED_CANDIDATES {
             d = d.with_note(format!(

@@ -4,6 +4,7 @@
 
 mod algebra;
 mod animate;
+mod arrays;
 mod arrows;
 pub mod asy_settings;
 mod convert;
@@ -49,6 +50,7 @@ pub fn builtins() -> &'static [Entry] {
 /// The library's sections, in the order of the reference.
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
+    out.extend(arrays::sections());
     out.extend(formatting::sections());
     out.extend(algebra::sections());
     out.extend(draw::sections());
@@ -261,6 +263,8 @@ fn parse_type(t: &mut Tokens) -> Result<Type, String> {
     let name = t.next().ok_or("expected a type")?;
     let mut ty = if name == "any" {
         Type::Any
+    } else if name == "T" {
+        Type::Var
     } else {
         Type::from_name(name).ok_or_else(|| format!("unknown type {name}"))?
     };
@@ -491,7 +495,21 @@ mod tests {
             .iter()
             .filter(|e| !e.sig.name.starts_with("__") && e.module == module);
         for entry in entries {
-            let sig = &entry.sig;
+            // A generic built-in called as it is for `T` = int.
+            let concrete = Signature {
+                ret: entry.sig.ret.substitute_var(&Type::Int),
+                params: entry
+                    .sig
+                    .params
+                    .iter()
+                    .map(|p| ParamSig {
+                        ty: p.ty.substitute_var(&Type::Int),
+                        ..p.clone()
+                    })
+                    .collect(),
+                ..(*entry.sig).clone()
+            };
+            let sig = &concrete;
             let args: Vec<String> = sig
                 .params
                 .iter()

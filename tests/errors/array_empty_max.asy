@@ -1,0 +1,2 @@
+int[] none;
+write(max(none));
