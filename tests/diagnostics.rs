@@ -77,6 +77,8 @@ cases! {
     unknown_method => 1,
     array_generic => 1,
     array_empty_max => 1,
+    matrix_singular => 1,
+    matrix_not_square => 1,
 }
 
 #[test]

@@ -85,4 +85,5 @@ scripts!(
     format_digits,
     digits_asy,
     arrays,
+    matrices,
 );

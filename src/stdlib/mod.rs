@@ -14,6 +14,7 @@ mod formatting;
 mod geometry;
 mod graph;
 mod kinematics;
+mod matrices;
 mod palette;
 mod planar;
 mod strings;
@@ -51,6 +52,7 @@ pub fn builtins() -> &'static [Entry] {
 fn sections() -> Vec<(&'static str, Vec<Builtin>)> {
     let mut out = core::sections();
     out.extend(arrays::sections());
+    out.extend(matrices::sections());
     out.extend(formatting::sections());
     out.extend(algebra::sections());
     out.extend(draw::sections());
