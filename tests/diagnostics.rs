@@ -79,6 +79,8 @@ cases! {
     array_empty_max => 1,
     matrix_singular => 1,
     matrix_not_square => 1,
+    slice_negative => 1,
+    slice_types => 1,
 }
 
 #[test]

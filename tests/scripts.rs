@@ -86,4 +86,5 @@ scripts!(
     digits_asy,
     arrays,
     matrices,
+    slices,
 );

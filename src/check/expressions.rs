@@ -259,6 +259,9 @@ impl<'s> Checker<'s> {
                 args,
                 parenthesised,
             } => self.cast(ty, args, *parenthesised, span),
+            ExprKind::Slice { target, start, end } => {
+                self.slice(target, start.as_deref(), end.as_deref(), span)
+            }
             ExprKind::Index { target, index } => {
                 let (a, at) = self.expr(target, None);
                 let (i, it) = self.expr(index, Some(&Type::Int));

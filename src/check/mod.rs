@@ -30,6 +30,7 @@ mod planar;
 mod scan;
 mod scope;
 mod session;
+mod slice;
 mod statements;
 mod talk;
 mod write_digits;

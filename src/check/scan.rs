@@ -159,6 +159,11 @@ impl Walker<'_> {
                     stack.push(target);
                     stack.push(index);
                 }
+                ExprKind::Slice { target, start, end } => {
+                    stack.push(target);
+                    stack.extend(start.as_deref());
+                    stack.extend(end.as_deref());
+                }
                 ExprKind::Ternary {
                     cond,
                     then,

@@ -152,8 +152,44 @@ fn concat_all(m: &mut dyn Runtime, arrays: &[&Array]) -> Result<Value, RtError> 
     Ok(Value::array(out))
 }
 
+/// `a[start:end]` (`end` none: to the end): a copy, with the bounds cut to the array as in
+/// Asymptote; a negative bound or an end before the start is an error.
+fn slice_of(
+    m: &mut dyn Runtime,
+    a: &Array,
+    start: i64,
+    end: Option<i64>,
+) -> Result<Value, RtError> {
+    let items = a.borrow();
+    let len = items.len();
+    let bound = |i: i64| {
+        usize::try_from(i)
+            .map(|i| i.min(len))
+            .map_err(|_| RtError::new(format!("the slice bound {i} is negative")))
+    };
+    let from = bound(start)?;
+    let to = match end {
+        Some(e) if e < start => {
+            return Err(RtError::new(format!(
+                "the slice [{start}:{e}] ends before it begins"
+            )))
+        }
+        Some(e) => bound(e)?,
+        None => len,
+    };
+    let part = &items[from..to.max(from)];
+    m.check_array_len(part.len())?;
+    Ok(Value::array(part.to_vec()))
+}
+
 fn table() -> Vec<Builtin> {
     vec![
+        builtin!("T[] __slice(T[] a, int start, int end)", "a[start:end]", m; |a: Array, start: i64, end: i64| {
+            slice_of(m, &a, start, Some(end))
+        }),
+        builtin!("T[] __slice_from(T[] a, int start)", "a[start:]", m; |a: Array, start: i64| {
+            slice_of(m, &a, start, None)
+        }),
         builtin!("T[] reverse(T[] a)", "The elements of a in reverse order (a new array).", m; |a: Array| {
             let items = a.borrow();
             m.check_array_len(items.len())?;

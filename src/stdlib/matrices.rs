@@ -16,8 +16,9 @@ fn square(a: &[Vec<f64>], what: &str) -> Result<usize, RtError> {
     let n = a.len();
     match a.iter().find(|r| r.len() != n) {
         Some(r) => Err(RtError::new(format!(
-            "{what} needs a square matrix, found {n} rows and a row of {}",
-            r.len()
+            "{what} needs a square matrix, found a row of {} in a matrix of {n} row{}",
+            r.len(),
+            if n == 1 { "" } else { "s" }
         ))),
         None => Ok(n),
     }

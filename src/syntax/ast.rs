@@ -209,6 +209,12 @@ pub enum ExprKind {
         target: Box<Expr>,
         index: Box<Expr>,
     },
+    /// `a[i:j]`, `a[i:]`, `a[:j]`, `a[:]`: a copy of part of an array.
+    Slice {
+        target: Box<Expr>,
+        start: Option<Box<Expr>>,
+        end: Option<Box<Expr>>,
+    },
     Field {
         target: Box<Expr>,
         field: Ident,
@@ -316,6 +322,7 @@ impl crate::deep_drop::Operands for Expr {
             } => [Some(cond), Some(then), Some(otherwise)],
             ExprKind::Call { callee, .. } => [Some(callee), None, None],
             ExprKind::Index { target, index } => [Some(target), Some(index), None],
+            ExprKind::Slice { target, start, end } => [Some(target), start.as_mut(), end.as_mut()],
             ExprKind::Field { target, .. } => [Some(target), None, None],
             _ => [None, None, None],
         };

@@ -9,6 +9,7 @@ mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;
+mod slice;
 mod unsupported;
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use super::ast::*;
 pub(crate) use super::errors::{RichErr, SyntaxError};
 pub(crate) use super::input::{input, to_chumsky, In};
 use super::lexer::{Num, Token};
+use super::slice::Subscript;
 use chumsky::error::EmptyErr;
 use chumsky::pratt::{infix, left, postfix, prefix, right};
 use chumsky::prelude::*;
@@ -478,18 +479,28 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
     ))
     .labelled("expression")
     .boxed();
-    let index = expr
-        .clone()
-        .delimited_by(just(Token::LBracket), just(Token::RBracket))
-        .recover_with(via_parser(nested_delimiters(
-            Token::LBracket,
-            Token::RBracket,
-            [
-                (Token::LParen, Token::RParen),
-                (Token::LBrace, Token::RBrace),
-            ],
-            move |s| mk(ExprKind::Error, sp(s)),
-        )));
+    // `[i]`, or a slice `[i:j]` with either bound optional; a leading `:` is told apart at
+    // once, so no index is parsed twice.
+    let slice_end = just(Token::Colon).ignore_then(expr.clone().or_not());
+    let index = choice((
+        slice_end.clone().map(|end| Subscript::Slice(None, end)),
+        expr.clone()
+            .then(slice_end.or_not())
+            .map(|(start, end)| match end {
+                Some(end) => Subscript::Slice(Some(start), end),
+                None => Subscript::Index(start),
+            }),
+    ))
+    .delimited_by(just(Token::LBracket), just(Token::RBracket))
+    .recover_with(via_parser(nested_delimiters(
+        Token::LBracket,
+        Token::RBracket,
+        [
+            (Token::LParen, Token::RParen),
+            (Token::LBrace, Token::RBrace),
+        ],
+        move |s| Subscript::Index(mk(ExprKind::Error, sp(s))),
+    )));
     let field = just(Token::Dot).ignore_then(ident.clone());
     // `a--` is a decrement only where the expression ends with it (`a--;`, `f(a--)`,
     // `{a--}`); anywhere else `--` is the path join `a -- b`.
@@ -560,14 +571,8 @@ fn parsers<E: SyntaxError>() -> Parsers<E> {
                 sp(e.span()),
             )
         }),
-        postfix(14, index, move |l: Expr, i, e| {
-            mk(
-                ExprKind::Index {
-                    target: bx(l),
-                    index: bx(i),
-                },
-                sp(e.span()),
-            )
+        postfix(14, index, move |l: Expr, i: Subscript, e| {
+            i.apply(l, sp(e.span()))
         }),
         postfix(14, field, move |l: Expr, f, e| {
             mk(

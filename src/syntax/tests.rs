@@ -95,6 +95,10 @@ fn ex(e: &Expr) -> String {
             s
         }
         ExprKind::Index { target, index } => format!("(idx {} {})", ex(target), ex(index)),
+        ExprKind::Slice { target, start, end } => {
+            let bound = |b: &Option<Box<Expr>>| b.as_deref().map_or("_".to_string(), ex);
+            format!("(slice {} {} {})", ex(target), bound(start), bound(end))
+        }
         ExprKind::Field { target, field } => format!("(. {} {})", ex(target), field.name),
         ExprKind::Error => "ERR".into(),
     }
@@ -384,6 +388,17 @@ fn precedence_of_every_level() {
     assert_eq!(e("2^-1"), "(^ 2 (- 1))");
     assert_eq!(e("2^-x*3"), "(* (^ 2 (- x)) 3)");
     assert_eq!(e("f(x)[1].y"), "(. (idx (call f x) 1) y)");
+}
+
+#[test]
+fn slices_take_either_bound_and_leave_the_ternary_its_colon() {
+    assert_eq!(e("a[1:n-1]"), "(slice a 1 (- n 1))");
+    assert_eq!(e("a[i:]"), "(slice a i _)");
+    assert_eq!(e("a[:j]"), "(slice a _ j)");
+    assert_eq!(e("a[:]"), "(slice a _ _)");
+    assert_eq!(e("a[c ? 1 : 2 : 4]"), "(slice a (? c 1 2) 4)");
+    assert_eq!(e("a[c ? 1 : 2]"), "(idx a (? c 1 2))");
+    assert_eq!(e("m[1:][0]"), "(idx (slice m 1 _) 0)");
 }
 
 #[test]

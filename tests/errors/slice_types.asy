@@ -1,0 +1,5 @@
+// A slice of something that is not an array, and one whose bound is not an int.
+int x = 3;
+write(x[1:2]);
+int[] a = {1};
+write(a[0.5:]);
