@@ -81,6 +81,7 @@ cases! {
     matrix_not_square => 1,
     slice_negative => 1,
     slice_types => 1,
+    transpose_ragged => 1,
 }
 
 #[test]

@@ -2,6 +2,9 @@
 int[] a = {1, 2};
 string[] s = {"x"};
 write(concat(a, s));
+// An int[] variable does not widen to real[] (asy makes a real[]).
+real[] r = {0.5};
+write(concat(a, r));
 // A generic built-in has no single type to be a value of.
 int[][] m = {{1, 2}};
 write(map(reverse, m));
