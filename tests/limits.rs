@@ -153,6 +153,42 @@ fn growing_an_array_ends_at_the_array_limit() {
 }
 
 #[test]
+fn array_functions_are_charged_to_the_step_and_array_limits() {
+    // Sorting 20,000 ints costs about 280,000 comparisons; inverting a 60×60 matrix 432,000
+    // steps.
+    let sort = dq(&[
+        "--max-steps",
+        "100000",
+        "-e",
+        "int[] a = sort(reverse(sequence(20000)));",
+    ]);
+    assert_limit(&sort, "step limit reached: more than 100000 steps");
+    let inverse = dq(&[
+        "--max-steps",
+        "100000",
+        "-e",
+        "real[][] m = inverse(identity(60));",
+    ]);
+    assert_limit(&inverse, "step limit reached: more than 100000 steps");
+    let doubled = dq(&[
+        "--max-array",
+        "1000",
+        "-e",
+        "int[] a = sequence(600); int[] b = concat(a, a);",
+    ]);
+    assert_limit(&doubled, "exceeds the limit of 1000");
+    // Within the limits, the same calls run.
+    let small = dq(&[
+        "--max-steps",
+        "100000",
+        "-e",
+        "write(sort(reverse(sequence(200)))[199], determinant(inverse(identity(20))));",
+    ]);
+    assert_eq!(small.status, 0, "{}", small.stderr);
+    assert_eq!(small.stdout, "199 1\n");
+}
+
+#[test]
 fn huge_output_ends_at_the_output_limit() {
     let r = dq(&[
         "--max-output",

@@ -47,13 +47,16 @@ fn less_than(a: &Value, b: &Value) -> Result<bool, RtError> {
     Ok(order(a, b)? == Some(Ordering::Less))
 }
 
+/// A comparison of two elements that may call the script (and so fail).
+type Less<'a> = dyn FnMut(&mut dyn Runtime, &Value, &Value) -> Result<bool, RtError> + 'a;
+
 /// A stable merge sort whose comparison may fail (a script's `less` may stop with an error)
 /// and need not be a total order (Rust's own sorts may panic on one that is not). Each
 /// comparison is charged to the step budget.
 fn merge_sort(
     m: &mut dyn Runtime,
     items: Vec<Value>,
-    less: &mut dyn FnMut(&mut dyn Runtime, &Value, &Value) -> Result<bool, RtError>,
+    less: &mut Less,
 ) -> Result<Vec<Value>, RtError> {
     let n = items.len();
     let mut src = items;
@@ -100,7 +103,7 @@ fn search_sorted(
     m: &mut dyn Runtime,
     a: &Array,
     key: &Value,
-    less: &mut dyn FnMut(&mut dyn Runtime, &Value, &Value) -> Result<bool, RtError>,
+    less: &mut Less,
 ) -> Result<Value, RtError> {
     let items = a.borrow().clone();
     // The first index whose element is greater than key.

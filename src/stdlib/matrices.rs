@@ -49,8 +49,8 @@ fn solve_columns(
             .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
             .unwrap_or(col);
         let pivot = a[pivot_row][col];
-        // `!(… > …)` so that a NaN pivot is singular too.
-        if !(pivot.abs() > tiny) {
+        // A NaN pivot is singular too.
+        if pivot.abs() <= tiny || pivot.is_nan() {
             return Err(RtError::new(format!("{what}: the matrix is singular")));
         }
         a.swap(col, pivot_row);
@@ -60,11 +60,13 @@ fn solve_columns(
             if factor == 0.0 {
                 continue;
             }
-            for k in col..n {
-                a[row][k] -= factor * a[col][k];
+            let (upper, lower) = a.split_at_mut(row);
+            for (x, p) in lower[0][col..].iter_mut().zip(&upper[col][col..]) {
+                *x -= factor * p;
             }
-            for k in 0..b[row].len() {
-                b[row][k] -= factor * b[col][k];
+            let (upper, lower) = b.split_at_mut(row);
+            for (x, p) in lower[0].iter_mut().zip(&upper[col]) {
+                *x -= factor * p;
             }
         }
     }
@@ -107,8 +109,9 @@ fn determinant_of(mut a: Vec<Vec<f64>>) -> f64 {
         det *= pivot;
         for row in col + 1..n {
             let factor = a[row][col] / pivot;
-            for k in col..n {
-                a[row][k] -= factor * a[col][k];
+            let (upper, lower) = a.split_at_mut(row);
+            for (x, p) in lower[0][col..].iter_mut().zip(&upper[col][col..]) {
+                *x -= factor * p;
             }
         }
     }
