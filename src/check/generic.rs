@@ -50,19 +50,20 @@ impl<'s> Checker<'s> {
         args: &[(Option<ast::Ident>, ArgVal, Span)],
     ) -> Option<Rc<Signature>> {
         // The parameter each argument goes to, as `match_signature` assigns them when no
-        // parameter is skipped (generic built-ins have no defaulted parameter before a
-        // required one).
-        let mut targets: Vec<Option<&ParamSig>> = Vec::with_capacity(args.len());
-        let mut next = 0;
-        for (name, _, _) in args {
-            targets.push(match name {
+        // defaulted parameter is skipped (generic built-ins have none before a required one):
+        // the named ones by name, the others in order to the parameters left.
+        let named = |p: &ParamSig| {
+            args.iter()
+                .any(|(n, _, _)| n.as_ref().is_some_and(|n| n.name == p.name))
+        };
+        let mut free = sig.params.iter().filter(|p| !named(p));
+        let targets: Vec<Option<&ParamSig>> = args
+            .iter()
+            .map(|(name, _, _)| match name {
                 Some(n) => sig.params.iter().find(|p| p.name == n.name),
-                None => {
-                    next += 1;
-                    sig.params.get(next - 1)
-                }
-            });
-        }
+                None => free.next(),
+            })
+            .collect();
         let mut t = None;
         for ((_, a, _), p) in args.iter().zip(&targets) {
             if let (ArgVal::Ready(_, ty), Some(p)) = (a, p) {

@@ -41,3 +41,8 @@ w[0][0] = "y";
 write(w[1][0]);
 write(min(new string[] {"b", "a"}));
 write(reverse(new int[] {}).length);
+// Named arguments bind T as positional ones do.
+write(map(f=half, new real[] {4}));
+write(sort(less=gt, new int[] {1, 3, 2}));
+real[] zs = {0};
+write(map(f=sin, zs));
