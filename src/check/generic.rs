@@ -105,3 +105,56 @@ impl<'s> Checker<'s> {
         }))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bound(pairs: &[(Type, Type)]) -> Option<Type> {
+        let mut t = None;
+        for (p, a) in pairs {
+            bind(p, a, &mut t);
+        }
+        t
+    }
+
+    #[test]
+    fn t_is_bound_through_arrays_and_function_types() {
+        let arr = |t: Type| Type::array(t);
+        assert_eq!(
+            bound(&[(arr(Type::Var), arr(Type::Pair))]),
+            Some(Type::Pair)
+        );
+        assert_eq!(
+            bound(&[(arr(arr(Type::Var)), arr(arr(Type::String)))]),
+            Some(Type::String)
+        );
+        let less = Type::function(Type::Bool, vec![Type::Var, Type::Var]);
+        let given = Type::function(Type::Bool, vec![Type::Dual, Type::Dual]);
+        assert_eq!(bound(&[(less, given)]), Some(Type::Dual));
+        // A shape that does not fit binds nothing (the match then fails).
+        assert_eq!(bound(&[(arr(Type::Var), Type::Int)]), None);
+    }
+
+    #[test]
+    fn a_later_argument_widens_t_but_a_failed_one_or_a_cast_does_not() {
+        let arr = |t: Type| Type::array(t);
+        let v = || arr(Type::Var);
+        assert_eq!(
+            bound(&[(v(), arr(Type::Int)), (v(), arr(Type::Real))]),
+            Some(Type::Real)
+        );
+        assert_eq!(
+            bound(&[(v(), arr(Type::Real)), (v(), arr(Type::Int))]),
+            Some(Type::Real)
+        );
+        assert_eq!(
+            bound(&[(v(), Type::Error), (v(), arr(Type::Int))]),
+            Some(Type::Int)
+        );
+        assert_eq!(
+            bound(&[(Type::Var, Type::String), (Type::Var, Type::Label)]),
+            Some(Type::String)
+        );
+    }
+}
