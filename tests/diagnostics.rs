@@ -80,6 +80,13 @@ cases! {
     struct_method_misuse => 1,
     struct_static_misuse => 1,
     user_operator_misuse => 1,
+    array_generic => 1,
+    array_empty_max => 1,
+    matrix_singular => 1,
+    matrix_not_square => 1,
+    slice_negative => 1,
+    slice_types => 1,
+    transpose_ragged => 1,
 }
 
 #[test]

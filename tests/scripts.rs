@@ -89,4 +89,7 @@ scripts!(
     struct_statics,
     user_operators,
     struct_typedefs,
+    arrays,
+    matrices,
+    slices,
 );

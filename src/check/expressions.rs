@@ -279,6 +279,9 @@ impl<'s> Checker<'s> {
                 args,
                 parenthesised,
             } => self.cast(ty, args, *parenthesised, span),
+            ExprKind::Slice { target, start, end } => {
+                self.slice(target, start.as_deref(), end.as_deref(), span)
+            }
             ExprKind::Index { target, index } => {
                 let (a, at) = self.expr(target, None);
                 let (i, it) = self.expr(index, Some(&Type::Int));
@@ -415,6 +418,16 @@ impl<'s> Checker<'s> {
             _ => None,
         };
         match chosen {
+            Some(b) if b.ty.has_var() => {
+                self.diags.push(err(
+                    span,
+                    format!(
+                        "the generic built-in `{}` can only be called, not taken as a value",
+                        id.name
+                    ),
+                ));
+                (ex(ExKind::Const(Value::Void), span), Type::Error)
+            }
             Some(b) => (self.function_value(&b, span), b.ty),
             None => {
                 let mut d = err(

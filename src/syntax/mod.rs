@@ -9,6 +9,7 @@ mod input;
 pub mod lexer;
 pub mod parser;
 mod prescan;
+mod slice;
 pub mod structs;
 mod unsupported;
 
