@@ -277,3 +277,45 @@ fn a_struct_variable_completes_to_its_fields_and_methods() {
     assert_eq!(syms[0]["kind"], 23, "a struct: {syms}");
     c.stop();
 }
+
+// Formatting: `dq fmt`'s text as one edit of the whole document.
+
+fn format(c: &mut Client, uri: &str) -> Value {
+    c.request(
+        "textDocument/formatting",
+        json!({"textDocument": {"uri": uri}, "options": {"tabSize": 4, "insertSpaces": true}}),
+    )
+}
+
+#[test]
+fn formatting_is_one_edit_of_the_whole_document() {
+    let mut c = Client::start();
+    let uri = "file:///tmp/dq-lsp-format/a.dq";
+    // Two lines, the second 18 UTF-16 units long (`Θ` is one).
+    let text = "real Θ=1;// angle\nif(Θ>0){write(Θ);}";
+    c.open(uri, text);
+    let edits = format(&mut c, uri);
+    assert_eq!(
+        edits,
+        json!([{
+            "range": {"start": {"line": 0, "character": 0}, "end": {"line": 1, "character": 18}},
+            "newText": "real Θ = 1; // angle\nif (Θ > 0) {\n    write(Θ);\n}\n"
+        }]),
+        "{edits}"
+    );
+    c.stop();
+}
+
+#[test]
+fn a_formatted_document_needs_no_edit_and_a_broken_one_gets_none() {
+    let mut c = Client::start();
+    let tidy = "file:///tmp/dq-lsp-format/tidy.dq";
+    c.open(tidy, "real x = 1;\n");
+    assert_eq!(format(&mut c, tidy), json!([]));
+    let broken = "file:///tmp/dq-lsp-format/broken.dq";
+    c.open(broken, "real x = ;\n");
+    assert_eq!(format(&mut c, broken), Value::Null);
+    let unknown = "file:///tmp/dq-lsp-format/never-opened.dq";
+    assert_eq!(format(&mut c, unknown), Value::Null);
+    c.stop();
+}

@@ -41,6 +41,7 @@ mod bsp;
 mod clip;
 mod depth;
 mod encode;
+mod error;
 pub mod graph;
 mod graph_axis;
 pub mod graph_legend;
@@ -72,6 +73,7 @@ mod view;
 
 pub use animation::{Animation, Movie};
 pub use axes::{AxisPlacement, AxisSpec, Ticks3};
+pub use error::{Failure, RenderError};
 pub use graph_axis::{AxisAt, AxisItem};
 pub use label::{LabelAlign, LabelSpec, Position};
 pub use output::exit_removing_partial_files;
@@ -89,56 +91,6 @@ use crate::guard::{Guard, Stop};
 use crate::progress::{Progress, Stage};
 use along::projected_dir;
 use scene::{Piece, Prim, Rgba, StrokeStyle};
-use std::fmt;
-
-/// A rendering or output failure.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct RenderError {
-    pub message: String,
-    pub failure: Failure,
-}
-
-/// Which side failed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Failure {
-    /// The picture: nothing of it can be seen, it cannot fit, it is too large, or the run's
-    /// limits stopped it (a fault of the script).
-    Picture,
-    /// Writing it out: the file name or the file system.
-    Output,
-}
-
-impl RenderError {
-    /// A failure to write the picture out.
-    pub fn new(message: impl Into<String>) -> Self {
-        RenderError {
-            message: message.into(),
-            failure: Failure::Output,
-        }
-    }
-    /// A fault of the picture itself.
-    pub fn picture(message: impl Into<String>) -> Self {
-        RenderError {
-            message: message.into(),
-            failure: Failure::Picture,
-        }
-    }
-}
-
-impl fmt::Display for RenderError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for RenderError {}
-
-/// Rendering stopped by the run's guard says why in the guard's words.
-impl From<Stop> for RenderError {
-    fn from(stop: Stop) -> Self {
-        RenderError::picture(stop.to_string())
-    }
-}
 
 /// Where arrow heads go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
