@@ -349,7 +349,14 @@ fn a_format_string_splits_at_its_first_conversion() {
         ("no conversion 50%", None)
     );
     assert!(!CFormat::parse("\\$%f").unwrap().texify);
-    for bad in ["%", "%.2", "%*d", "%5000f"] {
+    for bad in [
+        "%",
+        "%.2",
+        "%*d",
+        "%5000f",
+        "%99999999999999999999f",
+        "%.99999999999999999999f",
+    ] {
         assert!(CFormat::parse(bad).is_err(), "{bad}");
     }
 }

@@ -228,10 +228,16 @@ impl CFormat {
             while bytes.get(*i).is_some_and(u8::is_ascii_digit) {
                 *i += 1;
             }
-            let n: usize = rest[begin..*i].parse().unwrap_or(0);
+            let digits = &rest[begin..*i];
+            // No digits is 0; digits past usize are as much too large as any above the limit.
+            let n: usize = match digits.parse() {
+                Ok(n) => n,
+                Err(_) if digits.is_empty() => 0,
+                Err(_) => usize::MAX,
+            };
             if n > MAX_C_FIELD {
                 return Err(format!(
-                    "a width or precision of at most {MAX_C_FIELD}, not {n}"
+                    "a width or precision of at most {MAX_C_FIELD}, not {digits}"
                 ));
             }
             Ok(n)

@@ -1,6 +1,6 @@
 //! `dq fmt`: the formatter. It works on the token stream (with the comments between tokens
 //! found again, see [`pieces`]) and changes only white space ([`layout`]); before giving its
-//! answer it parses the result and checks that the tree is the original's, spans aside.
+//! answer it parses the result and checks that its tokens are the original's (so is the tree).
 //!
 //! The command line (`dq fmt FILE…`, `--check`, `-`) is in [`command`]; the language server
 //! formats through [`format_source`] too.
@@ -28,7 +28,7 @@ pub enum FmtError {
 
 /// The formatted text of `src` (parsed as `file`, for the spans of its diagnostics).
 pub fn format_source(src: &str, file: FileId) -> Result<String, FmtError> {
-    let (original, diags) = parse_program(src, file);
+    let (_, diags) = parse_program(src, file);
     if !diags.is_empty() {
         return Err(FmtError::Syntax(diags));
     }
@@ -40,34 +40,26 @@ pub fn format_source(src: &str, file: FileId) -> Result<String, FmtError> {
         )])
     })?;
     let text = layout::layout(&pieces, file);
-    let (formatted, diags) = parse_program(&text, file);
+    let (_, diags) = parse_program(&text, file);
     if let Some(d) = diags.first() {
         return Err(FmtError::Changed(format!(
             "the formatted text does not parse: {}",
             d.message
         )));
     }
-    if without_spans(&format!("{original:?}")) != without_spans(&format!("{formatted:?}")) {
+    // The same tokens (a number glued to a name is a token of its own) parse to the same
+    // tree: compared flat, so a chain of a million terms costs no recursion.
+    let tokens = |s: &str| -> Vec<crate::syntax::lexer::Token> {
+        crate::syntax::lexer::lex(s, file)
+            .0
+            .into_iter()
+            .map(|(t, _)| t)
+            .collect()
+    };
+    if tokens(src) != tokens(&text) {
         return Err(FmtError::Changed(
             "the formatted program parses to a different tree".to_string(),
         ));
     }
     Ok(text)
-}
-
-/// A syntax tree's debug text with every `Span { … }` left out, to compare trees whose
-/// positions differ.
-fn without_spans(debug: &str) -> String {
-    let mut out = String::with_capacity(debug.len());
-    let mut rest = debug;
-    while let Some(i) = rest.find("Span {") {
-        out.push_str(&rest[..i]);
-        out.push_str("Span");
-        rest = match rest[i..].find('}') {
-            Some(j) => &rest[i + j + 1..],
-            None => "",
-        };
-    }
-    out.push_str(rest);
-    out
 }

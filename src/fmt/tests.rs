@@ -227,3 +227,17 @@ fn every_docs_snippet_that_parses_formats_idempotently() {
     }
     assert!(formatted > 20, "only {formatted} snippets");
 }
+
+#[test]
+fn a_flat_chain_of_a_hundred_thousand_terms_formats_without_deep_recursion() {
+    // The parser takes flat chains of any length; the check that the tokens are unchanged
+    // is flat too (it once compared the trees' debug text, recursing once per term).
+    let src = format!("write(1{});\n", " + 1".repeat(100_000));
+    let formatted = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(move || super::format_source(&src, 0).map(|t| t == src))
+        .expect("a thread")
+        .join()
+        .expect("no overflow");
+    assert!(matches!(formatted, Ok(true)), "{:?}", formatted.err());
+}

@@ -423,8 +423,13 @@ impl Server {
         // A top-level name of an imported file.
         let base = uri_path(&s.uri);
         let dir = base.parent().map(Path::to_path_buf).unwrap_or_default();
-        for file in imported_files(s.text) {
-            let path = dir.join(&file);
+        for (file, include) in imported_files(s.text) {
+            // As the checker reads them: an include of `NAME` is `NAME.asy` when there is no
+            // file `NAME` (as Asymptote's); an import is the file named.
+            let mut path = dir.join(&file);
+            if include && path.extension().is_none() && !path.exists() {
+                path = dir.join(format!("{file}.asy"));
+            }
             let Ok(text) = std::fs::read_to_string(&path) else {
                 continue;
             };
@@ -487,8 +492,9 @@ fn parse_decls(text: &str) -> Vec<Decl> {
     declarations(&program, text)
 }
 
-/// The files a script imports by name (`import "lib.dq";`).
-fn imported_files(text: &str) -> Vec<String> {
+/// The files a script imports or includes by name (`import "lib.dq";`, `include "defs";`),
+/// each with whether it is an include.
+fn imported_files(text: &str) -> Vec<(String, bool)> {
     let (program, _) = crate::syntax::parse_program(text, 0);
     program
         .stmts
@@ -496,7 +502,8 @@ fn imported_files(text: &str) -> Vec<String> {
         .filter_map(|s| match &s.kind {
             crate::syntax::ast::StmtKind::Import(crate::syntax::ast::Import::File {
                 path, ..
-            }) => Some(path.to_string()),
+            }) => Some((path.to_string(), false)),
+            crate::syntax::ast::StmtKind::Include { path, .. } => Some((path.to_string(), true)),
             _ => None,
         })
         .collect()

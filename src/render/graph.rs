@@ -446,6 +446,13 @@ pub fn linear_ticks(spec: &TicksSpec, r: &TickRange) -> TickValues {
     } else {
         small_step = big_step / small_n as f64;
     }
+    // However Step, step, N and n combine, at most MAX_TICKS minor ticks in all (a Step of
+    // 10⁴ intervals with n = 10⁴ would be 10⁸): the minor step widens to fit.
+    let intervals = big_n.max(1);
+    if small_n.saturating_mul(intervals) > MAX_TICKS {
+        small_n = (MAX_TICKS / intervals).max(1);
+        small_step = big_step / small_n as f64;
+    }
     b += EPSILON * norm;
     let mut out = TickValues {
         label_every: 1,
@@ -782,6 +789,27 @@ fn trim_zeros(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_step_and_n_together_make_at_most_max_ticks_minor_ticks() {
+        let spec = TicksSpec {
+            big_step: 1e-4,
+            small_n: 10_000,
+            ..TicksSpec::sided(0)
+        };
+        let fits = |_: &[f64]| true;
+        let r = TickRange {
+            a: 0.0,
+            b: 1.0,
+            tick_min: 0.0,
+            tick_max: 1.0,
+            divisor: &[1],
+            fits: &fits,
+        };
+        let t = linear_ticks(&spec, &r);
+        assert_eq!(t.major.len(), 10_001);
+        assert!(t.minor.len() <= MAX_TICKS as usize, "{}", t.minor.len());
+    }
 
     #[test]
     fn numbers_format_as_asy_writes_them() {

@@ -324,6 +324,28 @@ impl Picture {
     pub fn is_empty(&self) -> bool {
         self.items2.is_empty() && self.items3.is_empty()
     }
+
+    /// About how many things a copy of the picture copies: its items and their path segments
+    /// (what `save()` is charged for).
+    pub fn weight(&self) -> usize {
+        let segments2: usize = self
+            .items2
+            .iter()
+            .map(|i| match i {
+                Item2::Path(g, _, _) | Item2::Fill(g, _) | Item2::Clip(g) => g.segment_count(),
+                _ => 0,
+            })
+            .sum();
+        let segments3: usize = self
+            .items3
+            .iter()
+            .map(|i| match i {
+                Item3::Path(g, _, _) => g.segment_count(),
+                _ => 0,
+            })
+            .sum();
+        self.items2.len() + self.items3.len() + segments2 + segments3
+    }
     /// Remove all content (size and projection stay).
     pub fn clear(&mut self) {
         // As asy's erase: the scales, limits and legend go too.

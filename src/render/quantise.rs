@@ -1,8 +1,9 @@
 //! A GIF frame's palette: a drawing has few colours that cover much of it (the background,
 //! each pen's colour, a surface's shades) and many that cover a pixel or two (anti-aliased
 //! edges). So the palette is the frame's colours themselves when they are at most 256, and
-//! otherwise its 256 most common ones, every other colour drawn as the nearest of them: a red
-//! dot stays the red it was drawn in, where a sampling quantiser gives it a muddier one.
+//! otherwise its 256 most common ones, every other colour drawn as the nearest of them (the
+//! nearest to the first colour met in its cell of 5 bits a channel): a red dot stays the red
+//! it was drawn in, where a sampling quantiser gives it a muddier one.
 
 use std::collections::HashMap;
 
@@ -39,16 +40,21 @@ pub fn quantise(rgba: &[u8]) -> (Vec<u8>, Vec<u8>) {
         .map(|&(k, _)| rgb(k))
         .collect();
     let mut index: HashMap<u32, u8> = HashMap::with_capacity(colours.len());
+    // The rare colours' nearest kept colour, by 5 bits a channel: at most 2¹⁵ searches of
+    // the palette a frame, however many colours anti-aliasing and shading make.
+    let mut nearest: HashMap<u32, u8> = HashMap::new();
     for (i, &(k, _)) in colours.iter().enumerate() {
         let at = if i < kept.len() {
-            i
+            i as u8
         } else {
             let c = rgb(k);
-            (0..kept.len())
-                .min_by_key(|&j| distance(kept[j], c))
-                .unwrap_or(0)
+            *nearest.entry(k & 0xf8f8f8).or_insert_with(|| {
+                (0..kept.len())
+                    .min_by_key(|&j| distance(kept[j], c))
+                    .unwrap_or(0) as u8
+            })
         };
-        index.insert(k, at as u8);
+        index.insert(k, at);
     }
     let pixels = rgba
         .chunks_exact(4)

@@ -17,9 +17,8 @@ fn letter(name: &str) -> Option<char> {
 /// name becomes its letter; a prefix offers the names it begins (`\The` → `\Theta`, `\theta`
 /// is another case). `None` when no backslash comes before the name.
 pub fn complete(line: &str, start: usize, pos: usize) -> Option<(usize, Vec<String>)> {
-    let slash = start
-        .checked_sub(1)
-        .filter(|&s| line[s..].starts_with('\\'))?;
+    // A backslash is one byte: just before the name it starts at `start - 1`.
+    let slash = line[..start].ends_with('\\').then(|| start - 1)?;
     let name = &line[start..pos];
     if let Some(c) = letter(name) {
         return Some((slash, vec![c.to_string()]));
@@ -61,7 +60,8 @@ mod tests {
         let (_, names) = at_end("\\va").unwrap();
         assert!(names.contains(&"\\varepsilon".to_string()), "{names:?}");
         assert!(at_end("\\zz").unwrap().1.is_empty());
-        // No backslash: not a Greek name.
+        // No backslash: not a Greek name; a character of two bytes before it is no backslash.
         assert_eq!(complete("Theta", 0, 5), None);
+        assert_eq!(complete("x°", 3, 3), None);
     }
 }

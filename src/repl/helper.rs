@@ -87,7 +87,7 @@ pub fn complete_at(names: &[String], line: &str, pos: usize) -> Option<(usize, V
         let cmd_end = line[cmd_start..]
             .find(char::is_whitespace)
             .map_or(line.len(), |i| cmd_start + i);
-        if pos <= cmd_end {
+        if (cmd_start..=cmd_end).contains(&pos) {
             let prefix = &line[cmd_start..pos];
             let fits = command::names_starting_with(prefix)
                 .into_iter()
@@ -359,6 +359,10 @@ mod tests {
     fn a_prefix_completes_to_every_name_it_begins() {
         let n = names();
         assert_eq!(complete_at(&n, "mo", 2), Some((0, vec!["motor".into()])));
+        // The cursor before a command's `:` completes nothing there, and does not fail.
+        assert!(complete_at(&n, " :lo", 0).is_none_or(|(_, c)| c.is_empty()));
+        // After a character of two bytes, Tab is no Greek name.
+        assert!(complete_at(&n, "x°", 3).is_some());
         assert_eq!(
             complete_at(&n, "write(m", 7),
             Some((6, vec!["marker".into(), "mine".into(), "motor".into()]))

@@ -89,6 +89,9 @@ fn table() -> Vec<Builtin> {
         }),
         builtin!("void save()", "Keep a copy of the picture (what is drawn, its size and projection) for restore().", m; | | {
             m.sync_picture();
+            // The copy is as much work as the picture is large.
+            let n = m.picture.weight();
+            m.charge(1 + n as u64 / 16)?;
             let copy = m.picture.clone();
             m.saved_pictures.push(copy);
             m.reserve(0)
