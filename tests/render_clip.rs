@@ -2,57 +2,13 @@
 //! (nonzero winding), later drawing not clipped, the picture's bounds cut to g's box; in the
 //! PNG, and in the PDF and SVG as drawn by pdftoppm and rsvg-convert when they are installed.
 
-use dq::Interpreter;
 use std::path::PathBuf;
 use std::process::Command;
 use tiny_skia::Pixmap;
 
-fn run(code: &str) -> Interpreter {
-    let mut dq = Interpreter::new();
-    dq.capture_output();
-    if let Err(d) = dq.run("clip.asy", code) {
-        panic!("{code}\n{}", dq.render(&d, false));
-    }
-    dq
-}
-
-fn error_of(code: &str) -> String {
-    let mut dq = Interpreter::new();
-    dq.capture_output();
-    match dq.run("clip.asy", code) {
-        Ok(()) => panic!("no error from {code}"),
-        Err(d) => dq.render(&d, false),
-    }
-}
-
-/// How much of each pixel is ink (0 white, 1 black), by its luminance.
-fn ink(pm: &Pixmap) -> Vec<Vec<f64>> {
-    (0..pm.height())
-        .map(|y| {
-            (0..pm.width())
-                .map(|x| {
-                    let p = pm.pixel(x, y).unwrap().demultiply();
-                    let l = (p.red() as f64 + p.green() as f64 + p.blue() as f64) / 765.0;
-                    1.0 - l
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// The inked area over the box of the widest row and the tallest column (π/4 for a disc).
-fn area_over_box(pm: &Pixmap) -> f64 {
-    let ink = ink(pm);
-    let total: f64 = ink.iter().flatten().sum();
-    let width = ink
-        .iter()
-        .map(|row| row.iter().sum::<f64>())
-        .fold(0.0, f64::max);
-    let height = (0..ink[0].len())
-        .map(|x| ink.iter().map(|row| row[x]).sum::<f64>())
-        .fold(0.0, f64::max);
-    total / (width * height)
-}
+#[path = "support/pictures.rs"]
+mod pictures;
+use pictures::{area_over_box, error_of, ink, run};
 
 /// A square much larger than the unit circle, filled black, clipped to the circle.
 const CLIPPED: &str = "size(200); fill(box((-3,-3),(3,3)), black); clip(unitcircle);";

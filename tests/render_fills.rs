@@ -3,58 +3,13 @@
 //! winding rule, and the errors of bad arguments to them and to the shapes and
 //! `intersectionpoints`.
 
-use dq::Interpreter;
 use std::path::PathBuf;
 use std::process::Command;
 use tiny_skia::Pixmap;
 
-fn run(code: &str) -> Interpreter {
-    let mut dq = Interpreter::new();
-    dq.capture_output();
-    if let Err(d) = dq.run("fills.asy", code) {
-        panic!("{code}\n{}", dq.render(&d, false));
-    }
-    dq
-}
-
-fn error_of(code: &str) -> String {
-    let mut dq = Interpreter::new();
-    dq.capture_output();
-    match dq.run("fills.asy", code) {
-        Ok(()) => panic!("no error from {code}"),
-        Err(d) => dq.render(&d, false),
-    }
-}
-
-/// How much of each pixel is ink (0 white, 1 black), by its luminance.
-fn ink(pm: &Pixmap) -> Vec<Vec<f64>> {
-    (0..pm.height())
-        .map(|y| {
-            (0..pm.width())
-                .map(|x| {
-                    let p = pm.pixel(x, y).unwrap().demultiply();
-                    let l = (p.red() as f64 + p.green() as f64 + p.blue() as f64) / 765.0;
-                    1.0 - l
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// The inked area over the square on the shape's widest row and tallest column: π/4 for a
-/// disc, 1 for a square, whatever the margins of the picture.
-fn area_over_box(pm: &Pixmap) -> f64 {
-    let ink = ink(pm);
-    let total: f64 = ink.iter().flatten().sum();
-    let width = ink
-        .iter()
-        .map(|row| row.iter().sum::<f64>())
-        .fold(0.0, f64::max);
-    let height = (0..ink[0].len())
-        .map(|x| ink.iter().map(|row| row[x]).sum::<f64>())
-        .fold(0.0, f64::max);
-    total / (width * height)
-}
+#[path = "support/pictures.rs"]
+mod pictures;
+use pictures::{area_over_box, error_of, run};
 
 const DISC: &str = "size(200); fill(unitcircle, black);";
 
@@ -173,7 +128,7 @@ fn bad_arguments_are_spanned_errors() {
         open.contains("not cyclic") && open.contains("--cycle"),
         "{open}"
     );
-    assert!(open.contains("fills.asy:1"), "spanned: {open}");
+    assert!(open.contains("picture.asy:1"), "spanned: {open}");
     let unfill = error_of("unfill((0,0)--(1,1));");
     assert!(
         unfill.contains("unfill") && unfill.contains("--cycle"),

@@ -10,22 +10,28 @@ pub trait FromValue: Sized {
     fn from_value(v: &Value) -> Result<Self, RtError>;
 }
 
-fn wrong(expected: &str) -> RtError {
+pub(super) fn wrong(expected: &str) -> RtError {
     RtError::new(format!("internal error: a built-in expected {expected}"))
 }
 
+/// `impl FromValue` for a type a built-in takes: the value patterns it comes from.
 macro_rules! from_value {
     ($t:ty, $name:literal, $($pat:pat => $e:expr),+) => {
-        impl FromValue for $t {
-            fn from_value(v: &Value) -> Result<Self, RtError> {
+        impl $crate::stdlib::convert::FromValue for $t {
+            fn from_value(
+                v: &$crate::value::Value,
+            ) -> Result<Self, $crate::runtime::RtError> {
+                #[allow(unused_imports)]
+                use $crate::value::Value;
                 match v {
                     $($pat => Ok($e),)+
-                    _ => Err(wrong($name)),
+                    _ => Err($crate::stdlib::convert::wrong($name)),
                 }
             }
         }
     };
 }
+pub(super) use from_value;
 
 from_value!(f64, "a real", Value::Real(x) => *x, Value::Int(n) => *n as f64);
 from_value!(i64, "an int", Value::Int(n) => *n);

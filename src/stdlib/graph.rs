@@ -3,7 +3,7 @@
 //! with `Ticks`, `LeftTicks`, `RightTicks`, and `xlimits`/`ylimits`. The axes are drawn when
 //! the picture is output (`render::graph_axis`).
 
-use super::convert::{FromValue, IntoResult};
+use super::convert::{from_value, FromValue, IntoResult};
 use super::core::builtin;
 use super::draw::{checked, reserve};
 use super::{Builtin, Constant};
@@ -18,45 +18,13 @@ use crate::syntax::ast::Span;
 use crate::value::{Array, Value};
 use std::rc::Rc;
 
-impl FromValue for TicksSpec {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::Ticks(t) => Ok((**t).clone()),
-            _ => Err(RtError::new("internal error: a built-in expected ticks")),
-        }
-    }
-}
+from_value!(TicksSpec, "ticks", Value::Ticks(t) => (**t).clone());
 
-impl FromValue for TickModifier {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::TickModifier(t) => Ok(*t),
-            _ => Err(RtError::new(
-                "internal error: a built-in expected a tickmodifier",
-            )),
-        }
-    }
-}
+from_value!(TickModifier, "a tickmodifier", Value::TickModifier(t) => *t);
 
-impl FromValue for Join {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::Interpolate(j) => Ok(*j),
-            _ => Err(RtError::new(
-                "internal error: a built-in expected an interpolate",
-            )),
-        }
-    }
-}
+from_value!(Join, "an interpolate", Value::Interpolate(j) => *j);
 
-impl FromValue for ScaleKind {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::ScaleT(s) => Ok(*s),
-            _ => Err(RtError::new("internal error: a built-in expected a scaleT")),
-        }
-    }
-}
+from_value!(ScaleKind, "a scaleT", Value::ScaleT(s) => *s);
 
 /// asy's `ngraph`: the samples of a function graph.
 const NGRAPH: i64 = 100;
@@ -706,34 +674,11 @@ pub fn constants() -> Vec<Constant> {
     out
 }
 
-impl FromValue for MarkerSpec {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::Marker(m) => Ok((**m).clone()),
-            _ => Err(RtError::new("internal error: a built-in expected a marker")),
-        }
-    }
-}
+from_value!(MarkerSpec, "a marker", Value::Marker(m) => (**m).clone());
 
-impl FromValue for FillType {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::FillType(f) => Ok(*f),
-            _ => Err(RtError::new(
-                "internal error: a built-in expected a filltype",
-            )),
-        }
-    }
-}
+from_value!(FillType, "a filltype", Value::FillType(f) => *f);
 
-impl FromValue for LegendFrame {
-    fn from_value(v: &Value) -> Result<Self, RtError> {
-        match v {
-            Value::Frame(f) => Ok((**f).clone()),
-            _ => Err(RtError::new("internal error: a built-in expected a frame")),
-        }
-    }
-}
+from_value!(LegendFrame, "a frame", Value::Frame(f) => (**f).clone());
 
 /// `marker(g, p, filltype)`: g in bp, drawn (NoFill) or filled (Fill) with p.
 fn marker(g: Path2, p: Pen, fill: FillType) -> Result<Value, RtError> {
