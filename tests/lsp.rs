@@ -112,6 +112,16 @@ impl Client {
     }
 }
 
+/// The labels of a completion answer.
+fn labels_of(items: &Value) -> Vec<&str> {
+    items
+        .as_array()
+        .expect("a list of completions")
+        .iter()
+        .map(|i| i["label"].as_str().expect("a label"))
+        .collect()
+}
+
 fn scratch(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("dq-lsp-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a scratch directory");
@@ -170,24 +180,14 @@ fn hover_completion_and_signature_help_come_from_the_built_in_table_and_the_scri
     assert!(value.contains("real twice(real x, real y = 1)"), "{value}");
     // Completion of a prefix: built-ins and the script's names.
     let items = c.at("textDocument/completion", uri, 1, 15);
-    let labels: Vec<&str> = items
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|i| i["label"].as_str().unwrap())
-        .collect();
+    let labels = labels_of(&items);
     assert!(labels.contains(&"motor"), "{labels:?}");
     assert!(!labels.contains(&"dual"), "{labels:?}");
     // After `M.`: the fields of a dualquat.
     let line = text.lines().nth(2).unwrap();
     let dot = line.rfind("M.").unwrap() as u32 + 2;
     let items = c.at("textDocument/completion", uri, 2, dot);
-    let labels: Vec<&str> = items
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|i| i["label"].as_str().unwrap())
-        .collect();
+    let labels = labels_of(&items);
     for f in ["q", "qo", "Q0", "Q3"] {
         assert!(labels.contains(&f), "{f} in {labels:?}");
     }
@@ -262,12 +262,7 @@ fn a_struct_variable_completes_to_its_fields_and_methods() {
     // `l.` alone does not parse: the diagnostic is there, and completion still works.
     assert!(!d["diagnostics"].as_array().unwrap().is_empty(), "{d}");
     let items = c.at("textDocument/completion", uri, 5, 8);
-    let labels: Vec<&str> = items
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|i| i["label"].as_str().unwrap())
-        .collect();
+    let labels = labels_of(&items);
     assert_eq!(labels, vec!["length", "motion"], "{items}");
     let syms = c.request(
         "textDocument/documentSymbol",
